@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.22)
+# C must be enabled: VTK's config (pulled in by PCL) needs MPI::MPI_C.
+project(Adit VERSION 0.1.0 DESCRIPTION "Commissioning and mapping workstation for underground mines"
+        LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ADIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ADIT_BUILD_TESTS "Build the GoogleTest suites and end-to-end tests" ON)
+option(ADIT_BUILD_BENCH "Build the Google Benchmark programs in tests/bench" ON)
+
+find_program(ADIT_CCACHE ccache)
+if(ADIT_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${ADIT_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${ADIT_CCACHE})
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(AditTargets)
+include(AditDependencies)
+
+if(ADIT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/adit_version.hpp @ONLY)
+
+add_subdirectory(engine)
+add_subdirectory(app)
+
+if(ADIT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,3 @@
+# The engine: headless, no Qt. One static library per module (DESIGN.md).
+add_subdirectory(core)
+add_subdirectory(io)

@@ -3,11 +3,16 @@ include(GoogleTest)
 
 set(ADIT_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
-# adit_gtest(NAME DIR DEPS ...): one GoogleTest program per engine module, made of every
-# *_test.cpp in tests/engine/DIR (tests are picked up by glob, as in small_gicp).
+# adit_gtest(NAME DIR DEPS ... [SOURCES ...]): one GoogleTest program per engine module,
+# made of every *_test.cpp in tests/engine/DIR (picked up by glob, as in small_gicp), or
+# of the SOURCES given (paths relative to tests/).
 function(adit_gtest name dir)
-  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/${dir}/*_test.cpp)
+  cmake_parse_arguments(ARG "" "" "DEPS;SOURCES" ${ARGN})
+  if(ARG_SOURCES)
+    list(TRANSFORM ARG_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/tests/ OUTPUT_VARIABLE sources)
+  else()
+    file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/engine/${dir}/*_test.cpp)
+  endif()
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} adit_test_support GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE ADIT_TEST_DATA_DIR="${ADIT_TEST_DATA_DIR}")
@@ -17,7 +22,15 @@ endfunction()
 
 add_subdirectory(support)
 adit_gtest(adit_core_tests core DEPS adit_core yaml-cpp)
-include(${CMAKE_CURRENT_SOURCE_DIR}/engine/io/tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/engine/io/ros_tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/engine/io/files_tests.cmake)
+adit_gtest(adit_sim_tests sim DEPS adit_sim SOURCES engine/sim/ray_caster_test.cpp engine/sim/room_and_pillar_test.cpp engine/sim/truth_map_test.cpp
+                                           engine/sim/sensor_models_test.cpp engine/sim/lhd_motion_test.cpp)
+include(${CMAKE_CURRENT_SOURCE_DIR}/engine/sim/roadway_tests.cmake)
+adit_gtest(adit_simulator_tests sim DEPS adit_simulator adit_io_ros adit_io_files nlohmann_json::nlohmann_json
+           SOURCES engine/sim/scenario_test.cpp engine/sim/simulator_test.cpp)
+target_compile_definitions(adit_simulator_tests PRIVATE ADIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+adit_gtest(adit_cli_tests app DEPS adit_cli SOURCES app/progress_printer_test.cpp)
 add_subdirectory(e2e)
 if(ADIT_BUILD_BENCH)
   add_subdirectory(bench)

@@ -1,1 +1,17 @@
+# End-to-end tests: run the built `adit` CLI and the main job as a user would.
+add_executable(adit_e2e_tests cli_test.cpp run_command.cpp)
+target_link_libraries(adit_e2e_tests PRIVATE adit_test_bag_support adit_test_support adit_io_files GTest::gtest
+                                             GTest::gtest_main)
+target_compile_definitions(adit_e2e_tests PRIVATE ADIT_CLI="$<TARGET_FILE:adit>" ADIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                  ADIT_TEST_DATA_DIR="${ADIT_TEST_DATA_DIR}")
+add_dependencies(adit_e2e_tests adit)
+adit_warnings(adit_e2e_tests)
+gtest_discover_tests(adit_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e)
 
+add_test(NAME MainJob.RunsOnTheSampleLogsAndRoundTripsEveryFormat
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/main_job_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/main-job)
+add_test(NAME Readme.TestCommandIsWhatCiRuns
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_ci_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(MainJob.RunsOnTheSampleLogsAndRoundTripsEveryFormat Readme.TestCommandIsWhatCiRuns
+                     PROPERTIES LABELS e2e)

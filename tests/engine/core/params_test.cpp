@@ -30,7 +30,7 @@ struct StepParams {
     v.field("max_iterations", max_iterations, {"", "IEKF iterations", 1, 50});
     v.field("mode", mode, {"", "method", -1e300, 1e300, "flattened|slice|scan-matching"});
     v.field("extrinsic", extrinsic, {"m", "offset"});
-    v.group("imu", imu, "IMU model");
+    visitGroup(v, "imu", imu, "IMU model");
   }
 };
 
@@ -86,4 +86,68 @@ TEST(Params, WrittenYamlLoadsBackEqual) {
   EXPECT_EQ(q.mode, "slice");
   EXPECT_EQ(q.extrinsic, p.extrinsic);
   EXPECT_EQ(q.imu.gyro_noise, 0.003);
+}
+
+namespace {
+
+struct Blast {
+  std::string heading;
+  double length = 5;
+  template <class V>
+  void visit(V& v) {
+    v.field("heading", heading, {"", "heading name"});
+    v.field("length", length, {"m", "advance", 0.5, 50});
+  }
+};
+
+struct World {
+  std::vector<std::vector<double>> route = {{0, 0}};
+  std::vector<Blast> blasts;
+  ImuParams imu;
+  template <class V>
+  void visit(V& v) {
+    v.field("route", route, {"m", "waypoints"});
+    visitList(v, "blasts", blasts);
+    visitGroup(v, "imu", imu);
+  }
+};
+
+struct Scenario {
+  World world;
+  template <class V>
+  void visit(V& v) {
+    visitGroup(v, "world", world);
+  }
+};
+
+}  // namespace
+
+TEST(Params, ListsOfStructsInsideGroupsAreReadAndChecked) {
+  const auto s = loadParamsString<Scenario>(
+      "world:\n  route: [[1, 2], [3, 4.5]]\n  blasts:\n    - heading: N2\n      length: 8\n    - heading: E1\n");
+  ASSERT_EQ(s.world.blasts.size(), 2u);
+  EXPECT_EQ(s.world.blasts[0].heading, "N2");
+  EXPECT_EQ(s.world.blasts[0].length, 8);
+  EXPECT_EQ(s.world.blasts[1].length, 5);
+  EXPECT_EQ(s.world.route, (std::vector<std::vector<double>>{{1, 2}, {3, 4.5}}));
+  try {
+    loadParamsString<Scenario>("world:\n  blasts:\n    - heading: N2\n      lenght: 8\n", "s.yaml");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "s.yaml: line 4: unknown key 'world.blasts[0].lenght'");
+  }
+}
+
+TEST(Params, ListsRoundTripThroughTheWriter) {
+  Scenario s;
+  s.world.blasts = {{"N2", 8}, {"W1", 3.5}};
+  s.world.route = {{0, 1}, {2.5, 3}};
+  const std::string yaml = paramsToYaml(s);
+  const auto back = loadParamsString<Scenario>(yaml);
+  ASSERT_EQ(back.world.blasts.size(), 2u) << yaml;
+  EXPECT_EQ(back.world.blasts[1].heading, "W1");
+  EXPECT_EQ(back.world.blasts[1].length, 3.5);
+  EXPECT_EQ(back.world.route, s.world.route);
+  Scenario empty;
+  EXPECT_TRUE(loadParamsString<Scenario>(paramsToYaml(empty)).world.blasts.empty());
 }

@@ -1,0 +1,202 @@
+#include "engine/io/bag_format.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "engine/core/error.hpp"
+
+namespace adit::io::detail {
+namespace {
+
+constexpr char kMagic200[] = "#ROSBAG V2.0\n";
+constexpr char kMagic102[] = "#ROSBAG V1.2\n";
+constexpr std::size_t kMagicSize = 13;
+constexpr std::uint8_t kOpBagHeader = 0x03, kOpChunk = 0x05, kOpChunkInfo = 0x06, kOpConnection = 0x07;
+constexpr std::uint32_t kMaxHeader = 1u << 24;  // record headers are small; more means garbage
+
+struct Corrupt {
+  std::string reason;
+};
+
+using Fields = std::map<std::string, std::string>;
+
+class Reader {
+ public:
+  Reader(std::ifstream& in, std::uint64_t size) : in_(in), size_(size) {}
+
+  void seek(std::uint64_t pos) {
+    if (pos > size_) throw Corrupt{"offset " + std::to_string(pos) + " is past the end of the file"};
+    in_.clear();
+    in_.seekg(static_cast<std::streamoff>(pos));
+    pos_ = pos;
+  }
+  std::uint64_t pos() const { return pos_; }
+
+  void read(char* out, std::uint64_t n, const char* what) {
+    if (pos_ + n > size_) {
+      throw Corrupt{std::string("the file ends inside ") + what + " at byte " + std::to_string(pos_) + " of " +
+                    std::to_string(size_)};
+    }
+    in_.read(out, static_cast<std::streamsize>(n));
+    if (!in_) throw Corrupt{std::string("read error in ") + what};
+    pos_ += n;
+  }
+  std::uint32_t u32(const char* what) {
+    unsigned char b[4];
+    read(reinterpret_cast<char*>(b), 4, what);
+    return b[0] | (b[1] << 8) | (b[2] << 16) | (static_cast<std::uint32_t>(b[3]) << 24);
+  }
+
+  /// Reads one record header; leaves the position at the data, whose length goes to *data_len.
+  Fields header(std::uint32_t* data_len, const char* what) {
+    const std::uint32_t len = u32(what);
+    if (len > kMaxHeader) throw Corrupt{std::string(what) + " has an implausible header length " + std::to_string(len)};
+    std::string bytes(len, '\0');
+    read(bytes.data(), len, what);
+    Fields fields;
+    for (std::size_t i = 0; i < bytes.size();) {
+      if (i + 4 > bytes.size()) throw Corrupt{std::string("malformed header field in ") + what};
+      std::uint32_t flen = 0;
+      std::memcpy(&flen, bytes.data() + i, 4);  // little-endian hosts only (x86, arm64)
+      i += 4;
+      if (flen > bytes.size() - i) throw Corrupt{std::string("malformed header field in ") + what};
+      const std::string field = bytes.substr(i, flen);
+      i += flen;
+      const auto eq = field.find('=');
+      if (eq == std::string::npos) throw Corrupt{std::string("header field without '=' in ") + what};
+      fields[field.substr(0, eq)] = field.substr(eq + 1);
+    }
+    *data_len = u32(what);
+    if (pos_ + *data_len > size_) {
+      throw Corrupt{std::string("the file ends inside ") + what + " (" + std::to_string(*data_len) +
+                    " data bytes at byte " + std::to_string(pos_) + " of " + std::to_string(size_) + ")"};
+    }
+    return fields;
+  }
+
+  void skip(std::uint64_t n) { seek(pos_ + n); }
+
+ private:
+  std::ifstream& in_;
+  std::uint64_t size_;
+  std::uint64_t pos_ = 0;
+};
+
+template <class T>
+T field(const Fields& f, const char* name, const char* what) {
+  const auto it = f.find(name);
+  if (it == f.end() || it->second.size() != sizeof(T)) {
+    throw Corrupt{std::string(what) + " has no valid '" + name + "' field"};
+  }
+  T v;
+  std::memcpy(&v, it->second.data(), sizeof(T));
+  return v;
+}
+
+std::uint8_t op(const Fields& f, const char* what) { return field<std::uint8_t>(f, "op", what); }
+
+std::string printable(const std::string& bytes) {
+  std::string out;
+  for (char c : bytes) out += (c >= 32 && c < 127) ? c : '.';
+  return out;
+}
+
+void scan200(Reader& r, BagLayout& layout) {
+  std::uint32_t data_len = 0;
+  const Fields head = r.header(&data_len, "the file header");
+  if (op(head, "the file header") != kOpBagHeader) throw Corrupt{"the first record is not a file header"};
+  const auto index_pos = field<std::uint64_t>(head, "index_pos", "the file header");
+  layout.connection_count = field<std::uint32_t>(head, "conn_count", "the file header");
+  layout.chunk_count = field<std::uint32_t>(head, "chunk_count", "the file header");
+  if (index_pos == 0) throw Corrupt{"it has no index: the recording was not closed; `rosbag reindex` may recover it"};
+  if (index_pos >= layout.file_size) {
+    throw Corrupt{"the index should start at byte " + std::to_string(index_pos) + " but the file has " +
+                  std::to_string(layout.file_size) + " bytes"};
+  }
+  r.seek(index_pos);
+  for (std::uint32_t i = 0; i < layout.connection_count; ++i) {
+    if (op(r.header(&data_len, "a connection record"), "a connection record") != kOpConnection) {
+      throw Corrupt{"expected " + std::to_string(layout.connection_count) + " connection records in the index"};
+    }
+    r.skip(data_len);
+  }
+  std::vector<std::uint64_t> chunk_positions;
+  for (std::uint32_t i = 0; i < layout.chunk_count; ++i) {
+    const Fields info = r.header(&data_len, "a chunk info record");
+    if (op(info, "a chunk info record") != kOpChunkInfo) {
+      throw Corrupt{"expected " + std::to_string(layout.chunk_count) + " chunk info records in the index"};
+    }
+    chunk_positions.push_back(field<std::uint64_t>(info, "chunk_pos", "a chunk info record"));
+    r.skip(data_len);
+  }
+  bool seen[3] = {false, false, false};
+  for (std::uint64_t pos : chunk_positions) {
+    r.seek(pos);
+    const Fields chunk = r.header(&data_len, "a chunk");
+    if (op(chunk, "a chunk") != kOpChunk) throw Corrupt{"no chunk at byte " + std::to_string(pos)};
+    const auto it = chunk.find("compression");
+    const std::string c = it == chunk.end() ? "" : it->second;
+    if (c == "none")
+      seen[0] = true;
+    else if (c == "lz4")
+      seen[1] = true;
+    else if (c == "bz2")
+      seen[2] = true;
+    else
+      throw Corrupt{"chunk at byte " + std::to_string(pos) + " has unknown compression '" + printable(c) + "'"};
+  }
+  const char* names[3] = {"none", "lz4", "bz2"};
+  for (int i = 0; i < 3; ++i) {
+    if (seen[i]) layout.compressions.push_back(names[i]);
+  }
+}
+
+}  // namespace
+
+BagLayout checkBagLayout(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw core::Error(path, "", "no such file");
+  if (fs::is_directory(path, ec)) throw core::Error(path, "", "not a ROS1 bag (it is a folder)");
+  BagLayout layout;
+  layout.file_size = fs::file_size(path, ec);
+  if (ec) throw core::Error(path, "", "cannot be read: " + ec.message());
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw core::Error(path, "", "cannot be read");
+  Reader r(in, layout.file_size);
+  std::string magic(std::min<std::uint64_t>(kMagicSize, layout.file_size), '\0');
+  try {
+    r.read(magic.data(), magic.size(), "the magic line");
+  } catch (const Corrupt& c) {
+    throw core::Error(path, "", "cannot be read: " + c.reason);
+  }
+  if (magic == kMagic102) {
+    layout.version = "1.2";
+    layout.compressions = {"none"};
+    return layout;
+  }
+  if (magic != kMagic200) {
+    if (layout.file_size == 0) throw core::Error(path, "", "not a ROS1 bag (the file is empty)");
+    if (std::string(kMagic200).rfind(magic, 0) == 0) {
+      throw core::Error(path, "",
+                        "truncated or corrupt bag (the file has only " + std::to_string(layout.file_size) + " bytes)");
+    }
+    if (magic.rfind("#ROSBAG", 0) == 0) {
+      throw core::Error(path, "", "not a ROS1 bag (unsupported version line '" + printable(magic) + "')");
+    }
+    throw core::Error(path, "", "not a ROS1 bag (it starts with '" + printable(magic) + "', not '#ROSBAG V2.0')");
+  }
+  layout.version = "2.0";
+  try {
+    scan200(r, layout);
+  } catch (const Corrupt& c) {
+    throw core::Error(path, "", "truncated or corrupt bag (" + c.reason + ")");
+  }
+  if (layout.compressions.empty()) layout.compressions = {"none"};
+  return layout;
+}
+
+}  // namespace adit::io::detail

@@ -1,0 +1,71 @@
+#include "engine/sim/motion_track.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace adit::sim {
+
+MotionTrack::MotionTrack(core::Stamp start, double dt_s, std::vector<core::Pose3> poses)
+    : start_(start), dt_(dt_s), poses_(std::move(poses)) {
+  if (poses_.size() < 3) throw std::invalid_argument("a motion track needs at least 3 samples");
+  if (!(dt_ > 0)) throw std::invalid_argument("a motion track needs a positive sample period");
+}
+
+core::Stamp MotionTrack::endTime() const {
+  return start_ + core::Duration::fromSeconds(dt_ * static_cast<double>(poses_.size() - 1));
+}
+
+double MotionTrack::sampleIndex(core::Stamp t) const {
+  const double s = (t - start_).seconds() / dt_;
+  return std::clamp(s, 0.0, static_cast<double>(poses_.size() - 1));
+}
+
+core::Pose3 MotionTrack::poseAt(core::Stamp t) const {
+  const double s = sampleIndex(t);
+  const auto i = std::min(static_cast<std::size_t>(s), poses_.size() - 2);
+  return core::interpolate(poses_[i], poses_[i + 1], s - static_cast<double>(i));
+}
+
+namespace {
+// Central difference at a fractional index, clamped so that i-1 and i+1 exist.
+std::size_t centre(double s, std::size_t n) {
+  return std::clamp<std::size_t>(static_cast<std::size_t>(std::lround(s)), 1, n - 2);
+}
+}  // namespace
+
+Eigen::Vector3d MotionTrack::velocityAt(core::Stamp t) const {
+  const double s = sampleIndex(t);
+  const auto i = std::min(static_cast<std::size_t>(s), poses_.size() - 2);
+  // Between samples i and i+1 the interpolated position moves at this velocity exactly.
+  return (poses_[i + 1].translation() - poses_[i].translation()) / dt_;
+}
+
+Eigen::Vector3d MotionTrack::accelerationAt(core::Stamp t) const {
+  const std::size_t i = centre(sampleIndex(t), poses_.size());
+  return (poses_[i + 1].translation() - 2.0 * poses_[i].translation() + poses_[i - 1].translation()) / (dt_ * dt_);
+}
+
+Eigen::Vector3d MotionTrack::angularVelocityAt(core::Stamp t) const {
+  const double s = sampleIndex(t);
+  const auto i = std::min(static_cast<std::size_t>(s), poses_.size() - 2);
+  const Eigen::AngleAxisd delta(poses_[i].linear().transpose() * poses_[i + 1].linear());
+  return delta.axis() * delta.angle() / dt_;
+}
+
+core::Trajectory MotionTrack::toTrajectory(double rate_hz) const {
+  const auto step = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(1.0 / (rate_hz * dt_))));
+  core::Trajectory t;
+  for (std::size_t i = 0; i < poses_.size(); i += step)
+    t.push_back({start_ + core::Duration::fromSeconds(dt_ * static_cast<double>(i)), poses_[i]});
+  return t;
+}
+
+MotionTrack MotionTrack::attached(const core::Pose3& T_body_frame) const {
+  std::vector<core::Pose3> out;
+  out.reserve(poses_.size());
+  for (const auto& p : poses_) out.push_back(p * T_body_frame);
+  return MotionTrack(start_, dt_, std::move(out));
+}
+
+}  // namespace adit::sim

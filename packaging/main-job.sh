@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# The main job on the sample logs, given a built tree: usage main-job.sh BUILD_DIR OUT_DIR.
+# Shared by README command 1 (packaging/demo.sh) and the end-to-end test that checks it.
+# Today: simulate the sample log (cached in the build tree by scenario content), describe
+# it with `adit info`, and take every file format through a round trip (bag odometry ->
+# TUM -> KITTI -> TUM, bag scan -> PCD -> PLY -> PCD, true map -> scale -> trinary).
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=$1
+out=$2
+adit="$build/app/adit"
+mkdir -p "$out"
+
+step() { printf '\n== %s\n' "$*"; }
+
+step "simulate sample_logs/rp_loop_60s.yaml (cached in $build/sample_cache)"
+log=$("$adit" simulate "$root/sample_logs/rp_loop_60s.yaml" --cache "$build/sample_cache")
+echo "$log" > "$out/sample_log_dir"
+echo "log and ground truth in $log"
+
+step "adit info"
+"$adit" info "$log/log.bag"
+
+step "trajectory round trip (TUM -> KITTI -> TUM)"
+"$adit" export "$log/log.bag" --topic /odom --out "$out/odom.tum"
+"$adit" convert "$out/odom.tum" "$out/odom.kitti" --times "$out/odom.times.txt"
+"$adit" convert "$out/odom.kitti" "$out/odom-back.tum" --in-times "$out/odom.times.txt"
+
+step "point cloud round trip (PCD -> PLY -> PCD)"
+"$adit" export "$log/log.bag" --topic /os_cloud_node/points --index 100 --out "$out/scan.pcd"
+"$adit" convert "$out/scan.pcd" "$out/scan.ply"
+"$adit" convert "$out/scan.ply" "$out/scan-back.pcd" --encoding ascii
+
+step "grid map round trip (trinary -> scale -> trinary)"
+"$adit" convert "$log/truth_map.yaml" "$out/map-scale.yaml" --mode scale
+"$adit" convert "$out/map-scale.yaml" "$out/map-back.yaml" --mode trinary
+
+step "done: results in $out"

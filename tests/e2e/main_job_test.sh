@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Runs the main job (README command 1 without the build) and checks what it produced:
+# every round trip must give back what went in.
+set -euo pipefail
+root=$1
+build=$2
+out=$3
+rm -rf "$out"
+bash "$root/packaging/main-job.sh" "$build" "$out"
+
+/usr/bin/python3 - "$out" "$root" <<'PY'
+import sys, math
+out, root = sys.argv[1], sys.argv[2]
+
+def tum(path):
+    rows = []
+    for line in open(path):
+        if line.strip() and not line.startswith('#'):
+            rows.append([float(v) for v in line.split()])
+    return rows
+
+a, b = tum(f"{out}/odom.tum"), tum(f"{out}/odom-back.tum")
+assert len(a) == len(b) and len(a) > 50, (len(a), len(b))
+for ra, rb in zip(a, b):
+    assert abs(ra[0] - rb[0]) < 1e-9, (ra[0], rb[0])
+    assert max(abs(x - y) for x, y in zip(ra[1:4], rb[1:4])) < 1e-6
+    # q and -q are the same rotation
+    dot = abs(sum(x * y for x, y in zip(ra[4:], rb[4:])))
+    assert dot > 1 - 1e-9, dot
+
+def pcd_points(path):
+    with open(path, 'rb') as f:
+        for raw in f:
+            line = raw.decode('ascii', 'replace')
+            if line.startswith('POINTS'):
+                return int(line.split()[1])
+    raise SystemExit(f"{path}: no POINTS line")
+
+n1, n2 = pcd_points(f"{out}/scan.pcd"), pcd_points(f"{out}/scan-back.pcd")
+assert n1 == n2 and n1 > 1000, (n1, n2)
+
+def pgm_pixels(path):
+    data = open(path, 'rb').read()
+    fields, i = [], 0
+    while len(fields) < 4:
+        while data[i:i+1].isspace(): i += 1
+        if data[i:i+1] == b'#':
+            while data[i:i+1] != b'\n': i += 1
+            continue
+        j = i
+        while not data[j:j+1].isspace(): j += 1
+        fields.append(data[i:j]); i = j
+    return fields[1:3], data[i+1:]
+
+log = open(f"{out}/sample_log_dir").read().strip()
+size0, px0 = pgm_pixels(f"{log}/truth_map.pgm")
+size1, px1 = pgm_pixels(f"{out}/map-back.pgm")
+assert size0 == size1, (size0, size1)
+assert px0 == px1, "trinary -> scale -> trinary changed pixels"
+print("main job round trips: OK", len(a), "poses,", n1, "points,", size0[0].decode(), "x", size0[1].decode(), "map")
+PY

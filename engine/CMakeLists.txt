@@ -2,3 +2,6 @@
 add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(sim)
+add_subdirectory(lio)
+add_subdirectory(eval)
+add_subdirectory(project)

@@ -14,7 +14,9 @@ packages=(
   librosbag-storage-dev libroslz4-dev libstd-msgs-dev libsensor-msgs-dev
   libnav-msgs-dev libgeometry-msgs-dev libtf2-msgs-dev
   # workstation
-  qtbase5-dev libqt5opengl5-dev libvtk9-qt-dev libvtk9-dev libqcustomplot-dev
+  qtbase5-dev libqt5opengl5-dev libvtk9-qt-dev libvtk9-dev libqcustomplot-dev libqt5svg5
+  # packaging checks (.desktop, AppStream, dpkg-shlibdeps)
+  desktop-file-utils appstream dpkg-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev python3-rosbag
   xvfb xauth libgl1-mesa-dri mesa-utils

@@ -2,8 +2,9 @@
 # The main job on the sample logs, given a built tree: usage main-job.sh BUILD_DIR OUT_DIR.
 # Shared by README command 1 (packaging/demo.sh) and the end-to-end test that checks it.
 # Today: simulate the sample log (cached in the build tree by scenario content), describe
-# it with `adit info`, and take every file format through a round trip (bag odometry ->
-# TUM -> KITTI -> TUM, bag scan -> PCD -> PLY -> PCD, true map -> scale -> trinary).
+# it with `adit info`, take every file format through a round trip (bag odometry -> TUM ->
+# KITTI -> TUM, bag scan -> PCD -> PLY -> PCD, true map -> scale -> trinary), run
+# LiDAR-inertial SLAM on it and evaluate the trajectory against the ground truth.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=$1
@@ -34,5 +35,11 @@ step "point cloud round trip (PCD -> PLY -> PCD)"
 step "grid map round trip (trinary -> scale -> trinary)"
 "$adit" convert "$log/truth_map.yaml" "$out/map-scale.yaml" --mode scale
 "$adit" convert "$out/map-scale.yaml" "$out/map-back.yaml" --mode trinary
+
+step "LiDAR-inertial SLAM with loop closure (adit slam)"
+"$adit" slam "$log/log.bag" --out "$out/slam"
+
+step "trajectory against the ground truth (adit eval)"
+"$adit" eval --ref "$log" --est "$out/slam/optimised.tum" --out "$out/eval"
 
 step "done: results in $out"

@@ -15,6 +15,8 @@ int runCli(int argc, const char* const* argv, Streams io) {
   addConvertCommand(app, io);
   addExportCommand(app, io);
   addSimulateCommand(app, io);
+  addEvalCommand(app, io);
+  addSlamCommand(app, io);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version

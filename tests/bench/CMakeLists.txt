@@ -11,3 +11,21 @@ endfunction()
 
 adit_bench(adit_bench_io SOURCES io_bench.cpp DEPS adit_io_ros adit_io_files)
 adit_bench(adit_bench_sim SOURCES sim_bench.cpp DEPS adit_sim)
+adit_bench(adit_bench_eval SOURCES eval_bench.cpp DEPS adit_eval)
+
+# The LIO benchmark with PCL's GICP odometry as the baseline (PCL registration stays in
+# pcl_gicp_odometry.cpp, its own library).
+find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search filters registration)
+add_library(adit_bench_pcl_gicp STATIC pcl_gicp_odometry.cpp)
+target_include_directories(adit_bench_pcl_gicp PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(adit_bench_pcl_gicp SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(adit_bench_pcl_gicp PUBLIC Eigen3::Eigen PRIVATE pcl_common pcl_filters pcl_registration)
+adit_warnings(adit_bench_pcl_gicp)
+# GCC 12 reports a false -Warray-bounds inside Eigen's Umeyama as PCL instantiates it.
+target_compile_options(adit_bench_pcl_gicp PRIVATE -Wno-array-bounds)
+adit_bench(adit_bench_lio SOURCES lio_bench.cpp DEPS adit_lio adit_sim adit_bench_pcl_gicp)
+if(ADIT_BUILD_GUI)
+  include(AditGui)
+  adit_bench(adit_bench_studio SOURCES studio_bench.cpp DEPS adit_widgets adit_io_pcl)
+  vtk_module_autoinit(TARGETS adit_bench_studio MODULES ${ADIT_VTK_AUTOINIT_MODULES})
+endif()

@@ -57,5 +57,11 @@ size0, px0 = pgm_pixels(f"{log}/truth_map.pgm")
 size1, px1 = pgm_pixels(f"{out}/map-back.pgm")
 assert size0 == size1, (size0, size1)
 assert px0 == px1, "trinary -> scale -> trinary changed pixels"
+import json
+ev = json.load(open(f"{out}/eval/eval.json"))
+rmse = ev["ape"]["translation_part"]["rmse"]
+assert rmse is not None and rmse < 0.05, f"SLAM APE rmse {rmse} m on the sample loop"
+slam = json.load(open(f"{out}/slam/slam.json"))
+assert slam["loop_closure"]["accepted"] >= 1, "the sample loop closes"
 print("main job round trips: OK", len(a), "poses,", n1, "points,", size0[0].decode(), "x", size0[1].decode(), "map")
 PY

@@ -1,0 +1,86 @@
+#include "app/studio/documents.hpp"
+
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <map>
+
+#include "engine/core/error.hpp"
+
+namespace adit::studio {
+
+using Kind = widgets::CloudView::TrajectoryKind;
+
+LogContents readLog(const std::string& path, core::Progress& progress) {
+  progress.begin("opening " + QFileInfo(QString::fromStdString(path)).fileName().toStdString());
+  const io::LogReader reader(path);
+  LogContents c;
+  c.path = QString::fromStdString(path);
+  c.topics = reader.topics();
+  c.duration_s = (reader.endTime() - reader.startTime()).seconds();
+  c.messages = reader.messageCount();
+  c.bytes = reader.fileSize();
+  c.compression = QString::fromStdString(reader.compression());
+  const std::vector<std::string> odom = reader.topicsOfKind(io::MessageKind::Odometry);
+  if (odom.empty()) return c;
+  io::LogStream stream = reader.stream(odom);
+  progress.begin("reading trajectories", static_cast<std::int64_t>(stream.total()), "messages");
+  std::map<std::string, std::vector<core::StampedPose>> poses;
+  while (auto r = stream.next()) {
+    const auto& o = std::get<core::OdometrySample>(r->message);
+    auto& v = poses[r->topic];
+    if (v.empty() || o.stamp > v.back().stamp) v.push_back({o.stamp, o.pose});
+    progress.advance();
+    if (r->index % 256 == 0) progress.throwIfCancelled();
+  }
+  for (const auto& [topic, list] : poses) {
+    NamedTrajectory t;
+    const QString name = QString::fromStdString(topic);
+    const bool truth = name.startsWith("/ground_truth");
+    t.kind = truth ? Kind::GroundTruth : Kind::Odometry;
+    t.id = c.path + ":" + name;
+    t.name = widgets::CloudView::nameOf(t.kind) + " " + name;
+    t.trajectory = core::Trajectory(list);
+    c.trajectories.push_back(std::move(t));
+  }
+  return c;
+}
+
+Kind trajectoryKindOf(const QString& fileName) {
+  const QString n = QFileInfo(fileName).fileName().toLower();
+  if (n.contains("truth") || n.startsWith("gt") || n.contains("_gt")) return Kind::GroundTruth;
+  if (n.contains("correct")) return Kind::Corrected;
+  if (n.contains("slam") || n.contains("optim") || n.contains("lio")) return Kind::Optimised;
+  if (n.contains("odom")) return Kind::Odometry;
+  return Kind::Other;
+}
+
+std::vector<widgets::CloudView::Marker> manifestMarkers(const QString& manifestPath) {
+  QFile f(manifestPath);
+  if (!f.open(QIODevice::ReadOnly)) throw core::Error(manifestPath.toStdString(), "", "cannot be read");
+  QJsonParseError err;
+  const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &err);
+  if (doc.isNull())
+    throw core::Error(manifestPath.toStdString(), "byte " + std::to_string(err.offset),
+                      "not valid JSON: " + err.errorString().toStdString());
+  std::vector<widgets::CloudView::Marker> out;
+  const QJsonObject root = doc.object();
+  for (const QJsonValue& m : root.value("markers").toArray()) {
+    const QJsonArray p = m.toObject().value("position").toArray();
+    if (p.size() != 3) continue;
+    out.push_back({QVector3D(static_cast<float>(p[0].toDouble()), static_cast<float>(p[1].toDouble()),
+                             static_cast<float>(p[2].toDouble())),
+                   m.toObject().value("id").toVariant().toString()});
+  }
+  for (const QJsonValue& h : root.value("world").toObject().value("headings").toArray()) {
+    const QJsonArray c = h.toObject().value("face_centre").toArray();
+    if (c.size() != 2) continue;
+    out.push_back({QVector3D(static_cast<float>(c[0].toDouble()), static_cast<float>(c[1].toDouble()), 2.0f),
+                   h.toObject().value("name").toString()});
+  }
+  return out;
+}
+
+}  // namespace adit::studio

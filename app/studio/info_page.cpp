@@ -1,0 +1,91 @@
+#include "app/studio/info_page.hpp"
+
+#include <QDateTime>
+#include <QFileInfo>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLocale>
+#include <QPushButton>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+
+#include "app/studio/documents.hpp"
+
+namespace adit::studio {
+namespace {
+QString q(const std::string& s) { return QString::fromStdString(s); }
+QTreeWidgetItem* row(QTreeWidget* t, const QString& k, const QString& v) {
+  auto* i = new QTreeWidgetItem(t, {k, v});
+  i->setToolTip(1, v);
+  return i;
+}
+}  // namespace
+
+InfoPage::InfoPage(QWidget* parent)
+    : QWidget(parent), title_(new QLabel), tree_(new QTreeWidget), rerun_(new QPushButton(tr("Run again..."))) {
+  title_->setObjectName("stepTitle");
+  title_->setWordWrap(true);
+  tree_->setColumnCount(2);
+  tree_->setHeaderLabels({tr("Property"), tr("Value")});
+  tree_->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+  tree_->setObjectName("infoTree");
+  rerun_->setToolTip(tr("Show this run's step with its parameters, ready to run again"));
+  auto* layout = new QVBoxLayout(this);
+  layout->addWidget(title_);
+  layout->addWidget(tree_, 1);
+  layout->addWidget(rerun_, 0, Qt::AlignRight);
+  connect(rerun_, &QPushButton::clicked, this, [this] { emit rerunRequested(run_id_); });
+}
+
+void InfoPage::begin(const QString& title) {
+  title_->setText(title);
+  tree_->clear();
+  rerun_->hide();
+}
+
+void InfoPage::showLog(const LogContents& log) {
+  begin(QFileInfo(log.path).fileName());
+  const QLocale l;
+  row(tree_, tr("file"), log.path);
+  row(tree_, tr("size"), l.formattedDataSize(static_cast<qint64>(log.bytes)));
+  row(tree_, tr("duration"), tr("%1 s").arg(log.duration_s, 0, 'f', 1));
+  row(tree_, tr("messages"), l.toString(static_cast<qulonglong>(log.messages)));
+  row(tree_, tr("compression"), log.compression);
+  auto* topics = row(tree_, tr("topics"), QString::number(log.topics.size()));
+  for (const io::TopicInfo& t : log.topics) {
+    auto* item = new QTreeWidgetItem(topics, {q(t.name), q(t.type)});
+    new QTreeWidgetItem(item, {tr("messages"), l.toString(static_cast<qulonglong>(t.count))});
+    new QTreeWidgetItem(item, {tr("rate"), tr("%1 Hz").arg(t.rate_hz, 0, 'f', 1)});
+    if (!t.frame_id.empty()) new QTreeWidgetItem(item, {tr("frame"), q(t.frame_id)});
+    if (!t.details.empty()) new QTreeWidgetItem(item, {tr("recognised"), q(t.details)});
+  }
+  topics->setExpanded(true);
+}
+
+void InfoPage::showRun(const project::RunRecord& run, const QString& outputFolder) {
+  begin(tr("Run %1: %2").arg(q(run.id), q(run.step)));
+  row(tree_, tr("status"), q(project::toString(run.status)));
+  if (!run.error.empty()) row(tree_, tr("error"), q(run.error))->setForeground(1, QBrush(QColor(198, 40, 40)));
+  row(tree_, tr("started"), q(run.started));
+  row(tree_, tr("finished"), q(run.finished));
+  row(tree_, tr("output"), outputFolder);
+  auto* inputs = row(tree_, tr("inputs"), QString::number(run.inputs.size()));
+  for (const auto& in : run.inputs) new QTreeWidgetItem(inputs, {QString(), q(in)});
+  auto* params = row(tree_, tr("parameters"), tr("(YAML)"));
+  for (const QString& line : q(run.params).split('\n', Qt::SkipEmptyParts))
+    new QTreeWidgetItem(params, {QString(), line});
+  run_id_ = q(run.id);
+  rerun_->show();
+}
+
+void InfoPage::showFile(const QString& path, const QString& kind) {
+  const QFileInfo f(path);
+  begin(f.fileName());
+  row(tree_, tr("file"), f.absoluteFilePath());
+  row(tree_, tr("kind"), QString(kind).replace('_', ' '));
+  if (f.isFile()) row(tree_, tr("size"), QLocale().formattedDataSize(f.size()));
+  row(tree_, tr("modified"), f.lastModified().toString(Qt::ISODate));
+  if (!f.exists()) row(tree_, tr("state"), tr("missing"));
+}
+
+}  // namespace adit::studio

@@ -1,0 +1,38 @@
+#pragma once
+// The properties panel's page for a selected item: a log's topics (type, count, rate,
+// frame, what Adit recognises), a run's record (step, status, times, error, parameters),
+// or a file's size and kind, as a key / value tree.
+
+#include <QWidget>
+
+#include "engine/project/project.hpp"
+
+class QLabel;
+class QPushButton;
+class QTreeWidget;
+
+namespace adit::studio {
+
+struct LogContents;
+
+class InfoPage : public QWidget {
+  Q_OBJECT
+ public:
+  explicit InfoPage(QWidget* parent = nullptr);
+  void showLog(const LogContents& log);
+  void showRun(const project::RunRecord& run, const QString& outputFolder);
+  void showFile(const QString& path, const QString& kind);
+  QTreeWidget* tree() const { return tree_; }
+
+ signals:
+  void rerunRequested(const QString& runId);
+
+ private:
+  void begin(const QString& title);
+  QLabel* title_;
+  QTreeWidget* tree_;
+  QPushButton* rerun_;
+  QString run_id_;
+};
+
+}  // namespace adit::studio

@@ -1,0 +1,150 @@
+#pragma once
+// adit-studio's main window: wiring only. Docks: the project tree (left), the properties
+// panel (right: a step's parameters or the selected item's properties), jobs and log
+// messages (bottom); central tabs: welcome page, 3D view, grid map view. Every action of
+// the menus is also a public function here, so that tests and --screenshot drive the
+// window the way a user does, without dialogs (Options::interactive = false turns the
+// dialogs into log messages and stderr lines).
+
+#include <QMainWindow>
+#include <QPointer>
+#include <memory>
+
+#include "engine/project/project.hpp"
+
+class QLabel;
+class QStackedWidget;
+class QTabWidget;
+class QUndoStack;
+
+namespace adit::widgets {
+class CloudView;
+class GridMapView;
+class Job;
+class JobPanel;
+class LogPanel;
+class ProjectTree;
+}  // namespace adit::widgets
+
+namespace adit::studio {
+
+class InfoPage;
+class StepPage;
+class WelcomePage;
+struct LogContents;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  struct Options {
+    bool interactive = true;      ///< dialogs for errors and questions
+    bool persistSettings = true;  ///< restore / save layout and recent projects (QSettings)
+  };
+  enum class View { Welcome, Cloud, Grid };
+
+  explicit MainWindow(Options options);
+  MainWindow() : MainWindow(Options{}) {}
+  ~MainWindow() override;
+
+  // Project
+  bool newProject(const QString& folder, const QString& name);
+  bool openProject(const QString& path);
+  bool saveProject();
+  /// False if the user kept it open (unsaved changes, running jobs).
+  bool closeProject();
+  project::Project* project() const { return project_.get(); }
+  bool addLogToProject(const QString& path);
+  /// Shows the project's current state (tree, title, step inputs) after it changed.
+  void refreshProject();
+
+  // Files: any log, map, cloud, trajectory, scenario, run folder or project.
+  /// False if it could not be opened (the engine's message is reported). Slow loads run
+  /// as jobs; their failures are reported when they end.
+  bool openPath(const QString& path);
+  bool openPaths(const QStringList& paths);
+  bool openOverlayMap(const QString& path);
+
+  // Views
+  void showView(View v);
+  View currentView() const;
+  bool saveImage(const QString& path);  ///< the current view, as shown
+  void setStatusCursor(const QString& text);
+
+  // Steps and jobs
+  void showStep(const QString& name);
+  StepPage* stepPage() const { return stepPage_; }
+  /// Runs the step shown in the properties panel; nullptr if it cannot start (reported).
+  widgets::Job* runShownStep();
+  /// Simulates a sample scenario into the project (asks for a new project when none is
+  /// open and the window is interactive).
+  widgets::Job* simulateSample(const QString& scenarioPath);
+  void rerun(const QString& runId);
+  /// Waits, processing events, until no job runs; false on timeout.
+  bool waitForJobs(int timeoutMs);
+  /// Errors reported since the window opened (also in the log panel).
+  int errorCount() const { return errors_; }
+
+  widgets::CloudView* cloudView() const { return cloud_; }
+  widgets::GridMapView* gridView() const { return grid_; }
+  widgets::JobPanel* jobPanel() const { return jobs_; }
+  widgets::LogPanel* logPanel() const { return log_; }
+  widgets::ProjectTree* projectTree() const { return tree_; }
+  QUndoStack* undoStack() const { return undo_; }
+  QAction* action(const QString& objectName) const;
+
+ protected:
+  void closeEvent(QCloseEvent* e) override;
+  void dragEnterEvent(QDragEnterEvent* e) override;
+  void dropEvent(QDropEvent* e) override;
+
+ private:
+  void buildDocks();
+  void buildMenus();
+  void buildStepMenu(class QMenu* menu);
+  void refreshRecent();
+  void rememberRecent(const QString& path);
+  void reportError(const QString& title, const QString& message);
+  void info(const QString& message);
+  bool ask(const QString& title, const QString& question);
+  void updateTitle();
+  void showItem(const QString& path, const QString& kind, const QString& runId);
+  // Opening, by kind (main_window_open.cpp)
+  bool openProjectOrAsk(const QString& path);
+  void openCloud(const QString& path, bool visible = true);
+  void openLog(const QString& path);
+  void showLog(const LogContents& log, bool addToProject);
+  bool openTrajectory(const QString& path);
+  bool openMap(const QString& path);
+  bool openScenario(const QString& path);
+  bool openRunFolder(const QString& folder);
+  // Dialog-backed actions (main_window_menus.cpp)
+  void newProjectDialog();
+  void openProjectDialog();
+  void openFileDialog();
+  void addLogDialog();
+  void saveImageDialog();
+  void compareMapDialog();
+  void about();
+
+  Options options_;
+  std::unique_ptr<project::Project> project_;
+  int project_generation_ = 0;
+  widgets::CloudView* cloud_;
+  widgets::GridMapView* grid_;
+  WelcomePage* welcome_;
+  QTabWidget* tabs_;
+  widgets::ProjectTree* tree_;
+  QStackedWidget* properties_;
+  StepPage* stepPage_;
+  InfoPage* infoPage_;
+  widgets::JobPanel* jobs_;
+  widgets::LogPanel* log_;
+  QUndoStack* undo_;
+  QLabel* cursor_;
+  class QMenu* recentMenu_ = nullptr;
+  QByteArray defaultState_;
+  int errors_ = 0;
+  QHash<QString, std::shared_ptr<LogContents>> logs_;  // opened logs, by path
+};
+
+}  // namespace adit::studio

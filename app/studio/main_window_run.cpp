@@ -1,0 +1,104 @@
+// Running engine steps from the main window: the step shown in the properties panel runs
+// on a worker thread (a Job) between Project::beginRun and Project::finishRun; its
+// outputs open in the views when it succeeds, its error message is reported when it fails.
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QInputDialog>
+#include <QStackedWidget>
+
+#include "app/studio/main_window.hpp"
+#include "app/studio/step_page.hpp"
+#include "engine/core/error.hpp"
+#include "engine/project/run_step.hpp"
+#include "widgets/job_panel.hpp"
+
+namespace adit::studio {
+namespace {
+QString q(const std::string& s) { return QString::fromStdString(s); }
+}  // namespace
+
+void MainWindow::showStep(const QString& name) {
+  const project::Step* step = project::findStep(name.toStdString());
+  if (!step) return reportError(tr("Run"), tr("unknown step '%1'").arg(name));
+  if (stepPage_->step() != step) stepPage_->setStep(step);
+  properties_->setCurrentWidget(stepPage_);
+  refreshProject();
+}
+
+widgets::Job* MainWindow::runShownStep() {
+  const project::Step* step = stepPage_->step();
+  if (!step) {
+    reportError(tr("Run"), tr("choose a step in the Run menu first"));
+    return nullptr;
+  }
+  if (!project_) {
+    if (options_.interactive) newProjectDialog();
+    if (!project_) {
+      reportError(tr("Run %1").arg(q(step->title)), tr("runs are recorded in a project: create or open one first"));
+      return nullptr;
+    }
+  }
+  std::vector<std::string> inputs;
+  for (const QString& in : stepPage_->inputs()) inputs.push_back(QFileInfo(in).absoluteFilePath().toStdString());
+  std::shared_ptr<project::StepParams> params = stepPage_->params()->clone();
+  project::RunRecord run;
+  try {
+    run = project_->beginRun(step->name, params->toYaml(), inputs);
+    project_->save();
+  } catch (const core::Error& e) {
+    reportError(tr("Run %1").arg(q(step->title)), q(e.what()));
+    return nullptr;
+  }
+  refreshProject();
+  const std::string outDir = project_->outputFolder(run);
+  auto outcome = std::make_shared<project::RunOutcome>();
+  const QString title = tr("%1 (run %2)").arg(q(step->title), q(run.id));
+  widgets::Job* job = jobs_->run(title, [step, params, inputs, outDir, outcome](core::Progress& progress) {
+    *outcome = project::executeStep(*step, *params, inputs, outDir, progress);
+    if (outcome->status == project::RunStatus::Cancelled) throw core::Cancelled();
+    if (outcome->status == project::RunStatus::Failed) throw core::Error("", "", outcome->error);
+  });
+  info(tr("started %1 into %2").arg(title, q(outDir)));
+  const int generation = project_generation_;
+  const QString id = q(run.id);
+  connect(job, &widgets::Job::finished, this, [this, job, outcome, generation, id, title](widgets::Job::State s) {
+    if (generation != project_generation_ || !project_) return;  // its project was closed meanwhile
+    try {
+      project_->finishRun(id.toStdString(), *outcome);
+      project_->save();
+    } catch (const core::Error& e) {
+      reportError(title, q(e.what()));
+    }
+    refreshProject();
+    if (s == widgets::Job::State::Failed) return reportError(title, job->error());
+    if (s == widgets::Job::State::Cancelled) return info(tr("%1 cancelled; nothing was written").arg(title));
+    info(tr("%1 done in %2").arg(title, widgets::Job::formatDuration(job->elapsed())));
+    if (const auto* r = project_->run(id.toStdString())) openRunFolder(q(project_->outputFolder(*r)));
+  });
+  return job;
+}
+
+widgets::Job* MainWindow::simulateSample(const QString& scenarioPath) {
+  if (!project_ && options_.interactive) {
+    const QString base =
+        QFileDialog::getExistingDirectory(this, tr("Folder for a new project (the sample is simulated into it)"));
+    if (base.isEmpty()) return nullptr;
+    const QString name = QFileInfo(scenarioPath).completeBaseName();
+    if (!newProject(base + "/" + name, name)) return nullptr;
+  }
+  if (!openScenario(scenarioPath)) return nullptr;
+  return runShownStep();
+}
+
+void MainWindow::rerun(const QString& runId) {
+  if (!project_) return;
+  const project::RunRecord* r = project_->run(runId.toStdString());
+  if (!r) return;
+  showStep(q(r->step));
+  QString error;
+  if (!stepPage_->loadParamsYaml(q(r->params), tr("run %1").arg(runId), &error))
+    return reportError(tr("Run again"), error);
+  info(tr("parameters of run %1 loaded; press Run to run them again").arg(runId));
+}
+
+}  // namespace adit::studio

@@ -1,0 +1,84 @@
+#include "app/studio/screenshot.hpp"
+
+#include <QElapsedTimer>
+#include <QImage>
+#include <QRegularExpression>
+#include <cstdio>
+
+#include "app/studio/main_window.hpp"
+#include "widgets/cloud_view.hpp"
+#include "widgets/grid_map_view.hpp"
+#include "widgets/icons.hpp"
+
+namespace adit::studio {
+namespace {
+
+QSize parseSize(const QString& s) {
+  const auto m = QRegularExpression(R"(^(\d+)x(\d+)$)").match(s);
+  return m.hasMatch() ? QSize(m.captured(1).toInt(), m.captured(2).toInt()) : QSize();
+}
+
+void settle(int ms) {
+  QElapsedTimer t;
+  t.start();
+  while (t.elapsed() < ms) QApplication::processEvents(QEventLoop::AllEvents, 20);
+}
+
+}  // namespace
+
+bool validate(const LaunchOptions& o, QString* error) {
+  if (!o.view.isEmpty() && o.view != "3d" && o.view != "grid") {
+    *error = QString("--view must be 3d or grid, not '%1'").arg(o.view);
+    return false;
+  }
+  const QSize s = parseSize(o.size);
+  if (!s.isValid() || s.width() < 320 || s.height() < 240 || s.width() > 8192 || s.height() > 8192) {
+    *error = QString("--size must be WxH between 320x240 and 8192x8192, not '%1'").arg(o.size);
+    return false;
+  }
+  if (!o.view.isEmpty() && o.screenshot.isEmpty()) {
+    *error = "--view needs --screenshot";
+    return false;
+  }
+  return true;
+}
+
+int writeScreenshot(MainWindow& w, const LaunchOptions& o, bool openedAll) {
+  if (!w.waitForJobs(30 * 60 * 1000)) {
+    std::fprintf(stderr, "adit-studio: loading did not finish within 30 minutes\n");
+    return 1;
+  }
+  openedAll = openedAll && w.errorCount() == 0;
+  // By default the view the files fill: clouds -> 3D, else a map -> grid, else 3D.
+  const bool grid =
+      o.view == "grid" || (o.view.isEmpty() && w.cloudView()->visiblePoints() == 0 && w.gridView()->hasMap());
+  w.showView(grid                                           ? MainWindow::View::Grid
+             : w.cloudView()->isEmpty() && o.view.isEmpty() ? w.currentView()
+                                                            : MainWindow::View::Cloud);
+  settle(300);
+  if (w.currentView() == MainWindow::View::Grid) w.gridView()->fitToWindow();
+  if (w.currentView() == MainWindow::View::Cloud) w.cloudView()->setCamera(widgets::CloudView::Camera::Free);
+  w.cloudView()->render();
+  settle(200);
+  const QImage img = w.grab().toImage();
+  if (img.isNull() || !img.save(o.screenshot)) {
+    std::fprintf(stderr, "adit-studio: %s: cannot be written\n", qPrintable(o.screenshot));
+    return 1;
+  }
+  std::printf("%s\n", qPrintable(o.screenshot));
+  return openedAll ? 0 : 1;
+}
+
+int launch(QApplication& app, const LaunchOptions& o) {
+  widgets::initResources();
+  app.setStyleSheet(widgets::styleSheet());
+  const bool shot = !o.screenshot.isEmpty();
+  MainWindow w(MainWindow::Options{!shot, !shot});
+  if (shot) w.resize(parseSize(o.size));
+  w.show();
+  const bool opened = w.openPaths(o.files);
+  if (shot) return writeScreenshot(w, o, opened);
+  return app.exec();
+}
+
+}  // namespace adit::studio

@@ -1,0 +1,28 @@
+#pragma once
+// What adit-studio does with its command line: open the files in the main window and
+// either run interactively, or (--screenshot) wait for every loading job, show the chosen
+// view, render, write the whole window to a PNG and return.
+
+#include <QApplication>
+#include <QStringList>
+
+namespace adit::studio {
+
+class MainWindow;
+
+struct LaunchOptions {
+  QStringList files;
+  QString screenshot;  ///< "" = interactive
+  QString view;        ///< "", "3d", "grid"
+  QString size = "1280x800";
+};
+
+/// Checks --view and --size; false and *error for bad values.
+bool validate(const LaunchOptions& o, QString* error);
+/// Runs the application; returns the exit code.
+int launch(QApplication& app, const LaunchOptions& o);
+/// --screenshot on an open window: waits for jobs, renders, writes `out`. 0 if written
+/// and every file opened, 1 otherwise.
+int writeScreenshot(MainWindow& w, const LaunchOptions& o, bool openedAll);
+
+}  // namespace adit::studio

@@ -1,0 +1,223 @@
+#include "engine/lio/odometry.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "engine/lio/imu_propagation.hpp"
+
+namespace adit::lio {
+namespace {
+
+core::Pose3 poseOf(const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
+  core::Pose3 T = core::Pose3::Identity();
+  T.linear() = R;
+  T.translation() = p;
+  return T;
+}
+
+// Rotation that turns the measured specific force (gravity "up" at rest) into +z.
+Eigen::Matrix3d levelling(const Eigen::Vector3d& meanAcc) {
+  return Eigen::Quaterniond::FromTwoVectors(meanAcc.normalized(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+
+}  // namespace
+
+Odometry::Odometry(const OdometryParams& params, const core::Pose3& T_imu_lidar, const core::Pose3& T_imu_base)
+    : params_(params),
+      T_imu_lidar_(T_imu_lidar),
+      T_imu_base_(T_imu_base),
+      map_(params.map_voxel, params.map_point == "first") {}
+
+void Odometry::addImu(const core::ImuSample& sample) {
+  if (!imu_.empty() && !(imu_.back().stamp < sample.stamp)) {
+    ++skipped_.imu_backwards;
+    return;
+  }
+  imu_.push_back(sample);
+}
+
+std::optional<core::Stamp> Odometry::latestImu() const {
+  if (imu_.empty()) return std::nullopt;
+  return imu_.back().stamp;
+}
+
+void Odometry::trimImu() {
+  // Keep a second of history before the state for propagation from it.
+  const core::Stamp keep = state_.stamp - core::Duration::fromSeconds(1.0);
+  const auto it = std::lower_bound(imu_.begin(), imu_.end(), keep,
+                                   [](const core::ImuSample& m, core::Stamp t) { return m.stamp < t; });
+  if (it - imu_.begin() > 4000) imu_.erase(imu_.begin(), it);
+}
+
+bool Odometry::initialise(core::Stamp scanEnd) {
+  if (!params_.use_imu) {
+    state_ = LioState{};
+    state_.stamp = scanEnd;
+    initialised_ = true;
+    return true;
+  }
+  if (imu_.empty() || (scanEnd - imu_.front().stamp).seconds() < params_.init_time) return false;
+  // The first init_time seconds are taken as static: gravity direction and gyro bias.
+  Eigen::Vector3d acc = Eigen::Vector3d::Zero(), gyro = Eigen::Vector3d::Zero();
+  std::size_t n = 0;
+  const core::Stamp until = imu_.front().stamp + core::Duration::fromSeconds(params_.init_time);
+  for (const auto& m : imu_) {
+    if (m.stamp > until) break;
+    acc += m.linear_acceleration;
+    gyro += m.angular_velocity;
+    ++n;
+  }
+  acc /= static_cast<double>(n);
+  gyro /= static_cast<double>(n);
+  state_ = LioState{};
+  state_.stamp = until;
+  state_.R = levelling(acc);
+  state_.bg = gyro;
+  state_.g = Eigen::Vector3d(0, 0, -acc.norm());
+  state_.P.setZero();
+  // The first scan builds the map in this attitude: the map defines the frame, so a small
+  // attitude uncertainty keeps early scans from tilting the frame by noise fitting.
+  const double attitude = params_.initial_attitude_sigma_deg * M_PI / 180;
+  state_.P.block<3, 3>(0, 0).diagonal().setConstant(attitude * attitude);
+  state_.P.block<3, 3>(3, 3).diagonal().setConstant(1e-6);
+  state_.P.block<3, 3>(6, 6).diagonal().setConstant(1e-4);
+  state_.P.block<3, 3>(9, 9).diagonal().setConstant(1e-6);
+  state_.P.block<3, 3>(12, 12).diagonal().setConstant(1e-3);
+  state_.P.block<3, 3>(15, 15).diagonal().setConstant(1e-4);
+  // Propagate over the rest of the static period up to this scan.
+  std::vector<MotionSample> unused;
+  propagate(state_, imu_, scanEnd, params_, scanEnd, unused);
+  state_.v.setZero();
+  state_.p.setZero();
+  initialised_ = true;
+  return true;
+}
+
+std::vector<Eigen::Vector3d> Odometry::preprocess(const core::LidarScan& scan, std::vector<double>& times) const {
+  // Range filter and stride, then a voxel filter in the sensor frame (distortion within
+  // a voxel is negligible), keeping each kept point's own time.
+  std::vector<Eigen::Vector3d> pts;
+  std::vector<double> t;
+  pts.reserve(scan.points.size() / static_cast<std::size_t>(params_.point_stride) + 1);
+  const double lo2 = params_.min_range * params_.min_range, hi2 = params_.max_range * params_.max_range;
+  for (std::size_t i = 0; i < scan.points.size(); i += static_cast<std::size_t>(params_.point_stride)) {
+    const Eigen::Vector3d p = scan.points[i].position.cast<double>();
+    const double r2 = p.squaredNorm();
+    if (r2 < lo2 || r2 > hi2) continue;
+    pts.push_back(p);
+    t.push_back(scan.points[i].time_offset);
+  }
+  const std::vector<Eigen::Vector3d> kept = voxelDownsample(pts, params_.scan_voxel);
+  // voxelDownsample keeps the first point of each voxel in order: recover their times.
+  times.clear();
+  times.reserve(kept.size());
+  std::size_t j = 0;
+  for (const auto& k : kept) {
+    while (j < pts.size() && pts[j] != k) ++j;
+    times.push_back(j < t.size() ? t[j] : 0.0);
+  }
+  return kept;
+}
+
+std::optional<ScanResult> Odometry::addScan(const core::LidarScan& scan) {
+  const auto wallStart = std::chrono::steady_clock::now();
+  double maxOffset = 0;
+  for (const auto& p : scan.points) maxOffset = std::max(maxOffset, static_cast<double>(p.time_offset));
+  const core::Stamp end = scan.stamp + core::Duration::fromSeconds(maxOffset);
+
+  if (!initialised_ && !initialise(end)) {
+    ++skipped_.before_init;
+    return std::nullopt;
+  }
+  if (have_map_ && !(state_.stamp < end)) {
+    ++skipped_.time_backwards;
+    return std::nullopt;
+  }
+  std::vector<double> offsets;
+  std::vector<Eigen::Vector3d> raw = preprocess(scan, offsets);
+  if (static_cast<int>(raw.size()) < params_.min_points) {
+    ++skipped_.too_few_points;
+    return std::nullopt;
+  }
+
+  // Prediction and deskewing to the scan's end.
+  LioState prior = state_;
+  std::vector<Eigen::Vector3d> points(raw.size());
+  const double startRel = (scan.stamp - end).seconds();  // <= 0
+  if (params_.use_imu) {
+    if (!imu_.empty() && (end - imu_.back().stamp).seconds() > 0.1) ++skipped_.imu_gaps;
+    std::vector<MotionSample> motion;
+    if (have_map_) propagate(prior, imu_, end, params_, end, motion);
+    prior.stamp = end;
+    for (std::size_t i = 0; i < raw.size(); ++i) {
+      const Eigen::Vector3d pI = T_imu_lidar_ * raw[i];
+      if (motion.empty()) {
+        points[i] = pI;
+        continue;
+      }
+      Eigen::Matrix3d Ri;
+      Eigen::Vector3d ti;
+      poseAt(motion, startRel + offsets[i], Ri, ti);
+      points[i] = prior.R.transpose() * (Ri * pI + ti - prior.p);
+    }
+  } else {
+    // Constant velocity: the last inter-scan motion, scaled to this scan's interval.
+    const core::Pose3 last = poseOf(state_.R, state_.p);
+    core::Pose3 delta = core::Pose3::Identity();
+    const double dt = (end - state_.stamp).seconds();
+    if (have_prev_) {
+      const double prevDt = std::max((state_.stamp - prev_stamp_).seconds(), 1e-3);
+      const core::Pose3 rel = prev_pose_.inverse() * last;
+      delta = core::interpolate(core::Pose3::Identity(), rel, dt / prevDt);
+    }
+    const core::Pose3 predicted = last * delta;
+    prior.R = predicted.linear();
+    prior.p = predicted.translation();
+    prior.stamp = end;
+    prior.P = Matrix18::Identity() * 1e-8;
+    prior.P.block<3, 3>(0, 0).diagonal().setConstant(0.02 * 0.02);
+    prior.P.block<3, 3>(3, 3).diagonal().setConstant(0.3 * 0.3);
+    for (std::size_t i = 0; i < raw.size(); ++i) {
+      const Eigen::Vector3d pI = T_imu_lidar_ * raw[i];
+      // Pose at the point's time relative to the end, along the same constant velocity.
+      const double f = dt > 0 ? (startRel + offsets[i]) / dt : 0.0;  // in [-1, 0]
+      const core::Pose3 back = core::interpolate(core::Pose3::Identity(), delta.inverse(), -f);
+      points[i] = back * pI;
+    }
+  }
+
+  const core::Pose3 before = poseOf(state_.R, state_.p);
+  const core::Stamp beforeStamp = state_.stamp;
+  const bool hadMap = have_map_;
+  ScanResult result;
+  result.stamp = end;
+  result.raw_points = scan.points.size();
+  result.used_points = points.size();
+  if (!have_map_) {
+    state_ = prior;
+    result.first = true;
+  } else {
+    state_ = planeUpdate(prior, points, map_, params_, result.update);
+  }
+  if (!params_.use_imu && hadMap) {
+    prev_pose_ = before;
+    prev_stamp_ = beforeStamp;
+    have_prev_ = true;
+  }
+
+  std::vector<Eigen::Vector3d> world(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) world[i] = state_.R * points[i] + state_.p;
+  map_.insert(world);
+  have_map_ = true;
+  if (++scans_ % 20 == 0) map_.removeFarFrom(state_.p, params_.local_map_radius);
+  last_points_ = std::move(points);
+  trimImu();
+
+  result.imu_pose = poseOf(state_.R, state_.p);
+  result.base_pose = result.imu_pose * T_imu_base_;
+  result.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wallStart).count();
+  return result;
+}
+
+}  // namespace adit::lio

@@ -1,0 +1,80 @@
+#pragma once
+// LiDAR-inertial odometry, FAST-LIO2 class: IMU forward propagation, deskewing of every
+// point to the scan's end time, and an iterated error-state Kalman update with
+// point-to-plane residuals against an incremental voxel map. Without an IMU it runs
+// LiDAR-only with a constant-velocity prediction. Feed IMU samples and scans in time
+// order (the caller takes care that the IMU covers a scan before the scan is added).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/core/pose.hpp"
+#include "engine/core/sensor_data.hpp"
+#include "engine/lio/lio_params.hpp"
+#include "engine/lio/lio_state.hpp"
+#include "engine/lio/plane_update.hpp"
+#include "engine/lio/voxel_map.hpp"
+
+namespace adit::lio {
+
+struct ScanResult {
+  core::Stamp stamp;            ///< the scan's end time: the pose's time
+  core::Pose3 imu_pose;         ///< T_world_imu
+  core::Pose3 base_pose;        ///< T_world_base
+  std::size_t raw_points = 0;   ///< returns in the message
+  std::size_t used_points = 0;  ///< after range filter and downsampling
+  UpdateReport update;
+  double time_ms = 0;  ///< processing time of this scan
+  bool first = false;  ///< the scan that started the map
+};
+
+/// Why scans were not used, counted (bad input is logged and skipped, never a crash).
+struct SkipCounts {
+  std::size_t before_init = 0;     ///< arrived before the IMU initialisation finished
+  std::size_t time_backwards = 0;  ///< ended before the previous scan
+  std::size_t too_few_points = 0;  ///< fewer valid points than min_points (blocked sensor)
+  std::size_t imu_gaps = 0;        ///< scans whose IMU data had a gap over 0.1 s
+  std::size_t imu_backwards = 0;   ///< IMU samples older than the previous one
+};
+
+class Odometry {
+ public:
+  /// T_imu_lidar: the LiDAR in the IMU frame; T_imu_base: the output body in the IMU frame.
+  Odometry(const OdometryParams& params, const core::Pose3& T_imu_lidar, const core::Pose3& T_imu_base);
+
+  void addImu(const core::ImuSample& sample);
+  /// Returns the pose at the scan's end, or nothing when the scan was skipped (counted).
+  std::optional<ScanResult> addScan(const core::LidarScan& scan);
+
+  bool initialised() const { return initialised_; }
+  const LioState& state() const { return state_; }
+  const VoxelMap& map() const { return map_; }
+  const SkipCounts& skipped() const { return skipped_; }
+  /// The last scan's deskewed, downsampled points in the IMU frame at its end time.
+  const std::vector<Eigen::Vector3d>& lastScan() const { return last_points_; }
+  /// Latest IMU stamp seen (for callers that wait for IMU coverage).
+  std::optional<core::Stamp> latestImu() const;
+
+ private:
+  bool initialise(core::Stamp scanEnd);
+  std::vector<Eigen::Vector3d> preprocess(const core::LidarScan& scan, std::vector<double>& times) const;
+  void trimImu();
+
+  OdometryParams params_;
+  core::Pose3 T_imu_lidar_, T_imu_base_;
+  std::vector<core::ImuSample> imu_;
+  LioState state_;
+  bool initialised_ = false;
+  bool have_map_ = false;
+  VoxelMap map_;
+  SkipCounts skipped_;
+  std::vector<Eigen::Vector3d> last_points_;
+  std::size_t scans_ = 0;
+  // LiDAR-only mode: the last two poses for the constant-velocity prediction.
+  core::Pose3 prev_pose_ = core::Pose3::Identity();
+  core::Stamp prev_stamp_;
+  bool have_prev_ = false;
+};
+
+}  // namespace adit::lio

@@ -1,0 +1,138 @@
+// The odometry end to end on short simulated logs: accuracy against ground truth, the
+// LiDAR-only mode, and the bad inputs of the issue (no IMU, blocked sensor, time going
+// backwards) as clear errors or counted skips.
+#include "engine/lio/odometry.hpp"
+
+#include <gtest/gtest.h>
+
+#include "engine/core/error.hpp"
+#include "engine/io/bag_reader.hpp"
+#include "engine/io/bag_writer.hpp"
+#include "engine/io/trajectory_file.hpp"
+#include "engine/lio/slam.hpp"
+#include "engine/sim/simulator.hpp"
+#include "tests/support/temp_dir.hpp"
+
+using namespace adit;
+
+namespace {
+
+const char* kDrive = R"(name: lio_drive
+seed: 9
+world:
+  type: room_and_pillar
+vehicle:
+  type: lhd
+  mission:
+    start: [30, 5.5, 0]
+    legs:
+      - speed_kmh: 8
+        waypoints: [[49.5, 5.5], [49.5, 24]]
+sensors:
+  lidar:
+    columns: 256
+  lasers_2d: false
+output:
+  truth_cloud_density: 1
+  survey_density: 1
+)";
+
+struct Drive {
+  test::TempDir dir;
+  std::string log;
+  core::Trajectory truth;
+  Drive() {
+    core::Progress p;
+    sim::simulate(sim::parseScenario(kDrive, "lio_drive.yaml"), dir.file("sim"), p);
+    log = dir.file("sim/log.bag");
+    truth = io::readTum(dir.file("sim/truth_front_body.tum"));
+  }
+};
+
+const Drive& drive() {
+  static const Drive d;
+  return d;
+}
+
+// Largest position error after aligning the first poses (the drift from the start).
+double maxDrift(const core::Trajectory& est, const core::Trajectory& truth) {
+  const core::Pose3 align = *truth.at(est[0].stamp) * est[0].pose.inverse();
+  double worst = 0;
+  for (const auto& p : est.poses())
+    if (const auto t = truth.at(p.stamp))
+      worst = std::max(worst, ((align * p.pose).translation() - t->translation()).norm());
+  return worst;
+}
+
+}  // namespace
+
+TEST(Slam, LidarInertialOdometryFollowsTheTruthWithinFewCentimetres) {
+  test::TempDir out;
+  core::Progress p;
+  lio::SlamParams params;
+  params.loop_closure.enabled = false;
+  const lio::SlamSummary s = lio::runSlam(drive().log, params, out.path(), p);
+  EXPECT_GT(s.scans, 150u);
+  EXPECT_LT(maxDrift(s.odometry, drive().truth), 0.15);  // about 40 m of driving
+  EXPECT_NEAR(s.length_m, drive().truth.length(), 0.3);
+}
+
+TEST(Slam, LidarOnlyModeWorksWithoutAnImu) {
+  test::TempDir out;
+  core::Progress p;
+  lio::SlamParams params;
+  params.odometry.use_imu = false;
+  params.loop_closure.enabled = false;
+  const lio::SlamSummary s = lio::runSlam(drive().log, params, out.path(), p);
+  EXPECT_LT(maxDrift(s.odometry, drive().truth), 0.25);
+}
+
+TEST(Slam, AskingForTheImuOfALogWithoutOneIsAClearError) {
+  test::TempDir dir;
+  {
+    // Copy the LiDAR topic only.
+    const io::LogReader in(drive().log);
+    io::LogWriter w(dir.file("noimu.bag"));
+    io::LogStream s = in.stream({"/os_cloud_node/points", "/tf_static"});
+    while (auto r = s.next()) {
+      if (const auto* c = std::get_if<core::LidarScan>(&r->message))
+        w.write(r->topic, r->receive_time, *c, io::CloudFieldLayout::Ouster);
+      else
+        w.write(r->topic, r->receive_time, std::get<std::vector<core::TransformStamped>>(r->message));
+    }
+    w.close();
+  }
+  core::Progress p;
+  try {
+    lio::runSlam(dir.file("noimu.bag"), lio::SlamParams{}, dir.file("out"), p);
+    FAIL();
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("has no sensor_msgs/Imu topic"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Odometry, BlockedScansAndTimeGoingBackwardsAreCountedNotFatal) {
+  const io::LogReader log(drive().log);
+  const core::TransformTree tree = log.staticTransforms();
+  lio::Odometry odo(lio::OdometryParams{}, tree.lookup("imu_link", "os_sensor"), tree.lookup("imu_link", "front_body"));
+  io::LogStream s = log.stream({"/os_cloud_node/points", "/imu"});
+  std::vector<core::LidarScan> scans;
+  std::size_t poses = 0;
+  while (auto r = s.next()) {
+    if (const auto* imu = std::get_if<core::ImuSample>(&r->message)) {
+      odo.addImu(*imu);
+      continue;
+    }
+    core::LidarScan scan = std::get<core::LidarScan>(r->message);
+    if (scans.size() == 40) scan.points.resize(50);  // a blocked sensor
+    if (odo.addScan(scan)) ++poses;
+    scans.push_back(std::get<core::LidarScan>(r->message));
+    if (scans.size() == 60) {
+      EXPECT_FALSE(odo.addScan(scans[30]));  // an old scan again: time went backwards
+    }
+    if (scans.size() > 80) break;
+  }
+  EXPECT_EQ(odo.skipped().too_few_points, 1u);
+  EXPECT_EQ(odo.skipped().time_backwards, 1u);
+  EXPECT_GT(poses, 60u);
+}

@@ -1,0 +1,151 @@
+// CloudView (OpenGL, under Xvfb): a known cloud renders like its baseline; the overview is
+// drawn while the camera moves; picking and measuring report points of the cloud.
+#include "widgets/cloud_view.hpp"
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkCamera.h>
+#include <vtkInteractorStyle.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <QSignalSpy>
+#include <QSurfaceFormat>
+#include <QtTest>
+
+#include "tests/widgets/gui_test_support.hpp"
+
+using adit::widgets::CloudView;
+
+namespace {
+
+// A 20 m x 10 m ramp (z = x / 5) sampled every 0.1 m, intensity rising with y, plus a
+// 2 m high post at (15, 5).
+adit::core::PointCloud knownCloud() {
+  adit::core::PointCloud c;
+  for (int i = 0; i <= 200; ++i)
+    for (int j = 0; j <= 100; ++j) {
+      c.points.emplace_back(0.1f * i, 0.1f * j, 0.02f * i);
+      c.intensity.push_back(static_cast<float>(j));
+    }
+  for (int k = 0; k < 200; ++k) {
+    c.points.emplace_back(15.0f, 5.0f, 3.0f + 0.01f * k);
+    c.intensity.push_back(100);
+  }
+  return c;
+}
+
+adit::core::Trajectory line() {
+  adit::core::Trajectory t;
+  for (int k = 0; k <= 20; ++k)
+    t.push_back({adit::core::Stamp::fromSeconds(k), adit::core::makePose3(k, 5, 0.2 * k + 1, 0, 0, 0)});
+  return t;
+}
+
+struct Shown {
+  CloudView view;
+  Shown(std::size_t lodThreshold = 3'000'000) {
+    view.resize(640, 420);
+    view.show();
+    if (!QTest::qWaitForWindowExposed(&view)) qWarning("window not exposed");
+    adit::core::Progress p;
+    view.setCloud("ramp", adit::widgets::makeCloudData(knownCloud(), "ramp.pcd", p, {lodThreshold, 5'000}));
+    view.addTrajectory("gt", "ground truth", line(), CloudView::TrajectoryKind::GroundTruth);
+    view.setMarkers({{QVector3D(0, 0, 0), "M0"}});
+    view.setCamera(CloudView::Camera::Free);
+  }
+};
+
+}  // namespace
+
+class CloudViewTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void aKnownCloudRendersLikeTheBaseline() {
+    Shown s;
+    const QImage img = s.view.grabImage();
+    QVERIFY(adit::test::contentShare(img) > 0.1);
+    QString report;
+    const double error = adit::test::compareWithBaseline(img, "cloud_view_known_cloud", &report);
+    QVERIFY2(error >= 0, qPrintable(report));
+    QVERIFY2(error < 10, qPrintable(report));
+  }
+
+  void theTopPresetLooksStraightDownOrthographically() {
+    Shown s;
+    s.view.setCamera(CloudView::Camera::Top);
+    vtkCamera* cam = s.view.renderer()->GetActiveCamera();
+    double dir[3];
+    cam->GetDirectionOfProjection(dir);
+    QVERIFY(std::abs(dir[2] + 1) < 1e-9);
+    QVERIFY(cam->GetParallelProjection());
+    s.view.setCamera(CloudView::Camera::Side);
+    cam->GetDirectionOfProjection(dir);
+    QVERIFY(std::abs(dir[1] - 1) < 1e-9);
+    s.view.setCamera(CloudView::Camera::Free);
+    QVERIFY(!cam->GetParallelProjection());
+  }
+
+  void theOverviewIsDrawnWhileTheCameraMovesAndTheFullCloudWhenStill() {
+    Shown s(10'000);  // the 20k-point ramp gets an overview
+    s.view.setStillDelay(50);
+    QVERIFY(s.view.showingOverview());  // a large cloud appears as its overview first
+    QTRY_VERIFY(!s.view.showingOverview());
+    QSignalSpy lod(&s.view, &CloudView::lodChanged);
+    auto* style = s.view.vtkWidget()->interactor()->GetInteractorStyle();
+    style->InvokeEvent(vtkCommand::StartInteractionEvent);
+    QVERIFY(s.view.showingOverview());
+    style->InvokeEvent(vtkCommand::EndInteractionEvent);
+    QVERIFY(s.view.showingOverview());  // still for a moment first
+    QTRY_VERIFY(!s.view.showingOverview());
+    QCOMPARE(lod.count(), 2);
+    s.view.setLod(CloudView::Lod::AlwaysFull);
+    style->InvokeEvent(vtkCommand::StartInteractionEvent);
+    QVERIFY(!s.view.showingOverview());
+  }
+
+  void aClickInThePickToolReportsTheCloudPointUnderTheCursor() {
+    Shown s;
+    s.view.setCamera(CloudView::Camera::Top);
+    // The top of the post, projected to the screen.
+    vtkRenderer* r = s.view.renderer();
+    r->SetWorldPoint(15.0, 5.0, 4.99, 1.0);
+    r->WorldToDisplay();
+    double d[3];
+    r->GetDisplayPoint(d);
+    const double dpr = s.view.vtkWidget()->devicePixelRatioF();
+    const int h = s.view.renderWindow()->GetSize()[1];
+    QVector3D p;
+    QVERIFY(s.view.pickAt(QPoint(static_cast<int>(d[0] / dpr), static_cast<int>((h - 1 - d[1]) / dpr)), p));
+    QVERIFY2(std::abs(p.x() - 15.0f) < 0.15f && std::abs(p.y() - 5.0f) < 0.15f,
+             qPrintable(QString("%1 %2 %3").arg(p.x()).arg(p.y()).arg(p.z())));
+    QVERIFY(!s.view.pickAt(QPoint(2, 2), p));  // the sky
+  }
+
+  void measuringTwoPointsGivesTheirDistance() {
+    Shown s;
+    QCOMPARE(s.view.measure(QVector3D(0, 0, 0), QVector3D(3, 4, 12)), 13.0);
+  }
+
+  void layersCanBeHiddenAndTheColourModeChanged() {
+    Shown s;
+    QCOMPARE(s.view.layerIds(), (QStringList{"ramp", "gt", "markers"}));
+    QCOMPARE(s.view.visiblePoints(), std::size_t(201 * 101 + 200));
+    s.view.setLayerVisible("ramp", false);
+    QCOMPARE(s.view.visiblePoints(), std::size_t(0));
+    s.view.setLayerVisible("ramp", true);
+    s.view.setColorMode(CloudView::ColorMode::Intensity);
+    QCOMPARE(s.view.colorMode(), CloudView::ColorMode::Intensity);
+    const QImage img = s.view.grabImage();
+    QVERIFY(adit::test::contentShare(img) > 0.1);
+    s.view.clear();
+    QVERIFY(s.view.isEmpty());
+  }
+};
+
+int main(int argc, char** argv) {
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  CloudViewTest t;
+  return QTest::qExec(&t, argc, argv);
+}
+#include "cloud_view_test.moc"

@@ -1,0 +1,105 @@
+// ProjectTree: the tree shows a project folder's logs, runs and maps as project.json has them.
+#include "widgets/project_tree.hpp"
+
+#include <QSignalSpy>
+#include <QtTest>
+#include <filesystem>
+
+#include "engine/project/project.hpp"
+#include "tests/support/temp_dir.hpp"
+
+using adit::project::Project;
+using adit::project::RunStatus;
+using adit::widgets::ProjectTree;
+
+namespace {
+
+QStringList childTexts(QTreeWidgetItem* item) {
+  QStringList out;
+  for (int i = 0; i < item->childCount(); ++i) out << item->child(i)->text(0);
+  return out;
+}
+
+// A project with one outside log, one succeeded run with outputs and one failed run.
+Project makeProject(const adit::test::TempDir& dir) {
+  Project p = Project::create(dir.file("proj"), "Level 3");
+  adit::test::writeText(dir.file("drive.bag"), "x");
+  p.addLog(dir.file("drive.bag"));
+  const auto ok = p.beginRun("simulate", "name: a\n", {});
+  const std::string out = p.outputFolder(ok);
+  std::filesystem::create_directories(out);
+  for (const char* f : {"log.bag", "truth_front_body.tum", "world_truth.pcd", "truth_map.pgm"})
+    adit::test::writeText(out + "/" + f, "x");
+  adit::test::writeText(out + "/truth_map.yaml", "image: truth_map.pgm\n");
+  p.finishRun(ok.id, {});
+  const auto bad = p.beginRun("simulate", "name: b\n", {});
+  p.finishRun(bad.id, {RunStatus::Failed, "b.yaml: line 3: key 'seed': expected an integer"});
+  p.save();
+  return Project::open(dir.file("proj"));
+}
+
+}  // namespace
+
+class ProjectTreeTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void showsTheLogsRunsAndMapsOfAProjectFolder() {
+    adit::test::TempDir dir;
+    const Project p = makeProject(dir);
+    ProjectTree tree;
+    tree.setProject(&p);
+    QCOMPARE(tree.topLevelItemCount(), 3);
+    QCOMPARE(tree.section("logs")->text(0), QString("Logs (2)"));
+    QCOMPARE(childTexts(tree.section("logs")), (QStringList{"drive.bag", "log.bag"}));
+    QCOMPARE(tree.section("runs")->text(0), QString("Runs (2)"));
+    // Newest run first, with its status; a succeeded run lists what it wrote.
+    QCOMPARE(childTexts(tree.section("runs")), (QStringList{"0002 simulate — failed", "0001 simulate — succeeded"}));
+    QTreeWidgetItem* ok = tree.section("runs")->child(1);
+    QCOMPARE(childTexts(ok), (QStringList{"log.bag", "truth_front_body.tum", "truth_map.yaml", "world_truth.pcd"}));
+    QCOMPARE(ok->child(2)->data(0, ProjectTree::KindRole).toString(), QString("grid_map"));
+    QVERIFY(tree.section("runs")->child(0)->toolTip(0).contains("key 'seed': expected an integer"));
+    QCOMPARE(childTexts(tree.section("maps")), (QStringList{"truth_map.yaml (run 0001)"}));
+  }
+
+  void aMissingLogIsMarked() {
+    adit::test::TempDir dir;
+    const Project p = makeProject(dir);
+    std::filesystem::remove(dir.file("drive.bag"));
+    ProjectTree tree;
+    tree.setProject(&p);
+    QCOMPARE(tree.section("logs")->child(0)->text(0), QString("drive.bag (missing)"));
+  }
+
+  void activatingAnItemAsksToOpenItsFile() {
+    adit::test::TempDir dir;
+    const Project p = makeProject(dir);
+    ProjectTree tree;
+    tree.setProject(&p);
+    QSignalSpy open(&tree, &ProjectTree::openRequested);
+    QTreeWidgetItem* map = tree.section("maps")->child(0);
+    emit tree.itemActivated(map, 0);
+    QCOMPARE(open.count(), 1);
+    QCOMPARE(open[0][0].toString(), QString::fromStdString(p.folder()) + "/runs/0001-simulate/truth_map.yaml");
+    QCOMPARE(open[0][1].toString(), QString("grid_map"));
+    emit tree.itemActivated(tree.section("logs"), 0);  // sections open nothing
+    QCOMPARE(open.count(), 1);
+  }
+
+  void refreshingAfterAChangeShowsIt() {
+    adit::test::TempDir dir;
+    Project p = makeProject(dir);
+    ProjectTree tree;
+    tree.setProject(&p);
+    tree.section("runs")->setExpanded(false);
+    p.beginRun("simulate", "", {});
+    tree.refresh();
+    QCOMPARE(tree.section("runs")->text(0), QString("Runs (3)"));
+    QCOMPARE(tree.section("runs")->child(0)->text(0), QString("0003 simulate — running"));
+    QVERIFY(!tree.section("runs")->isExpanded());  // the user's folding is kept
+    tree.setProject(nullptr);
+    QCOMPARE(tree.topLevelItemCount(), 0);
+  }
+};
+
+QTEST_MAIN(ProjectTreeTest)
+#include "project_tree_test.moc"

@@ -1,0 +1,631 @@
+#include "widgets/cloud_view.hpp"
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkLegendBoxActor.h>
+#include <vtkLineSource.h>
+#include <vtkPointPicker.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkTextProperty.h>
+
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QTimer>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "widgets/cloud_view_actors.hpp"
+#include "widgets/icons.hpp"
+#include "widgets/layer_list.hpp"
+
+namespace adit::widgets {
+
+struct CloudView::Impl {
+  struct Cloud {
+    QString id;
+    std::shared_ptr<CloudData> data;
+    vtkSmartPointer<vtkActor> full, overview;
+    bool visible = true;
+  };
+  struct Traj {
+    QString id, name;
+    TrajectoryKind kind = TrajectoryKind::Other;
+    vtkSmartPointer<vtkActor> actor;
+    double t_begin = 0, t_end = 0;  // relative to time_origin [s]
+    bool visible = true;
+  };
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  vtkSmartPointer<vtkRenderer> renderer = vtkSmartPointer<vtkRenderer>::New();
+  vtkSmartPointer<vtkLookupTable> heightLut = actors::lookupTable(ColorMapKind::Turbo);
+  vtkSmartPointer<vtkLookupTable> intensityLut = actors::lookupTable(ColorMapKind::Grey);
+  vtkSmartPointer<vtkLookupTable> timeLut = actors::lookupTable(ColorMapKind::Viridis);
+  vtkSmartPointer<vtkScalarBarActor> cloudBar = vtkSmartPointer<vtkScalarBarActor>::New();
+  vtkSmartPointer<vtkScalarBarActor> timeBar = vtkSmartPointer<vtkScalarBarActor>::New();
+  vtkSmartPointer<vtkLegendBoxActor> legend = vtkSmartPointer<vtkLegendBoxActor>::New();
+  vtkSmartPointer<vtkPointPicker> picker = vtkSmartPointer<vtkPointPicker>::New();
+  vtkSmartPointer<vtkCallbackCommand> callback = vtkSmartPointer<vtkCallbackCommand>::New();
+  std::vector<Cloud> clouds;
+  std::vector<Traj> trajs;
+  std::vector<vtkSmartPointer<vtkProp>> markers;
+  bool markers_visible = true;
+  std::vector<vtkSmartPointer<vtkProp>> picks;
+  double time_origin = NAN;
+  int point_size = 2;
+  QTimer still;
+  int press[2] = {0, 0};
+  QLabel* status = nullptr;
+  QComboBox* colour = nullptr;
+  QToolButton* toolButtons[3] = {nullptr, nullptr, nullptr};
+
+  Cloud* cloud(const QString& id) {
+    for (auto& c : clouds)
+      if (c.id == id) return &c;
+    return nullptr;
+  }
+  Traj* traj(const QString& id) {
+    for (auto& t : trajs)
+      if (t.id == id) return &t;
+    return nullptr;
+  }
+  double sceneSize() {
+    double b[6];
+    renderer->ComputeVisiblePropBounds(b);
+    if (b[0] > b[1]) return 10;
+    return std::max(1.0, std::sqrt(std::pow(b[1] - b[0], 2) + std::pow(b[3] - b[2], 2) + std::pow(b[5] - b[4], 2)));
+  }
+};
+
+namespace {
+
+void styleBar(vtkScalarBarActor* bar, vtkLookupTable* lut, const char* title, double x) {
+  bar->SetLookupTable(lut);
+  bar->SetTitle(title);
+  bar->SetNumberOfLabels(5);
+  bar->SetMaximumWidthInPixels(70);
+  bar->SetMaximumHeightInPixels(320);
+  bar->SetPosition(x, 0.08);
+  bar->SetWidth(0.08);
+  bar->SetHeight(0.55);
+  bar->SetLabelFormat("%.1f");
+  bar->UnconstrainedFontSizeOn();
+  bar->GetTitleTextProperty()->SetFontSize(14);
+  bar->GetTitleTextProperty()->ItalicOff();
+  bar->GetTitleTextProperty()->ShadowOff();
+  bar->GetLabelTextProperty()->SetFontSize(12);
+  bar->GetLabelTextProperty()->ItalicOff();
+  bar->GetLabelTextProperty()->ShadowOff();
+  bar->SetVisibility(false);
+}
+
+}  // namespace
+
+CloudView::CloudView(QWidget* parent)
+    : QWidget(parent), d_(std::make_unique<Impl>()), vtk_(new QVTKOpenGLNativeWidget), layers_(new LayerList) {
+  vtk_->setObjectName("cloudVtk");
+  vtk_->setRenderWindow(d_->window);
+  d_->window->AddRenderer(d_->renderer);
+  d_->renderer->GradientBackgroundOn();
+  d_->renderer->SetBackground(0.07, 0.08, 0.10);
+  d_->renderer->SetBackground2(0.22, 0.24, 0.28);
+  auto style = vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
+  vtk_->interactor()->SetInteractorStyle(style);
+  styleBar(d_->cloudBar, d_->heightLut, "height [m]", 0.86);
+  styleBar(d_->timeBar, d_->timeLut, "time [s]", 0.01);
+  d_->renderer->AddActor2D(d_->cloudBar);
+  d_->renderer->AddActor2D(d_->timeBar);
+  d_->legend->SetPosition(0.01, 0.80);
+  d_->legend->SetPosition2(0.22, 0.18);
+  d_->legend->BorderOff();
+  d_->legend->SetVisibility(false);
+  d_->renderer->AddActor2D(d_->legend);
+  d_->picker->SetTolerance(0.005);
+  d_->picker->PickFromListOn();
+
+  // Camera interaction starts and ends (LOD), clicks (picking).
+  d_->callback->SetClientData(this);
+  d_->callback->SetCallback([](vtkObject*, unsigned long event, void* self, void*) {
+    auto* v = static_cast<CloudView*>(self);
+    vtkRenderWindowInteractor* rwi = v->vtk_->interactor();
+    switch (event) {
+      case vtkCommand::StartInteractionEvent:
+        v->d_->still.stop();
+        if (v->lod_ == Lod::Auto) v->showOverview(true);
+        break;
+      case vtkCommand::EndInteractionEvent:
+        if (v->lod_ == Lod::Auto) v->d_->still.start();
+        break;
+      case vtkCommand::LeftButtonPressEvent: rwi->GetEventPosition(v->d_->press); break;
+      case vtkCommand::LeftButtonReleaseEvent: {
+        const int* p = rwi->GetEventPosition();
+        if (v->tool_ != Tool::Navigate && std::abs(p[0] - v->d_->press[0]) + std::abs(p[1] - v->d_->press[1]) < 4) {
+          const double dpr = v->vtk_->devicePixelRatioF();
+          v->onClick(QPoint(static_cast<int>(p[0] / dpr), static_cast<int>((rwi->GetSize()[1] - 1 - p[1]) / dpr)));
+        }
+        break;
+      }
+      default: break;
+    }
+  });
+  style->AddObserver(vtkCommand::StartInteractionEvent, d_->callback);
+  style->AddObserver(vtkCommand::EndInteractionEvent, d_->callback);
+  vtk_->interactor()->AddObserver(vtkCommand::LeftButtonPressEvent, d_->callback, 1.0);
+  vtk_->interactor()->AddObserver(vtkCommand::LeftButtonReleaseEvent, d_->callback, 1.0);
+  d_->still.setSingleShot(true);
+  d_->still.setInterval(300);
+  connect(&d_->still, &QTimer::timeout, this, [this] {
+    showOverview(false);
+    render();
+  });
+
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(0);
+  buildToolbar(layout);
+  auto* split = new QSplitter;
+  split->addWidget(vtk_);
+  split->addWidget(layers_);
+  split->setStretchFactor(0, 1);
+  split->setSizes({900, 170});
+  layers_->setOpacityColumnVisible(false);
+  layout->addWidget(split, 1);
+  connect(layers_, &LayerList::visibilityChanged, this, [this](const QString& id, bool on) {
+    setLayerVisible(id, on);
+    render();
+  });
+}
+
+CloudView::~CloudView() {
+  // The interactor may outlive us by a moment; it must not call back into a dead view.
+  d_->callback->SetClientData(nullptr);
+  d_->callback->SetCallback(nullptr);
+}
+
+void CloudView::buildToolbar(QBoxLayout* layout) {
+  auto* bar = new QHBoxLayout;
+  bar->setContentsMargins(4, 2, 4, 2);
+  const auto button = [&](const QString& iconName, const QString& text, const QString& tip, const QString& name) {
+    auto* b = new QToolButton;
+    b->setIcon(icon(iconName));
+    b->setText(text);
+    b->setToolTip(tip);
+    b->setObjectName(name);
+    b->setAutoRaise(true);
+    b->setToolButtonStyle(Qt::ToolButtonIconOnly);
+    bar->addWidget(b);
+    return b;
+  };
+  connect(button("view-top", tr("Top"), tr("Look down from above (orthographic)"), "cameraTop"), &QToolButton::clicked,
+          this, [this] { setCamera(Camera::Top); });
+  connect(button("view-side", tr("Side"), tr("Look from the side (orthographic)"), "cameraSide"), &QToolButton::clicked,
+          this, [this] { setCamera(Camera::Side); });
+  connect(button("view-free", tr("Free"), tr("Free perspective view"), "cameraFree"), &QToolButton::clicked, this,
+          [this] { setCamera(Camera::Free); });
+  connect(button("zoom-fit", tr("Fit"), tr("Frame everything shown"), "cameraFit"), &QToolButton::clicked, this,
+          [this] { resetCamera(); });
+  bar->addSpacing(12);
+  d_->colour = new QComboBox;
+  d_->colour->setObjectName("colorMode");
+  d_->colour->addItems({tr("Height"), tr("Intensity")});
+  d_->colour->setToolTip(tr("Colour the clouds by height or by intensity"));
+  connect(d_->colour, qOverload<int>(&QComboBox::activated), this,
+          [this](int i) { setColorMode(i == 0 ? ColorMode::Height : ColorMode::Intensity); });
+  bar->addWidget(d_->colour);
+  auto* time = button("time", tr("Time"), tr("Colour trajectories by time instead of by kind"), "timeColoring");
+  time->setToolButtonStyle(Qt::ToolButtonIconOnly);
+  time->setCheckable(true);
+  connect(time, &QToolButton::toggled, this, [this](bool on) { setTrajectoryTimeColoring(on); });
+  auto* size = new QSpinBox;
+  size->setRange(1, 8);
+  size->setValue(d_->point_size);
+  size->setSuffix(tr(" px"));
+  size->setToolTip(tr("Point size"));
+  size->setObjectName("pointSize");
+  connect(size, qOverload<int>(&QSpinBox::valueChanged), this, [this](int px) { setPointSize(px); });
+  bar->addWidget(size);
+  bar->addSpacing(12);
+  const char* toolIcons[] = {"navigate", "pick", "measure"};
+  const QString toolNames[] = {tr("Navigate"), tr("Pick"), tr("Measure")};
+  const QString toolTips[] = {tr("Rotate, pan and zoom the camera"), tr("Click a point to see its coordinates"),
+                              tr("Click two points to measure the distance between them")};
+  for (int i = 0; i < 3; ++i) {
+    auto* b = button(toolIcons[i], toolNames[i], toolTips[i], QString("tool") + toolNames[i]);
+    b->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    b->setCheckable(true);
+    d_->toolButtons[i] = b;
+    connect(b, &QToolButton::clicked, this, [this, i] { setTool(static_cast<Tool>(i)); });
+  }
+  d_->toolButtons[0]->setChecked(true);
+  bar->addStretch(1);
+  d_->status = new QLabel;
+  d_->status->setObjectName("lodStatus");
+  bar->addWidget(d_->status);
+  layout->addLayout(bar);
+}
+
+void CloudView::setCloud(const QString& id, std::shared_ptr<CloudData> data, bool visible) {
+  const bool wasEmpty = isEmpty();
+  removeLayer(id);
+  Impl::Cloud c;
+  c.id = id;
+  c.data = std::move(data);
+  c.visible = visible;
+  c.full = actors::cloud(c.data->full, d_->heightLut, d_->point_size);
+  c.overview = c.data->hasOverview() ? actors::cloud(c.data->overview, d_->heightLut, d_->point_size + 1) : c.full;
+  d_->renderer->AddActor(c.full);
+  if (c.data->hasOverview()) d_->renderer->AddActor(c.overview);
+  d_->clouds.push_back(c);
+  layers_->setLayer(id, QString::fromStdString(c.data->name), visible, 1.0, false);
+  // A large cloud appears at once as its overview; the full cloud follows when still.
+  const bool overviewFirst = lod_ == Lod::Auto && c.data->hasOverview();
+  showOverview(lod_ == Lod::AlwaysOverview || overviewFirst);
+  if (overviewFirst) d_->still.start();
+  updateColoring();
+  if (wasEmpty) setCamera(Camera::Free);
+}
+
+void CloudView::addTrajectory(const QString& id, const QString& name, const core::Trajectory& t, TrajectoryKind kind) {
+  if (t.empty()) return;
+  const bool wasEmpty = isEmpty();
+  removeLayer(id);
+  if (std::isnan(d_->time_origin)) d_->time_origin = t.startTime().seconds();
+  Impl::Traj tr;
+  tr.id = id;
+  tr.name = name;
+  tr.kind = kind;
+  tr.actor = actors::trajectory(t, d_->time_origin, colorOf(kind));
+  tr.t_begin = t.startTime().seconds() - d_->time_origin;
+  tr.t_end = t.endTime().seconds() - d_->time_origin;
+  d_->renderer->AddActor(tr.actor);
+  d_->trajs.push_back(tr);
+  layers_->setLayer(id, name, true, 1.0, false);
+  updateColoring();
+  if (wasEmpty) setCamera(Camera::Free);
+}
+
+void CloudView::setMarkers(const std::vector<Marker>& markers) {
+  for (auto& p : d_->markers) d_->renderer->RemoveViewProp(p);
+  d_->markers.clear();
+  const double r = std::clamp(d_->sceneSize() / 300.0, 0.1, 2.0);
+  for (const Marker& m : markers) {
+    d_->markers.push_back(actors::sphere(m.position, r, QColor(255, 214, 0)));
+    d_->markers.push_back(actors::label(m.position, m.label, QColor(255, 230, 120), 14));
+  }
+  for (auto& p : d_->markers) {
+    p->SetVisibility(d_->markers_visible);
+    d_->renderer->AddViewProp(p);
+  }
+  if (markers.empty())
+    layers_->removeLayer("markers");
+  else
+    layers_->setLayer("markers", tr("Markers (%1)").arg(markers.size()), d_->markers_visible, 1.0, false);
+}
+
+void CloudView::removeLayer(const QString& id) {
+  for (auto it = d_->clouds.begin(); it != d_->clouds.end(); ++it)
+    if (it->id == id) {
+      d_->renderer->RemoveActor(it->full);
+      d_->renderer->RemoveActor(it->overview);
+      d_->clouds.erase(it);
+      break;
+    }
+  for (auto it = d_->trajs.begin(); it != d_->trajs.end(); ++it)
+    if (it->id == id) {
+      d_->renderer->RemoveActor(it->actor);
+      d_->trajs.erase(it);
+      break;
+    }
+  if (id == "markers") setMarkers({});
+  layers_->removeLayer(id);
+  updateColoring();
+}
+
+void CloudView::clear() {
+  for (const QString& id : layerIds()) removeLayer(id);
+  setMarkers({});
+  clearPicks();
+  d_->time_origin = NAN;
+  updateColoring();
+}
+
+QStringList CloudView::layerIds() const { return layers_->layerIds(); }
+
+void CloudView::setLayerVisible(const QString& id, bool visible) {
+  if (auto* c = d_->cloud(id)) c->visible = visible;
+  if (auto* t = d_->traj(id)) {
+    t->visible = visible;
+    t->actor->SetVisibility(visible);
+  }
+  if (id == "markers") {
+    d_->markers_visible = visible;
+    for (auto& p : d_->markers) p->SetVisibility(visible);
+  }
+  layers_->showState(id, visible, 1.0);
+  showOverview(showing_overview_);
+  updateColoring();
+}
+
+bool CloudView::isLayerVisible(const QString& id) const { return layers_->isLayerVisible(id); }
+
+bool CloudView::isEmpty() const { return d_->clouds.empty() && d_->trajs.empty(); }
+
+std::size_t CloudView::visiblePoints() const {
+  std::size_t n = 0;
+  for (const auto& c : d_->clouds)
+    if (c.visible) n += c.data->points;
+  return n;
+}
+
+void CloudView::showOverview(bool overview) {
+  if (lod_ == Lod::AlwaysFull) overview = false;
+  if (lod_ == Lod::AlwaysOverview) overview = true;
+  std::size_t shown = 0, total = 0;
+  bool any = false;
+  for (auto& c : d_->clouds) {
+    const bool ov = overview && c.data->hasOverview();
+    any = any || c.data->hasOverview();
+    c.full->SetVisibility(c.visible && !ov);
+    c.overview->SetVisibility(c.visible && (ov || !c.data->hasOverview()));
+    if (c.visible) {
+      shown += ov ? c.data->overview_points : c.data->points;
+      total += c.data->points;
+    }
+  }
+  const bool changed = showing_overview_ != overview;
+  showing_overview_ = overview;
+  const auto millions = [](std::size_t n) { return QString::number(n / 1e6, 'f', n < 10'000'000 ? 2 : 1); };
+  d_->status->setText(total == 0        ? QString()
+                      : any && overview ? tr("overview: %1 of %2 M points").arg(millions(shown), millions(total))
+                                        : tr("%1 M points").arg(millions(total)));
+  if (changed) emit lodChanged(overview);
+}
+
+void CloudView::setStillDelay(int ms) { d_->still.setInterval(ms); }
+
+void CloudView::setLod(Lod lod) {
+  lod_ = lod;
+  d_->still.stop();
+  showOverview(lod == Lod::AlwaysOverview);
+}
+
+void CloudView::updateColoring() {
+  const bool intensity = color_mode_ == ColorMode::Intensity;
+  double range[2] = {INFINITY, -INFINITY};
+  bool anyCloud = false, anyIntensity = false;
+  for (const auto& c : d_->clouds) {
+    if (!c.visible) continue;
+    anyCloud = true;
+    const bool useI = intensity && c.data->has_intensity;
+    anyIntensity = anyIntensity || useI;
+    const double* r = useI ? c.data->intensity_range : c.data->height_range;
+    range[0] = std::min(range[0], r[0]);
+    range[1] = std::max(range[1], r[1]);
+  }
+  if (!anyCloud) range[0] = 0, range[1] = 1;
+  const bool byIntensity = intensity && anyIntensity;
+  vtkLookupTable* lut = byIntensity ? d_->intensityLut : d_->heightLut;
+  for (auto& c : d_->clouds) {
+    const char* array = byIntensity && c.data->has_intensity ? "intensity" : "height";
+    actors::colourBy(c.full, array, lut, range);
+    if (c.overview != c.full) actors::colourBy(c.overview, array, lut, range);
+  }
+  d_->cloudBar->SetLookupTable(lut);
+  d_->cloudBar->SetTitle(byIntensity ? "intensity" : "height [m]");
+  d_->cloudBar->SetLabelFormat(byIntensity && range[1] - range[0] > 100 ? "%.0f" : "%.1f");
+  d_->cloudBar->SetVisibility(anyCloud);
+
+  double t[2] = {INFINITY, -INFINITY};
+  bool anyTraj = false;
+  for (auto& tr : d_->trajs) {
+    auto* mapper = vtkPolyDataMapper::SafeDownCast(tr.actor->GetMapper());
+    mapper->SetScalarVisibility(time_coloring_);
+    mapper->SetLookupTable(d_->timeLut);
+    if (!tr.visible) continue;
+    anyTraj = true;
+    t[0] = std::min(t[0], tr.t_begin);
+    t[1] = std::max(t[1], tr.t_end);
+  }
+  if (anyTraj) d_->timeLut->SetTableRange(t[0], std::max(t[1], t[0] + 1e-3));
+  d_->timeBar->SetVisibility(anyTraj && time_coloring_);
+  updateLegend();
+}
+
+void CloudView::updateLegend() {
+  std::vector<const Impl::Traj*> shown;
+  for (const auto& t : d_->trajs)
+    if (t.visible) shown.push_back(&t);
+  d_->legend->SetNumberOfEntries(static_cast<int>(shown.size()));
+  auto symbol = vtkSmartPointer<vtkLineSource>::New();
+  symbol->SetPoint1(-1, 0, 0);
+  symbol->SetPoint2(1, 0, 0);
+  symbol->Update();
+  for (std::size_t i = 0; i < shown.size(); ++i) {
+    const QColor c = colorOf(shown[i]->kind);
+    double rgb[3] = {c.redF(), c.greenF(), c.blueF()};
+    d_->legend->SetEntry(static_cast<int>(i), symbol->GetOutput(), shown[i]->name.toUtf8().constData(), rgb);
+  }
+  d_->legend->SetPosition2(0.25, std::min(0.04 * static_cast<double>(shown.size()), 0.3));
+  d_->legend->SetPosition(0.01, 0.98 - std::min(0.04 * static_cast<double>(shown.size()), 0.3));
+  d_->legend->SetVisibility(!shown.empty() && !time_coloring_);
+}
+
+void CloudView::setColorMode(ColorMode mode) {
+  color_mode_ = mode;
+  const QSignalBlocker block(d_->colour);
+  d_->colour->setCurrentIndex(mode == ColorMode::Height ? 0 : 1);
+  updateColoring();
+  render();
+}
+
+void CloudView::setTrajectoryTimeColoring(bool on) {
+  time_coloring_ = on;
+  updateColoring();
+  render();
+}
+
+void CloudView::setPointSize(int px) {
+  d_->point_size = px;
+  for (auto& c : d_->clouds) {
+    c.full->GetProperty()->SetPointSize(px);
+    if (c.overview != c.full) c.overview->GetProperty()->SetPointSize(px + 1);
+  }
+  render();
+}
+
+void CloudView::setCamera(Camera preset) {
+  double b[6];
+  d_->renderer->ComputeVisiblePropBounds(b);
+  if (b[0] > b[1]) b[0] = b[2] = b[4] = -1, b[1] = b[3] = b[5] = 1;
+  const double c[3] = {(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2};
+  vtkCamera* cam = d_->renderer->GetActiveCamera();
+  cam->SetFocalPoint(c);
+  switch (preset) {
+    case Camera::Top:
+      cam->SetPosition(c[0], c[1], c[2] + 1);
+      cam->SetViewUp(0, 1, 0);
+      cam->ParallelProjectionOn();
+      break;
+    case Camera::Side:
+      cam->SetPosition(c[0], c[1] - 1, c[2]);
+      cam->SetViewUp(0, 0, 1);
+      cam->ParallelProjectionOn();
+      break;
+    case Camera::Free:
+      cam->SetPosition(c[0] - 0.6, c[1] - 1, c[2] + 0.7);
+      cam->SetViewUp(0, 0, 1);
+      cam->ParallelProjectionOff();
+      break;
+  }
+  d_->renderer->ResetCamera(b);
+  d_->renderer->ResetCameraClippingRange();
+  render();
+}
+
+void CloudView::resetCamera() {
+  d_->renderer->ResetCamera();
+  d_->renderer->ResetCameraClippingRange();
+  render();
+}
+
+void CloudView::setTool(Tool tool) {
+  tool_ = tool;
+  for (int i = 0; i < 3; ++i) d_->toolButtons[i]->setChecked(static_cast<int>(tool) == i);
+  vtk_->setCursor(tool == Tool::Navigate ? Qt::ArrowCursor : Qt::CrossCursor);
+  if (tool != Tool::Measure) picks_.clear();
+}
+
+bool CloudView::pickAt(const QPoint& viewPos, QVector3D& out) {
+  d_->picker->InitializePickList();
+  bool any = false;
+  for (auto& c : d_->clouds) {
+    if (!c.visible) continue;
+    c.full->SetVisibility(true);  // pick on the full cloud even while the overview is shown
+    d_->picker->AddPickList(c.full);
+    any = true;
+  }
+  bool hit = false;
+  if (any) {
+    const double dpr = vtk_->devicePixelRatioF();
+    const int* size = d_->window->GetSize();
+    d_->picker->Pick(viewPos.x() * dpr, size[1] - 1 - viewPos.y() * dpr, 0, d_->renderer);
+    if (d_->picker->GetPointId() >= 0 && d_->picker->GetDataSet()) {
+      double p[3];
+      d_->picker->GetDataSet()->GetPoint(d_->picker->GetPointId(), p);
+      out = QVector3D(static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]));
+      hit = true;
+    }
+  }
+  showOverview(showing_overview_);
+  return hit;
+}
+
+void CloudView::onClick(const QPoint& pos) {
+  QVector3D p;
+  if (!pickAt(pos, p)) return;
+  const double r = std::clamp(d_->sceneSize() / 400.0, 0.02, 1.0);
+  if (tool_ == Tool::Pick) {
+    clearPicks();
+    d_->picks.push_back(actors::sphere(p, r, QColor(0, 220, 255)));
+    d_->picks.push_back(
+        actors::label(p, QString("%1, %2, %3 m").arg(p.x(), 0, 'f', 2).arg(p.y(), 0, 'f', 2).arg(p.z(), 0, 'f', 2),
+                      QColor(0, 230, 255)));
+    for (auto& a : d_->picks) d_->renderer->AddViewProp(a);
+    render();
+    emit pointPicked(p);
+    return;
+  }
+  if (picks_.size() >= 2) picks_.clear();
+  picks_.push_back(p);
+  if (picks_.size() == 1) {
+    clearPicks();
+    d_->picks.push_back(actors::sphere(p, r, QColor(0, 220, 255)));
+    d_->renderer->AddViewProp(d_->picks.back());
+    render();
+    emit pointPicked(p);
+    return;
+  }
+  const double dist = measure(picks_[0], picks_[1]);
+  emit distanceMeasured(dist, picks_[0], picks_[1]);
+}
+
+double CloudView::measure(const QVector3D& a, const QVector3D& b) {
+  clearPicks();
+  const double r = std::clamp(d_->sceneSize() / 400.0, 0.02, 1.0);
+  const double dist = static_cast<double>((b - a).length());
+  d_->picks.push_back(actors::sphere(a, r, QColor(0, 220, 255)));
+  d_->picks.push_back(actors::sphere(b, r, QColor(0, 220, 255)));
+  d_->picks.push_back(actors::line(a, b, QColor(0, 220, 255)));
+  d_->picks.push_back(actors::label((a + b) / 2, QString("%1 m").arg(dist, 0, 'f', 3), QColor(0, 230, 255)));
+  for (auto& p : d_->picks) d_->renderer->AddViewProp(p);
+  render();
+  return dist;
+}
+
+void CloudView::clearPicks() {
+  for (auto& p : d_->picks) d_->renderer->RemoveViewProp(p);
+  d_->picks.clear();
+}
+
+void CloudView::render() { d_->window->Render(); }
+
+QImage CloudView::grabImage() {
+  render();
+  return vtk_->grabFramebuffer();
+}
+
+vtkRenderWindow* CloudView::renderWindow() const { return d_->window; }
+vtkRenderer* CloudView::renderer() const { return d_->renderer; }
+
+QColor CloudView::colorOf(TrajectoryKind kind) {
+  switch (kind) {
+    case TrajectoryKind::Odometry: return QColor(255, 140, 0);
+    case TrajectoryKind::Optimised: return QColor(60, 220, 90);
+    case TrajectoryKind::Corrected: return QColor(40, 140, 255);
+    case TrajectoryKind::GroundTruth: return QColor(245, 245, 245);
+    case TrajectoryKind::Other: break;
+  }
+  return QColor(220, 80, 220);
+}
+
+QString CloudView::nameOf(TrajectoryKind kind) {
+  switch (kind) {
+    case TrajectoryKind::Odometry: return tr("odometry");
+    case TrajectoryKind::Optimised: return tr("optimised");
+    case TrajectoryKind::Corrected: return tr("corrected");
+    case TrajectoryKind::GroundTruth: return tr("ground truth");
+    case TrajectoryKind::Other: break;
+  }
+  return tr("trajectory");
+}
+
+}  // namespace adit::widgets

@@ -1,0 +1,118 @@
+#pragma once
+// CloudView: the 3D view (VTK in a QVTKOpenGLNativeWidget). It shows point-cloud maps
+// coloured by height (the papers' figures) or intensity with a colour bar, trajectories
+// (odometry, optimised, corrected, ground truth) as lines coloured by kind or by time,
+// and labelled markers; top, side and free camera presets. Large clouds keep an
+// interactive frame rate through their voxel overview (CloudData): the view draws the
+// overview while the camera moves and the full cloud once it has been still for a moment.
+// Picking: in the pick tool a click reports the point's coordinates; in the measure tool
+// two clicks give the distance between two points.
+
+#include <QColor>
+#include <QVector3D>
+#include <QWidget>
+#include <memory>
+#include <vector>
+
+#include "engine/core/trajectory.hpp"
+#include "widgets/cloud_data.hpp"
+
+class QBoxLayout;
+class QVTKOpenGLNativeWidget;
+class vtkRenderer;
+class vtkRenderWindow;
+
+namespace adit::widgets {
+
+class LayerList;
+
+class CloudView : public QWidget {
+  Q_OBJECT
+ public:
+  enum class ColorMode { Height, Intensity };
+  enum class Camera { Top, Side, Free };
+  enum class Tool { Navigate, Pick, Measure };
+  /// Auto: overview while moving, full when still. The others force one (benchmarks).
+  enum class Lod { Auto, AlwaysFull, AlwaysOverview };
+  enum class TrajectoryKind { Odometry, Optimised, Corrected, GroundTruth, Other };
+  struct Marker {
+    QVector3D position;  ///< [m]
+    QString label;
+  };
+
+  explicit CloudView(QWidget* parent = nullptr);
+  ~CloudView() override;
+
+  /// Adds a cloud layer (replaces one with the same id) and frames the scene if it was empty.
+  void setCloud(const QString& id, std::shared_ptr<CloudData> data, bool visible = true);
+  void addTrajectory(const QString& id, const QString& name, const core::Trajectory& t, TrajectoryKind kind);
+  void setMarkers(const std::vector<Marker>& markers);
+  void removeLayer(const QString& id);
+  void clear();
+  QStringList layerIds() const;
+  void setLayerVisible(const QString& id, bool visible);
+  bool isLayerVisible(const QString& id) const;
+  bool isEmpty() const;
+  /// Total points of the visible clouds.
+  std::size_t visiblePoints() const;
+
+  void setColorMode(ColorMode mode);
+  ColorMode colorMode() const { return color_mode_; }
+  void setTrajectoryTimeColoring(bool on);
+  bool trajectoryTimeColoring() const { return time_coloring_; }
+  void setPointSize(int px);
+  void setCamera(Camera preset);
+  /// Frames everything visible, keeping the view direction.
+  void resetCamera();
+  void setTool(Tool tool);
+  Tool tool() const { return tool_; }
+  void setLod(Lod lod);
+  /// Whether the overview is drawn now (during interaction, or forced).
+  bool showingOverview() const { return showing_overview_; }
+  /// Delay after the last camera move before the full cloud is drawn [ms].
+  void setStillDelay(int ms);
+
+  /// Picks the cloud point nearest to the ray through a view pixel (Qt coordinates, origin
+  /// top-left). False if no cloud point is near.
+  bool pickAt(const QPoint& viewPos, QVector3D& out);
+  /// As the measure tool does after two picks; returns the distance [m].
+  double measure(const QVector3D& a, const QVector3D& b);
+  void clearPicks();
+
+  void render();
+  /// The rendered view as an image (renders first).
+  QImage grabImage();
+  vtkRenderWindow* renderWindow() const;
+  vtkRenderer* renderer() const;
+  QVTKOpenGLNativeWidget* vtkWidget() const { return vtk_; }
+  LayerList* layerList() const { return layers_; }
+
+  static QColor colorOf(TrajectoryKind kind);
+  /// "odometry", "optimised", "corrected", "ground truth", "trajectory".
+  static QString nameOf(TrajectoryKind kind);
+
+ signals:
+  void pointPicked(const QVector3D& p);
+  void distanceMeasured(double distance_m, const QVector3D& a, const QVector3D& b);
+  /// Interaction started / the view is still again (LOD switches).
+  void lodChanged(bool overview);
+
+ private:
+  struct Impl;
+  void buildToolbar(QBoxLayout* layout);
+  void updateColoring();
+  void updateLegend();
+  void showOverview(bool overview);
+  void onClick(const QPoint& pos);
+  std::unique_ptr<Impl> d_;
+  QVTKOpenGLNativeWidget* vtk_;
+  LayerList* layers_;
+  ColorMode color_mode_ = ColorMode::Height;
+  bool time_coloring_ = false;
+  Tool tool_ = Tool::Navigate;
+  Lod lod_ = Lod::Auto;
+  bool showing_overview_ = false;
+  QVector<QVector3D> picks_;
+};
+
+}  // namespace adit::widgets

@@ -1,0 +1,114 @@
+#pragma once
+// GridMapView: a 2D occupancy grid map in world coordinates (x right, y up, metres), with
+// layers that can be shown, hidden and faded: the map's occupancy, its probability in
+// colour, another version of the map (the truth, or the map before a blast) as an
+// overlay of its occupied cells, trajectories, and keepout / speed zones when a map has
+// them. Mouse: wheel zooms about the cursor, drag pans, the measure tool drags a
+// distance; the cursor's world and cell coordinates are reported. QGraphicsView based
+// (no OpenGL), so it renders offscreen.
+
+#include <QColor>
+#include <QPointF>
+#include <QWidget>
+#include <memory>
+#include <vector>
+
+#include "engine/core/grid_map.hpp"
+#include "engine/core/trajectory.hpp"
+
+class QGraphicsScene;
+class QGraphicsView;
+class QGraphicsItem;
+class QGraphicsPixmapItem;
+class QToolButton;
+
+namespace adit::widgets {
+
+class LayerList;
+
+class GridMapView : public QWidget {
+  Q_OBJECT
+ public:
+  enum class Tool { Navigate, Measure };
+  struct Zone {
+    enum class Kind { Keepout, Speed };
+    Kind kind = Kind::Keepout;
+    std::vector<QPointF> polygon;  ///< world [m]
+    double speed_limit_kmh = 0;    ///< Speed zones
+    QString name;
+  };
+
+  explicit GridMapView(QWidget* parent = nullptr);
+  ~GridMapView() override;
+
+  /// The map (replaces the previous one; keeps the view if the extent is the same).
+  void setMap(const core::GridMap& map, const QString& name);
+  /// Another version of the map shown over it (the truth, the map before a blast).
+  void setOverlay(const core::GridMap& map, const QString& name, const QColor& colour = QColor(230, 40, 120));
+  void clearOverlay();
+  void addTrajectory(const core::Trajectory& t, const QString& name, const QColor& colour);
+  void clearTrajectories();
+  void setZones(const std::vector<Zone>& zones);
+  void clear();
+  bool hasMap() const { return map_ != nullptr; }
+  const core::GridMap* map() const { return map_.get(); }
+  QString mapName() const { return map_name_; }
+
+  /// Layer ids: "occupancy", "probability", "overlay", "trajectories", "zones".
+  QStringList layers() const;
+  void setLayerVisible(const QString& id, bool visible);
+  bool isLayerVisible(const QString& id) const;
+  void setLayerOpacity(const QString& id, double opacity);
+  double layerOpacity(const QString& id) const;
+  LayerList* layerList() const { return layerList_; }
+
+  void fitToWindow();
+  /// One map cell per screen pixel.
+  void zoomOneToOne();
+  void zoomBy(double factor);
+  double pixelsPerCell() const;
+
+  void setTool(Tool tool);
+  Tool tool() const { return tool_; }
+  /// Measures between two world points (the measure tool does this on drag) [m].
+  double measure(const QPointF& a, const QPointF& b);
+  void clearMeasurement();
+
+  QGraphicsView* view() const;
+  /// View pixel <-> world [m].
+  QPointF worldAt(const QPoint& viewPos) const;
+  QPoint viewPosOf(const QPointF& world) const;
+  /// The cell under a world point; false outside the map.
+  bool cellAt(const QPointF& world, int& cx, int& cy) const;
+  /// What the view shows, as an image.
+  QImage renderImage() const;
+
+ signals:
+  /// value: cell occupancy (0..100, -1 unknown), meaningful when inside.
+  void cursorMoved(const QPointF& world, int cellX, int cellY, int value, bool inside);
+  void measured(double distance_m);
+
+ private:
+  class View;
+  void applyLayer(const QString& id);
+  QList<QGraphicsItem*> itemsOf(const QString& id) const;
+  void addLayerRow(const QString& id, const QString& name);
+
+  QGraphicsScene* scene_;
+  View* view_;
+  LayerList* layerList_;
+  QToolButton* measureButton_;
+  std::unique_ptr<core::GridMap> map_;
+  QString map_name_;
+  QGraphicsPixmapItem* occupancy_ = nullptr;
+  QGraphicsPixmapItem* probability_ = nullptr;
+  QGraphicsPixmapItem* overlay_ = nullptr;
+  QList<QGraphicsItem*> trajectories_;
+  QList<QGraphicsItem*> zones_;
+  QList<QGraphicsItem*> measurement_;
+  QHash<QString, bool> visible_;
+  QHash<QString, double> opacity_;
+  Tool tool_ = Tool::Navigate;
+};
+
+}  // namespace adit::widgets

@@ -1,0 +1,154 @@
+#include "widgets/project_tree.hpp"
+
+#include <QApplication>
+#include <QClipboard>
+#include <QDesktopServices>
+#include <QFileInfo>
+#include <QHeaderView>
+#include <QMenu>
+#include <QUrl>
+
+#include "engine/project/project.hpp"
+#include "widgets/icons.hpp"
+
+namespace adit::widgets {
+namespace {
+
+QString q(const std::string& s) { return QString::fromStdString(s); }
+
+QIcon iconOfKind(const QString& kind) {
+  if (kind == "log") return icon("log");
+  if (kind == "cloud") return icon("cloud");
+  if (kind == "grid_map") return icon("grid");
+  if (kind == "trajectory") return icon("trajectory");
+  return icon("file");
+}
+
+QIcon iconOfStatus(project::RunStatus s) {
+  switch (s) {
+    case project::RunStatus::Succeeded: return icon("run-ok");
+    case project::RunStatus::Running: return icon("run-running");
+    case project::RunStatus::Cancelled:
+    case project::RunStatus::Interrupted: return icon("run-cancelled");
+    case project::RunStatus::Failed: return icon("run-failed");
+  }
+  return {};
+}
+
+QTreeWidgetItem* fileItem(QTreeWidgetItem* parent, const QString& path, const QString& kind, const QString& run) {
+  auto* item = new QTreeWidgetItem(parent, {QFileInfo(path).fileName()});
+  item->setData(0, ProjectTree::PathRole, path);
+  item->setData(0, ProjectTree::KindRole, kind);
+  item->setData(0, ProjectTree::RunRole, run);
+  item->setToolTip(0, path);
+  item->setIcon(0, iconOfKind(kind));
+  if (!QFileInfo::exists(path)) {
+    item->setText(0, item->text(0) + QObject::tr(" (missing)"));
+    item->setForeground(0, QBrush(Qt::gray));
+  }
+  return item;
+}
+
+}  // namespace
+
+ProjectTree::ProjectTree(QWidget* parent) : QTreeWidget(parent) {
+  setHeaderHidden(true);
+  setColumnCount(1);
+  setContextMenuPolicy(Qt::CustomContextMenu);
+  setObjectName("projectTree");
+  connect(this, &QTreeWidget::customContextMenuRequested, this, &ProjectTree::contextMenu);
+  connect(this, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem* item) {
+    const QString kind = item->data(0, KindRole).toString();
+    if (kind != "section" && !item->data(0, PathRole).toString().isEmpty())
+      emit openRequested(item->data(0, PathRole).toString(), kind);
+  });
+  connect(this, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
+    if (!item) return emit itemSelected({}, {}, {});
+    emit itemSelected(item->data(0, PathRole).toString(), item->data(0, KindRole).toString(),
+                      item->data(0, RunRole).toString());
+  });
+}
+
+void ProjectTree::setProject(const project::Project* project) {
+  project_ = project;
+  refresh();
+}
+
+QTreeWidgetItem* ProjectTree::section(const QString& name) const {
+  for (int i = 0; i < topLevelItemCount(); ++i)
+    if (topLevelItem(i)->data(0, PathRole).toString() == name) return topLevelItem(i);
+  return nullptr;
+}
+
+void ProjectTree::refresh() {
+  QSet<QString> collapsed;
+  for (int i = 0; i < topLevelItemCount(); ++i)
+    if (!topLevelItem(i)->isExpanded()) collapsed << topLevelItem(i)->data(0, PathRole).toString();
+  clear();
+  if (!project_) return;
+  const auto makeSection = [&](const QString& key, const QString& title, const char* iconName) {
+    auto* s = new QTreeWidgetItem(this, {title});
+    s->setData(0, PathRole, key);
+    s->setData(0, KindRole, "section");
+    s->setIcon(0, icon(iconName));
+    QFont f = s->font(0);
+    f.setBold(true);
+    s->setFont(0, f);
+    return s;
+  };
+  auto* logs = makeSection("logs", tr("Logs (%1)").arg(project_->logs().size()), "log");
+  for (const auto& l : project_->logs()) fileItem(logs, q(project_->absolutePath(l.path)), "log", {});
+
+  auto* runs = makeSection("runs", tr("Runs (%1)").arg(project_->runs().size()), "run-ok");
+  QList<QPair<QString, QString>> maps;  // path, run id
+  for (auto it = project_->runs().rbegin(); it != project_->runs().rend(); ++it) {
+    const project::RunRecord& r = *it;
+    const QString id = q(r.id);
+    auto* item = new QTreeWidgetItem(runs, {QString("%1 %2 — %3").arg(id, q(r.step), q(toString(r.status)))});
+    item->setData(0, PathRole, q(project_->outputFolder(r)));
+    item->setData(0, KindRole, "run");
+    item->setData(0, RunRole, id);
+    item->setIcon(0, iconOfStatus(r.status));
+    QString tip = tr("started %1").arg(q(r.started));
+    if (!r.finished.empty()) tip += tr("\nfinished %1").arg(q(r.finished));
+    if (!r.error.empty()) tip += "\n" + q(r.error);
+    item->setToolTip(0, tip);
+    for (const auto& a : project_->outputs(r)) {
+      const QString kind = q(toString(a.kind));
+      fileItem(item, q(a.path), kind, id);
+      if (a.kind == project::ArtifactKind::GridMap) maps.push_back({q(a.path), id});
+    }
+  }
+  auto* mapSection = makeSection("maps", tr("Grid maps (%1)").arg(maps.size()), "grid");
+  for (const auto& [path, id] : maps) {
+    auto* item = fileItem(mapSection, path, "grid_map", id);
+    item->setText(0, tr("%1 (run %2)").arg(item->text(0), id));
+  }
+  for (int i = 0; i < topLevelItemCount(); ++i)
+    topLevelItem(i)->setExpanded(!collapsed.contains(topLevelItem(i)->data(0, PathRole).toString()));
+}
+
+void ProjectTree::contextMenu(const QPoint& pos) {
+  QTreeWidgetItem* item = itemAt(pos);
+  if (!item) return;
+  const QString path = item->data(0, PathRole).toString();
+  const QString kind = item->data(0, KindRole).toString();
+  const QString run = item->data(0, RunRole).toString();
+  if (kind == "section") return;
+  QMenu menu(this);
+  menu.addAction(tr("Open"), this, [=] { emit openRequested(path, kind); });
+  if (kind == "grid_map")
+    menu.addAction(tr("Compare with the shown map"), this, [=] { emit openAsOverlayRequested(path); });
+  if (kind == "run") menu.addAction(tr("Run again with these parameters"), this, [=] { emit rerunRequested(run); });
+  if (kind == "log" && run.isEmpty())
+    menu.addAction(tr("Remove from project"), this, [=] { emit removeLogRequested(path); });
+  menu.addSeparator();
+  menu.addAction(tr("Copy path"), this, [=] { QApplication::clipboard()->setText(path); });
+  menu.addAction(tr("Show in file manager"), this, [=] {
+    const QFileInfo info(path);
+    QDesktopServices::openUrl(QUrl::fromLocalFile(info.isDir() ? path : info.absolutePath()));
+  });
+  menu.exec(viewport()->mapToGlobal(pos));
+}
+
+}  // namespace adit::widgets

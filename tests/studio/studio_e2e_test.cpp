@@ -45,7 +45,7 @@ class StudioE2eTest : public QObject {
   QString runFolder_;
 
  private slots:
-  void simulatingTheSampleThroughTheGuiRecordsTheRunAndShowsItsOutputs() {
+  void simulatingThenSlamThroughTheGuiRecordsTheRunsAndShowsTheirOutputs() {
     MainWindow w(MainWindow::Options{false, false});
     w.resize(1280, 800);
     w.show();
@@ -80,10 +80,23 @@ class StudioE2eTest : public QObject {
     window.save(out("e2e_window.png"));
     QVERIFY(adit::test::contentShare(window) > 0.05);
     QCOMPARE(w.errorCount(), 0);
-    // The project on disk has the run.
+    // SLAM on the log the simulation wrote, through the same Run mechanism.
+    w.action("step:slam")->trigger();
+    QVERIFY(w.stepPage()->step());
+    QCOMPARE(w.stepPage()->inputs().size(), 1);
+    QVERIFY2(w.stepPage()->inputs().at(0).endsWith("log.bag"), qPrintable(w.stepPage()->inputs().join(",")));
+    QTest::mouseClick(w.stepPage()->runButton(), Qt::LeftButton);
+    QVERIFY(w.waitForJobs(kSimTimeoutMs));
+    QCOMPARE(w.project()->runs().size(), std::size_t(2));
+    QVERIFY2(w.project()->runs()[1].status == RunStatus::Succeeded, w.project()->runs()[1].error.c_str());
+    QVERIFY(fs::exists(w.project()->outputFolder(w.project()->runs()[1]) + "/optimised.tum"));
+    QCOMPARE(w.projectTree()->section("runs")->child(0)->text(0), QString("0002 slam — succeeded"));  // newest first
+    QCOMPARE(w.errorCount(), 0);
+    // The project on disk has the runs.
     QVERIFY(w.closeProject());
     QVERIFY(w.openProject(QString::fromStdString(dir_.file("mine"))));
     QVERIFY(w.project()->runs().at(0).status == RunStatus::Succeeded);
+    QVERIFY(w.project()->runs().at(1).status == RunStatus::Succeeded);
   }
 
   void aFailingRunShowsTheEnginesMessageAndIsRecorded() {

@@ -40,6 +40,6 @@ step "LiDAR-inertial SLAM with loop closure (adit slam)"
 "$adit" slam "$log/log.bag" --out "$out/slam"
 
 step "trajectory against the ground truth (adit eval)"
-"$adit" eval --ref "$log" --est "$out/slam/optimised.tum" --out "$out/eval"
+"$adit" eval --ref "$log" --est "$out/slam/optimised.tum" --map "$out/slam/map.pcd" --out "$out/eval"
 
 step "done: results in $out"

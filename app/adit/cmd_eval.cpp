@@ -4,18 +4,20 @@
 // REF may be a simulator run folder (its ground truth and markers are used), EST an
 // `adit slam` output folder (its optimised.tum, else odometry.tum).
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <ostream>
 
 #include "app/adit/commands.hpp"
 #include "engine/eval/eval_report.hpp"
 #include "engine/eval/reference_source.hpp"
+#include "engine/io/point_cloud_file.hpp"
 #include "engine/io/trajectory_file.hpp"
 
 namespace adit::cli {
 namespace {
 
 struct EvalOptions {
-  std::string ref, est, out, markers, takeoff;
+  std::string ref, est, out, markers, takeoff, map, truth_cloud;
   eval::EvalParams params;
   std::string rpe_pairs = "reference";
   std::string marker_align = "origin";
@@ -44,6 +46,16 @@ void run(const EvalOptions& o, Streams io) {
                                             report.markers_name, report.est_name);
   } else if (!o.takeoff.empty()) {
     throw CLI::ValidationError("--takeoff", "needs markers: give --markers or a simulator run folder as --ref");
+  }
+  if (!o.map.empty()) {
+    // The map is in the estimate's frame: the APE alignment brings it into the reference's.
+    report.map_name = o.map;
+    const bool runFolder = std::filesystem::is_directory(o.ref);
+    if (o.truth_cloud.empty() && !runFolder)
+      throw CLI::ValidationError("--truth-cloud", "needed with --map unless --ref is a simulator run folder");
+    report.reference_cloud_name = !o.truth_cloud.empty() ? o.truth_cloud : o.ref + "/world_truth.pcd";
+    report.map = eval::mapAccuracy(io::readPointCloud(o.map), io::readPointCloud(report.reference_cloud_name),
+                                   report.metrics.alignment);
   }
   eval::ReportOptions ro;
   ro.per_pose = o.per_pose;
@@ -91,6 +103,11 @@ void addEvalCommand(CLI::App& app, Streams io) {
       ->check(CLI::IsMember({"origin", "none"}))
       ->capture_default_str();
   cmd->add_flag("--per-pose", o->per_pose, "Also write the per-pose errors to eval.json");
+  cmd->add_option("--map", o->map, "Also measure this 3D map (e.g. slam/map.pcd) against the true surface")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--truth-cloud", o->truth_cloud,
+                  "True surface cloud for --map (default: the run folder's world_truth.pcd)")
+      ->check(CLI::ExistingFile);
   cmd->callback([o, io] { run(*o, io); });
 }
 

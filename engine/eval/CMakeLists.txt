@@ -1,7 +1,7 @@
 # engine/eval: trajectory evaluation (APE/RPE as evo defines them, Umeyama alignment,
 # time association), the drone paper's distance-marker tables, JSON/Markdown reports.
 adit_library(adit_eval
-  SOURCES alignment.cpp association.cpp evaluation.cpp eval_report.cpp marker_file.cpp marker_table.cpp
+  SOURCES alignment.cpp association.cpp evaluation.cpp eval_report.cpp map_accuracy.cpp marker_file.cpp marker_table.cpp
           reference_source.cpp statistics.cpp trajectory_metrics.cpp
   DEPS adit_core adit_io_files
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

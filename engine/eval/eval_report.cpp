@@ -46,6 +46,14 @@ std::string rpeDeltaText(const EvalParams& p) {
   return o.str();
 }
 
+std::string mapLine(const MapAccuracy& a) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "3D map against the true surface: mean %.4f m, median %.4f m, p95 %.4f m, %.1f %% within 0.10 m "
+                "(%zu points)\n",
+                a.distance.mean, a.distance.median, a.p95, 100.0 * a.within_10cm, a.map_points);
+  return buf;
+}
 }  // namespace
 
 std::string reportJson(const EvalReport& r, const ReportOptions& options) {
@@ -108,6 +116,20 @@ std::string reportJson(const EvalReport& r, const ReportOptions& options) {
                                      {"lateral_m", last->lateral},
                                      {"vertical_m", last->vertical},
                                      {"norm_m", last->norm}};
+  }
+  if (r.map) {
+    const MapAccuracy& a = *r.map;
+    j["map_accuracy"] = {{"map", r.map_name},
+                         {"reference_cloud", r.reference_cloud_name},
+                         {"map_points", a.map_points},
+                         {"reference_points", a.reference_points},
+                         {"cap_m", a.max_distance},
+                         {"mean_m", a.distance.mean},
+                         {"median_m", a.distance.median},
+                         {"rmse_m", a.distance.rmse},
+                         {"p95_m", a.p95},
+                         {"max_m", a.distance.max},
+                         {"within_10cm", a.within_10cm}};
   }
   if (options.per_pose) {
     json stamps = json::array();
@@ -179,6 +201,7 @@ std::string reportMarkdown(const EvalReport& r) {
       o << " | " << fmt("%.3f", (row.marker_estimated - row.marker_true).norm()) << " |\n";
     }
   }
+  if (r.map) o << "\n## 3D map\n\n" << r.map_name << " against " << r.reference_cloud_name << ": " << mapLine(*r.map);
   return o.str();
 }
 
@@ -211,6 +234,7 @@ std::string reportSummary(const EvalReport& r) {
       out += "markers: no marker ahead of take-off at " + r.markers->takeoff_id + " was reached with an estimate\n";
     }
   }
+  if (r.map) out += mapLine(*r.map);
   return out;
 }
 

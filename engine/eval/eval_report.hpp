@@ -7,6 +7,7 @@
 #include <string>
 
 #include "engine/eval/evaluation.hpp"
+#include "engine/eval/map_accuracy.hpp"
 #include "engine/eval/marker_table.hpp"
 
 namespace adit::eval {
@@ -16,6 +17,8 @@ struct EvalReport {
   EvalParams params;
   TrajectoryMetrics metrics;
   std::optional<MarkerTable> markers;
+  std::string map_name, reference_cloud_name;  ///< with `map`
+  std::optional<MapAccuracy> map;              ///< the 3D map against the true surface
 };
 
 struct ReportOptions {

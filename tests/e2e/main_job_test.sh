@@ -61,6 +61,8 @@ import json
 ev = json.load(open(f"{out}/eval/eval.json"))
 rmse = ev["ape"]["translation_part"]["rmse"]
 assert rmse is not None and rmse < 0.05, f"SLAM APE rmse {rmse} m on the sample loop"
+p95 = ev["map_accuracy"]["p95_m"]
+assert p95 < 0.10, f"3D map p95 distance to the true surface {p95} m"
 slam = json.load(open(f"{out}/slam/slam.json"))
 assert slam["loop_closure"]["accepted"] >= 1, "the sample loop closes"
 print("main job round trips: OK", len(a), "poses,", n1, "points,", size0[0].decode(), "x", size0[1].decode(), "map")

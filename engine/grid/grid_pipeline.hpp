@@ -1,0 +1,44 @@
+#pragma once
+// `adit grid`: a 2D occupancy grid from a log's 2D LiDARs, by one of three methods:
+//   flattened      the paper's: the given 3D trajectory flattened (yaw kept) as odometry
+//   slice          baseline: a horizontal slice of the 3D map at the 2D LiDARs' height
+//   scan-matching  baseline: 2D correlative scan-to-map matching from wheel odometry
+// With align_to (a trajectory of the same frame, or a simulator run folder holding
+// truth_<frame>.tum) the trajectory is first brought into that frame (planar least
+// squares), so that the map can be checked against a truth map. Writes into out:
+//   map.yaml / map.pgm        trinary map_server map (0 / 100 / -1 when read back)
+//   map_prob.yaml / .png      the probability layer (scale mode)
+//   map.png                   rendering with the trajectory
+//   trajectory.tum            the trajectory the map was built from (aligned)
+//   grid.json                 summary: method, frames, coverage, beam counts, timing
+
+#include <string>
+
+#include "engine/core/progress.hpp"
+#include "engine/grid/grid_params.hpp"
+#include "engine/grid/scan_rays.hpp"
+
+namespace adit::grid {
+
+struct GridInputs {
+  std::string log;         ///< ROS1 bag
+  std::string trajectory;  ///< TUM / KITTI (not needed by scan-matching)
+  std::string align_to;    ///< empty: keep the trajectory's frame
+};
+
+struct GridSummary {
+  std::string method, base_frame;
+  std::size_t scans_total = 0, scans_mapped = 0, scans_uncovered = 0;
+  BeamCounts beams;
+  double coverage = 0;       ///< share of scans the trajectory covered
+  double mapping_s = 0;      ///< [s] wall time of ray generation + mapping (no log reading)
+  double beams_per_s = 0;    ///< beams (hits + max-range) per second of mapping_s
+  double align_rmse = -1;    ///< [m], -1 without alignment
+  int width = 0, height = 0;
+};
+
+/// Throws core::Error for unusable input (naming the file and what is wrong), before
+/// anything is written when it can tell early (coverage, frames, topics).
+GridSummary runGrid(const GridInputs& in, const GridParams& p, const std::string& outDir, core::Progress& progress);
+
+}  // namespace adit::grid

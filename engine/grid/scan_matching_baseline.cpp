@@ -1,0 +1,145 @@
+#include "engine/grid/scan_matching_baseline.hpp"
+
+#include <cmath>
+#include <map>
+
+#include "engine/core/error.hpp"
+#include "engine/grid/correlative_matcher.hpp"
+#include "engine/grid/occupancy_mapper.hpp"
+#include "engine/grid/scan_rays.hpp"
+#include "engine/io/bag_reader.hpp"
+
+namespace adit::grid {
+namespace {
+
+std::string odometryTopic(const io::LogReader& log, const std::string& wanted) {
+  if (!wanted.empty()) {
+    if (!log.topic(wanted)) throw core::Error(log.path(), "topic '" + wanted + "'", "no such topic in the log");
+    return wanted;
+  }
+  for (const auto& t : log.topicsOfKind(io::MessageKind::Odometry))
+    if (t.find("ground_truth") == std::string::npos) return t;
+  throw core::Error(log.path(), "", "the log has no wheel odometry (nav_msgs/Odometry) topic for scan matching");
+}
+
+struct LastScan {
+  core::LaserScan2D scan;
+  core::Pose2 odom0, odom1;  // odometry at the first and last beam
+  bool valid = false;
+};
+
+// End points of a scan in the body frame at time `at` (odometry pose odomAt).
+void bodyPoints(const LastScan& s, const core::Pose2& mount, const core::Pose2& odomAt, const MappingParams& mp,
+                int stride, std::vector<Eigen::Vector2d>& out) {
+  MappingParams q = mp;
+  q.beam_stride = stride;
+  std::vector<Ray> rays;
+  BeamCounts c;
+  scanRays(s.scan, core::between(odomAt, s.odom0) * mount, core::between(odomAt, s.odom1) * mount, q, rays, c);
+  for (const Ray& r : rays)
+    if (r.hit) out.push_back(r.end);
+}
+
+}  // namespace
+
+ScanMatchingResult runScanMatching(const io::LogReader& log, const std::vector<std::string>& laserTopics,
+                                   const MappingParams& mapping, const MatchingParams& p, core::Progress& progress) {
+  ScanMatchingResult out;
+  out.odom_topic = odometryTopic(log, p.odom_topic);
+  std::vector<core::StampedPose> odomPoses;
+  {
+    io::LogStream s = log.stream({out.odom_topic});
+    while (auto r = s.next()) {
+      const auto& o = std::get<core::OdometrySample>(r->message);
+      out.body_frame = o.child_frame_id;
+      if (!odomPoses.empty() && o.stamp <= odomPoses.back().stamp) continue;
+      odomPoses.push_back({o.stamp, core::toPose3(core::toPose2(o.pose))});
+    }
+  }
+  if (odomPoses.size() < 2) throw core::Error(log.path(), "topic '" + out.odom_topic + "'", "fewer than two odometry messages");
+  const core::Trajectory odom(std::move(odomPoses));
+  const core::TransformTree tree = log.staticTransforms();
+  std::map<std::string, core::Pose2> mounts;
+  for (const auto& t : laserTopics) {
+    const std::string& f = log.topic(t)->frame_id;
+    if (!tree.hasFrame(f) || !tree.hasFrame(out.body_frame) || tree.rootOf(f) != tree.rootOf(out.body_frame))
+      throw core::Error(log.path(), "/tf_static",
+                        "no static transform from the odometry frame '" + out.body_frame + "' to the 2D LiDAR frame '" +
+                            f + "'");
+    mounts[t] = core::toPose2(tree.lookup(out.body_frame, f));
+  }
+
+  OccupancyMapper map(mapping);
+  std::map<std::string, LastScan> last;
+  std::vector<std::pair<core::Stamp, core::Pose2>> corrections;  // map <- odom at each match
+  core::Pose2 correction;                                       // identity: the map frame starts as odom
+  core::Pose2 lastOdom;
+  bool started = false;
+  double scoreSum = 0;
+  io::LogStream stream = log.stream(laserTopics);
+  progress.begin("2D scan matching", static_cast<std::int64_t>(stream.total()), "scans");
+  std::vector<Eigen::Vector2d> pts;
+  std::vector<Ray> rays;
+  while (auto r = stream.next()) {
+    progress.advance();
+    progress.throwIfCancelled();
+    LastScan s;
+    s.scan = std::get<core::LaserScan2D>(r->message);
+    const auto o0 = odom.at(s.scan.stamp), o1 = odom.at(scanEnd(s.scan));
+    if (!o0 || !o1) continue;
+    s.odom0 = core::toPose2(*o0), s.odom1 = core::toPose2(*o1), s.valid = true;
+    last[r->topic] = s;
+    const core::Pose2 d = core::between(lastOdom, s.odom0);
+    const double rad = p.update_angle_deg * M_PI / 180.0;
+    if (started && std::hypot(d.x, d.y) < p.update_distance && std::abs(d.yaw) < rad) continue;
+    // Points of the newest scan of every laser, in the body frame now.
+    pts.clear();
+    for (const auto& [topic, ls] : last)
+      if (ls.valid && std::abs((ls.scan.stamp - s.scan.stamp).seconds()) < 0.2)
+        bodyPoints(ls, mounts[topic], s.odom0, mapping, p.beam_stride, pts);
+    const core::Pose2 predicted = correction * s.odom0;
+    core::Pose2 pose = predicted;
+    if (started) {
+      const MatchResult m = matchScan(map, pts, predicted, p);
+      if (m.matched) {
+        pose = m.pose;
+        ++out.matches;
+        scoreSum += m.score;
+      } else {
+        ++out.unmatched;
+      }
+    }
+    correction = pose * s.odom0.inverse();
+    corrections.emplace_back(s.scan.stamp, correction);
+    for (const auto& [topic, ls] : last) {
+      if (!ls.valid || std::abs((ls.scan.stamp - s.scan.stamp).seconds()) >= 0.2) continue;
+      rays.clear();
+      BeamCounts c;
+      scanRays(ls.scan, correction * ls.odom0 * mounts[topic], correction * ls.odom1 * mounts[topic], mapping, rays, c);
+      map.insert(rays);
+    }
+    lastOdom = s.odom0;
+    started = true;
+  }
+  if (corrections.empty()) throw core::Error(log.path(), "", "no laser scan falls inside the odometry's time span");
+  out.mean_score = out.matches ? scoreSum / static_cast<double>(out.matches) : 0.0;
+  // The body trajectory: odometry with the corrections interpolated between matches.
+  std::vector<core::StampedPose> body;
+  std::size_t k = 0;
+  for (const auto& sp : odom.poses()) {
+    while (k + 1 < corrections.size() && corrections[k + 1].first <= sp.stamp) ++k;
+    core::Pose2 c = corrections[k].second;
+    if (k + 1 < corrections.size() && sp.stamp > corrections[k].first) {
+      const auto& [ta, ca] = corrections[k];
+      const auto& [tb, cb] = corrections[k + 1];
+      const double f = (sp.stamp - ta).seconds() / (tb - ta).seconds();
+      c = core::Pose2(ca.x + f * (cb.x - ca.x), ca.y + f * (cb.y - ca.y), ca.yaw + f * core::wrapAngle(cb.yaw - ca.yaw));
+    }
+    body.push_back({sp.stamp, core::toPose3(c * core::toPose2(sp.pose))});
+  }
+  out.body = core::Trajectory(std::move(body));
+  progress.finish();
+  return out;
+}
+
+}  // namespace adit::grid

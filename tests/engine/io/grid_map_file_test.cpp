@@ -6,9 +6,11 @@
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
+#include "tests/support/error_text.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace adit;
+using adit::test::errorOf;
 using adit::test::TempDir;
 using adit::test::writeText;
 using Rows = std::vector<std::vector<int>>;
@@ -16,16 +18,6 @@ using Rows = std::vector<std::vector<int>>;
 namespace {
 
 const std::string kMaps = std::string(ADIT_TEST_DATA_DIR) + "/maps/";
-
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const core::Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
 
 // The cells as the image shows them: first row = highest y.
 Rows topDown(const core::GridMap& m) {

@@ -6,25 +6,13 @@
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
+#include "tests/support/error_text.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace adit;
+using adit::test::errorOf;
 using adit::test::TempDir;
 using adit::test::writeText;
-
-namespace {
-
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const core::Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
-
-}  // namespace
 
 TEST(Pgm, P5RoundTripKeepsSizeMaxvalAndPixels) {
   TempDir dir;

@@ -108,14 +108,11 @@ std::vector<Eigen::Vector3d> Odometry::preprocess(const core::LidarScan& scan, s
     pts.push_back(p);
     t.push_back(scan.points[i].time_offset);
   }
-  const std::vector<Eigen::Vector3d> kept = voxelDownsample(pts, params_.scan_voxel);
-  // voxelDownsample keeps the first point of each voxel in order: recover their times.
+  std::vector<Eigen::Vector3d> kept;
   times.clear();
-  times.reserve(kept.size());
-  std::size_t j = 0;
-  for (const auto& k : kept) {
-    while (j < pts.size() && pts[j] != k) ++j;
-    times.push_back(j < t.size() ? t[j] : 0.0);
+  for (std::size_t i : voxelDownsampleIndices(pts, params_.scan_voxel)) {
+    kept.push_back(pts[i]);
+    times.push_back(t[i]);
   }
   return kept;
 }

@@ -83,20 +83,27 @@ std::size_t VoxelMap::memoryBytes() const {
          cells_.bucket_count() * sizeof(void*);
 }
 
-std::vector<Eigen::Vector3d> voxelDownsample(const std::vector<Eigen::Vector3d>& points, double voxel) {
+std::vector<std::size_t> voxelDownsampleIndices(const std::vector<Eigen::Vector3d>& points, double voxel) {
   struct KeyHash {
     std::size_t operator()(std::int64_t k) const { return static_cast<std::size_t>(k * 0x9E3779B97F4A7C15ULL); }
   };
   std::unordered_set<std::int64_t, KeyHash> seen;
   seen.reserve(points.size());
-  std::vector<Eigen::Vector3d> out;
+  std::vector<std::size_t> kept;
   const double inv = 1.0 / voxel;
-  for (const auto& p : points) {
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3d& p = points[i];
     const auto x = static_cast<std::int64_t>(std::floor(p.x() * inv)) & 0x1FFFFF;
     const auto y = static_cast<std::int64_t>(std::floor(p.y() * inv)) & 0x1FFFFF;
     const auto z = static_cast<std::int64_t>(std::floor(p.z() * inv)) & 0x1FFFFF;
-    if (seen.insert((x << 42) | (y << 21) | z).second) out.push_back(p);
+    if (seen.insert((x << 42) | (y << 21) | z).second) kept.push_back(i);
   }
+  return kept;
+}
+
+std::vector<Eigen::Vector3d> voxelDownsample(const std::vector<Eigen::Vector3d>& points, double voxel) {
+  std::vector<Eigen::Vector3d> out;
+  for (std::size_t i : voxelDownsampleIndices(points, voxel)) out.push_back(points[i]);
   return out;
 }
 

@@ -56,5 +56,7 @@ class VoxelMap {
 
 /// Voxel-grid downsampling: one point per cell (the first seen), order kept.
 std::vector<Eigen::Vector3d> voxelDownsample(const std::vector<Eigen::Vector3d>& points, double voxel);
+/// The same, as indices of the kept points.
+std::vector<std::size_t> voxelDownsampleIndices(const std::vector<Eigen::Vector3d>& points, double voxel);
 
 }  // namespace adit::lio

@@ -23,6 +23,12 @@ Eigen::Matrix3d levelling(const Eigen::Vector3d& meanAcc) {
 
 }  // namespace
 
+core::Stamp scanEndTime(const core::LidarScan& scan) {
+  double maxOffset = 0;
+  for (const auto& p : scan.points) maxOffset = std::max(maxOffset, static_cast<double>(p.time_offset));
+  return scan.stamp + core::Duration::fromSeconds(maxOffset);
+}
+
 Odometry::Odometry(const OdometryParams& params, const core::Pose3& T_imu_lidar, const core::Pose3& T_imu_base)
     : params_(params),
       T_imu_lidar_(T_imu_lidar),
@@ -119,9 +125,7 @@ std::vector<Eigen::Vector3d> Odometry::preprocess(const core::LidarScan& scan, s
 
 std::optional<ScanResult> Odometry::addScan(const core::LidarScan& scan) {
   const auto wallStart = std::chrono::steady_clock::now();
-  double maxOffset = 0;
-  for (const auto& p : scan.points) maxOffset = std::max(maxOffset, static_cast<double>(p.time_offset));
-  const core::Stamp end = scan.stamp + core::Duration::fromSeconds(maxOffset);
+  const core::Stamp end = scanEndTime(scan);
 
   if (!initialised_ && !initialise(end)) {
     ++skipped_.before_init;

@@ -38,6 +38,9 @@ struct SkipCounts {
   std::size_t imu_backwards = 0;   ///< IMU samples older than the previous one
 };
 
+/// The time of a scan's last point: the instant its pose refers to after deskewing.
+core::Stamp scanEndTime(const core::LidarScan& scan);
+
 class Odometry {
  public:
   /// T_imu_lidar: the LiDAR in the IMU frame; T_imu_base: the output body in the IMU frame.

@@ -189,9 +189,7 @@ SlamSummary runSlam(const std::string& logPath, const SlamParams& params, const 
     // A scan waits until the IMU has passed its end (or there is no IMU).
     while (!pending.empty()) {
       const core::LidarScan& s = pending.front();
-      double maxOffset = 0;
-      for (const auto& p : s.points) maxOffset = std::max(maxOffset, static_cast<double>(p.time_offset));
-      const core::Stamp end = s.stamp + core::Duration::fromSeconds(maxOffset);
+      const core::Stamp end = scanEndTime(s);
       const auto latest = odo.latestImu();
       if (op.use_imu && (!latest || *latest < end)) break;
       handle(s);

@@ -4,7 +4,8 @@
 # Today: simulate the sample log (cached in the build tree by scenario content), describe
 # it with `adit info`, take every file format through a round trip (bag odometry -> TUM ->
 # KITTI -> TUM, bag scan -> PCD -> PLY -> PCD, true map -> scale -> trinary), run
-# LiDAR-inertial SLAM on it and evaluate the trajectory against the ground truth.
+# LiDAR-inertial SLAM on it and evaluate the trajectory against the ground truth, build the
+# 2D grid map from the flattened trajectory and check it against the true map.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=$1
@@ -41,5 +42,11 @@ step "LiDAR-inertial SLAM with loop closure (adit slam)"
 
 step "trajectory against the ground truth (adit eval)"
 "$adit" eval --ref "$log" --est "$out/slam/optimised.tum" --map "$out/slam/map.pcd" --out "$out/eval"
+
+step "2D occupancy grid from the flattened SLAM trajectory (adit grid), aligned to the simulator's frame"
+"$adit" grid "$log/log.bag" --trajectory "$out/slam/optimised.tum" --align-to "$log" --out "$out/grid"
+
+step "grid map against the true map (adit mapcheck)"
+"$adit" mapcheck "$out/grid/map.yaml" --truth "$log/truth_map.yaml" --out "$out/mapcheck"
 
 step "done: results in $out"

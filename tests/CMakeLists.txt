@@ -41,3 +41,4 @@ adit_gtest(adit_lio_tests lio DEPS adit_lio adit_sim adit_simulator adit_io_ros 
 if(ADIT_BUILD_GUI)
   add_subdirectory(widgets)
 endif()
+adit_gtest(adit_grid_tests grid DEPS adit_grid adit_io_ros adit_io_files adit_test_sample_logs)

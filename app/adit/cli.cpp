@@ -17,6 +17,8 @@ int runCli(int argc, const char* const* argv, Streams io) {
   addSimulateCommand(app, io);
   addEvalCommand(app, io);
   addSlamCommand(app, io);
+  addGridCommand(app, io);
+  addMapcheckCommand(app, io);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version

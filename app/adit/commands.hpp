@@ -22,6 +22,8 @@ void addExportCommand(CLI::App& app, Streams io);
 void addSimulateCommand(CLI::App& app, Streams io);
 void addEvalCommand(CLI::App& app, Streams io);
 void addSlamCommand(CLI::App& app, Streams io);
+void addGridCommand(CLI::App& app, Streams io);
+void addMapcheckCommand(CLI::App& app, Streams io);
 
 /// Parses and runs. Exit codes: 0 ok, 1 bad input, 2 usage error.
 int runCli(int argc, const char* const* argv, Streams io);

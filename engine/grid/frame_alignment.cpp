@@ -15,8 +15,9 @@ PlanarAlignment alignPlanar(const core::Trajectory& est, const core::Trajectory&
       b.push_back(r->translation().head<2>());
     }
   if (a.size() < 3)
-    throw core::Error(refName, "", "overlaps the trajectory at " + std::to_string(a.size()) +
-                                       " stamps; at least 3 are needed to align the map to it");
+    throw core::Error(refName, "",
+                      "overlaps the trajectory at " + std::to_string(a.size()) +
+                          " stamps; at least 3 are needed to align the map to it");
   Eigen::Vector2d ma = Eigen::Vector2d::Zero(), mb = Eigen::Vector2d::Zero();
   for (std::size_t i = 0; i < a.size(); ++i) ma += a[i], mb += b[i];
   ma /= static_cast<double>(a.size()), mb /= static_cast<double>(a.size());

@@ -16,8 +16,8 @@ struct PoseChainParams {
   std::string laser_topics;      ///< comma-separated LaserScan topics (empty: every LaserScan topic)
   std::string joint_topic;       ///< JointState topic (empty: the first one, if the lasers need a joint)
   std::string joint_name = "articulation_joint";  ///< joint between the trajectory's body and the lasers' body
-  double max_gap = 0.5;          ///< [s] longest gap between trajectory poses that is interpolated
-  double min_coverage = 0.95;    ///< share of scans the trajectory must cover (0: map whatever is covered)
+  double max_gap = 0.5;                           ///< [s] longest gap between trajectory poses that is interpolated
+  double min_coverage = 0.95;  ///< share of scans the trajectory must cover (0: map whatever is covered)
 
   template <class V>
   void visit(V& v) {
@@ -36,12 +36,13 @@ struct MappingParams {
   double p_miss = 0.4;       ///< occupancy probability a beam passing through adds
   double p_min = 0.12;       ///< clamping of the cell probability
   double p_max = 0.97;
-  double max_range = 40;     ///< [m] returns farther than this (and max-range beams) only clear, up to here
-  double min_range = 0;      ///< [m] closer returns are skipped (0: the scan's range_min)
-  int beam_stride = 1;       ///< use every n-th beam
-  double occupied_thresh = 0.65;  ///< written map: p above -> occupied
-  double free_thresh = 0.25;      ///< written map: p below -> free
-  bool tilt_projection = false;   ///< project beams through the full 3D pose (roll, pitch) instead of flattening
+  double max_range = 40;            ///< [m] returns farther than this (and max-range beams) only clear, up to here
+  double min_range = 0;             ///< [m] closer returns are skipped (0: the scan's range_min)
+  int beam_stride = 1;              ///< use every n-th beam
+  double occupied_thresh = 0.65;    ///< written map: p above -> occupied
+  double free_thresh = 0.25;        ///< written map: p below -> free
+  bool tilt_projection = false;     ///< project beams through the full 3D pose (roll, pitch) instead of flattening
+  bool near_field_thinning = true;  ///< near the sensor, where beams are denser than cells, clear with fewer beams
 
   template <class V>
   void visit(V& v) {
@@ -56,6 +57,7 @@ struct MappingParams {
     v.field("occupied_thresh", occupied_thresh, {"", "written map: occupied above", 0.5, 1});
     v.field("free_thresh", free_thresh, {"", "written map: free below", 0, 0.5});
     v.field("tilt_projection", tilt_projection, {"", "use roll and pitch to project beams (not the paper's)"});
+    v.field("near_field_thinning", near_field_thinning, {"", "clear near the sensor with fewer beams (faster)"});
   }
 };
 
@@ -75,16 +77,16 @@ struct SliceParams {
 };
 
 struct MatchingParams {
-  std::string odom_topic;            ///< Odometry topic (empty: the first one that is not ground truth)
-  double update_distance = 0.2;      ///< [m] odometry travel between matched scans
-  double update_angle_deg = 5;       ///< odometry rotation between matched scans
-  double search_xy = 0.4;            ///< [m] half-width of the translation window
-  double search_angle_deg = 4;       ///< half-width of the rotation window
-  double coarse_resolution = 0.2;    ///< [m] cell of the coarse (max-pooled) level
-  double angle_step_deg = 0.25;      ///< rotation step of the fine level
-  double sigma = 0.05;               ///< [m] likelihood field width
-  int beam_stride = 2;               ///< beams used for matching
-  double local_radius = 25;          ///< [m] of the map window matched against
+  std::string odom_topic;          ///< Odometry topic (empty: the first one that is not ground truth)
+  double update_distance = 0.2;    ///< [m] odometry travel between matched scans
+  double update_angle_deg = 5;     ///< odometry rotation between matched scans
+  double search_xy = 0.4;          ///< [m] half-width of the translation window
+  double search_angle_deg = 4;     ///< half-width of the rotation window
+  double coarse_resolution = 0.2;  ///< [m] cell of the coarse (max-pooled) level
+  double angle_step_deg = 0.25;    ///< rotation step of the fine level
+  double sigma = 0.05;             ///< [m] likelihood field width
+  int beam_stride = 2;             ///< beams used for matching
+  double local_radius = 25;        ///< [m] of the map window matched against
 
   template <class V>
   void visit(V& v) {

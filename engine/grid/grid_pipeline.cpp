@@ -93,8 +93,7 @@ GridSummary runGrid(const GridInputs& in, const GridParams& p, const std::string
   if (p.method == "slice") {
     const std::string cloudPath =
         !p.slice.cloud.empty() ? p.slice.cloud : (fs::path(in.trajectory).parent_path() / "map.pcd").string();
-    if (!fs::exists(cloudPath))
-      throw core::Error(cloudPath, "", "no 3D map for the slice baseline (give slice.cloud)");
+    if (!fs::exists(cloudPath)) throw core::Error(cloudPath, "", "no 3D map for the slice baseline (give slice.cloud)");
     const core::PointCloud cloud = io::readPointCloud(cloudPath);
     // The slice height: the front laser's height at the trajectory's first pose, in the
     // trajectory's (and the cloud's) frame; the alignment keeps z.
@@ -138,7 +137,8 @@ GridSummary runGrid(const GridInputs& in, const GridParams& p, const std::string
     sum.coverage = sum.scans_total ? static_cast<double>(sum.scans_mapped) / static_cast<double>(sum.scans_total) : 0;
     if (sum.scans_mapped == 0 || sum.coverage + 1e-9 < p.chain.min_coverage) {
       char buf[200];
-      std::snprintf(buf, sizeof buf, "covers %zu of the log's %zu 2D scans (%.0f %%); allow a partial map with --partial",
+      std::snprintf(buf, sizeof buf,
+                    "covers %zu of the log's %zu 2D scans (%.0f %%); allow a partial map with --partial",
                     sum.scans_mapped, sum.scans_total, 100 * sum.coverage);
       throw core::Error(trajName, "", buf);
     }
@@ -165,17 +165,22 @@ GridSummary runGrid(const GridInputs& in, const GridParams& p, const std::string
   j["trajectory"] = trajName;
   j["frames"] = {{"trajectory", sum.base_frame}, {"joint", chain.usesJoint() ? p.chain.joint_name : ""}};
   j["lasers"] = topics;
-  j["alignment"] = in.align_to.empty() ? nlohmann::json(nullptr)
-                                       : nlohmann::json{{"to", in.align_to}, {"x", A.x}, {"y", A.y}, {"yaw", A.yaw},
-                                                        {"rmse", sum.align_rmse}};
-  j["scans"] = {{"total", sum.scans_total}, {"mapped", sum.scans_mapped}, {"uncovered", sum.scans_uncovered},
+  j["alignment"] =
+      in.align_to.empty()
+          ? nlohmann::json(nullptr)
+          : nlohmann::json{{"to", in.align_to}, {"x", A.x}, {"y", A.y}, {"yaw", A.yaw}, {"rmse", sum.align_rmse}};
+  j["scans"] = {{"total", sum.scans_total},
+                {"mapped", sum.scans_mapped},
+                {"uncovered", sum.scans_uncovered},
                 {"coverage", sum.coverage}};
   j["beams"] = {{"hits", sum.beams.hits},
                 {"max_range", sum.beams.max_range},
                 {"non_finite_skipped", sum.beams.non_finite},
                 {"too_close_skipped", sum.beams.too_close}};
   j["timing"] = {{"mapping_s", sum.mapping_s}, {"beams_per_s", sum.beams_per_s}};
-  j["map"] = {{"width", map.width}, {"height", map.height}, {"resolution", map.resolution},
+  j["map"] = {{"width", map.width},
+              {"height", map.height},
+              {"resolution", map.resolution},
               {"origin", {map.origin.x, map.origin.y, 0.0}}};
   core::writeFileAtomic(outDir + "/grid.json", j.dump(2) + "\n");
   progress.finish();

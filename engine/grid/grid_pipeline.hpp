@@ -30,10 +30,10 @@ struct GridSummary {
   std::string method, base_frame;
   std::size_t scans_total = 0, scans_mapped = 0, scans_uncovered = 0;
   BeamCounts beams;
-  double coverage = 0;       ///< share of scans the trajectory covered
-  double mapping_s = 0;      ///< [s] wall time of ray generation + mapping (no log reading)
-  double beams_per_s = 0;    ///< beams (hits + max-range) per second of mapping_s
-  double align_rmse = -1;    ///< [m], -1 without alignment
+  double coverage = 0;     ///< share of scans the trajectory covered
+  double mapping_s = 0;    ///< [s] wall time of ray generation + mapping (no log reading)
+  double beams_per_s = 0;  ///< beams (hits + max-range) per second of mapping_s
+  double align_rmse = -1;  ///< [m], -1 without alignment
   int width = 0, height = 0;
 };
 

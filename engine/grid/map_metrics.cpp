@@ -30,8 +30,9 @@ Canvas paint(const core::GridMap& map, const core::GridMap& truth, const Metrics
     throw core::Error(name, "", "empty map");
   const double res = truth.resolution;
   if (std::abs(map.resolution - res) > 1e-9 * res)
-    throw core::Error(name, "resolution", "is " + std::to_string(map.resolution) + " m, the truth's " +
-                                              std::to_string(res) + " m (resample one of them first)");
+    throw core::Error(name, "resolution",
+                      "is " + std::to_string(map.resolution) + " m, the truth's " + std::to_string(res) +
+                          " m (resample one of them first)");
   const double fx = (map.origin.x - truth.origin.x) / res, fy = (map.origin.y - truth.origin.y) / res;
   const int ox = static_cast<int>(std::lround(fx)), oy = static_cast<int>(std::lround(fy));
   if (std::abs(fx - ox) > 0.01 || std::abs(fy - oy) > 0.01 || std::abs(map.origin.yaw) > 1e-9 ||

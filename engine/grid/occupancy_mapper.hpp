@@ -45,12 +45,21 @@ class OccupancyMapper {
     return static_cast<std::size_t>(gy - oy_) * static_cast<std::size_t>(w_) + static_cast<std::size_t>(gx - ox_);
   }
 
+  // 4 bytes a cell, so that a ray's traversal touches few cache lines: log-odds in fixed
+  // point (kScale per unit) and the last scan that changed the cell (0 = never observed;
+  // renumbered when the 16-bit counter wraps).
+  struct Cell {
+    std::int16_t l = 0;
+    std::uint16_t s = 0;
+  };
+  static constexpr float kScale = 4096.f;
+  void nextScan();
+
   double res_;
-  float l_hit_, l_miss_, l_min_, l_max_;
+  std::int16_t l_hit_, l_miss_, l_min_, l_max_;
   int ox_ = 0, oy_ = 0, w_ = 0, h_ = 0;  // global index of the storage's cell (0, 0), and its size
-  std::vector<float> log_odds_;
-  std::vector<std::uint32_t> stamp_;  // last scan that changed the cell; 0 = never observed
-  std::uint32_t scan_ = 0;
+  std::vector<Cell> cells_;
+  std::uint16_t scan_ = 0;
   std::size_t updates_ = 0;
 };
 

@@ -130,7 +130,8 @@ double PoseChain::jointAngle(core::Stamp t) const {
 core::Pose3 PoseChain::baseFromLaser(const std::string& laserFrame, core::Stamp t) const {
   const auto it = mounts_.find(laserFrame);
   if (it == mounts_.end())
-    throw core::Error(log_path_, "frame '" + laserFrame + "'", "a scan names a frame that the topics' first scans did not");
+    throw core::Error(log_path_, "frame '" + laserFrame + "'",
+                      "a scan names a frame that the topics' first scans did not");
   const Mount& m = it->second;
   if (!m.via_joint) return m.base_from_laser;
   return base_from_joint_ * core::makePose3(0, 0, 0, 0, 0, jointAngle(t)) * m.child_from_laser;
@@ -139,8 +140,8 @@ core::Pose3 PoseChain::baseFromLaser(const std::string& laserFrame, core::Stamp 
 std::optional<core::Pose3> PoseChain::basePose(core::Stamp t) const {
   const auto& ps = trajectory_.poses();
   if (t < ps.front().stamp || t > ps.back().stamp) return std::nullopt;
-  const auto it = std::lower_bound(ps.begin(), ps.end(), t,
-                                   [](const core::StampedPose& p, core::Stamp s) { return p.stamp < s; });
+  const auto it =
+      std::lower_bound(ps.begin(), ps.end(), t, [](const core::StampedPose& p, core::Stamp s) { return p.stamp < s; });
   if (it->stamp == t) return it->pose;
   const auto& b = *it;
   const auto& a = *(it - 1);

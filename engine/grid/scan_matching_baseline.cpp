@@ -56,23 +56,24 @@ ScanMatchingResult runScanMatching(const io::LogReader& log, const std::vector<s
       odomPoses.push_back({o.stamp, core::toPose3(core::toPose2(o.pose))});
     }
   }
-  if (odomPoses.size() < 2) throw core::Error(log.path(), "topic '" + out.odom_topic + "'", "fewer than two odometry messages");
+  if (odomPoses.size() < 2)
+    throw core::Error(log.path(), "topic '" + out.odom_topic + "'", "fewer than two odometry messages");
   const core::Trajectory odom(std::move(odomPoses));
   const core::TransformTree tree = log.staticTransforms();
   std::map<std::string, core::Pose2> mounts;
   for (const auto& t : laserTopics) {
     const std::string& f = log.topic(t)->frame_id;
     if (!tree.hasFrame(f) || !tree.hasFrame(out.body_frame) || tree.rootOf(f) != tree.rootOf(out.body_frame))
-      throw core::Error(log.path(), "/tf_static",
-                        "no static transform from the odometry frame '" + out.body_frame + "' to the 2D LiDAR frame '" +
-                            f + "'");
+      throw core::Error(
+          log.path(), "/tf_static",
+          "no static transform from the odometry frame '" + out.body_frame + "' to the 2D LiDAR frame '" + f + "'");
     mounts[t] = core::toPose2(tree.lookup(out.body_frame, f));
   }
 
   OccupancyMapper map(mapping);
   std::map<std::string, LastScan> last;
   std::vector<std::pair<core::Stamp, core::Pose2>> corrections;  // map <- odom at each match
-  core::Pose2 correction;                                       // identity: the map frame starts as odom
+  core::Pose2 correction;                                        // identity: the map frame starts as odom
   core::Pose2 lastOdom;
   bool started = false;
   double scoreSum = 0;
@@ -133,7 +134,8 @@ ScanMatchingResult runScanMatching(const io::LogReader& log, const std::vector<s
       const auto& [ta, ca] = corrections[k];
       const auto& [tb, cb] = corrections[k + 1];
       const double f = (sp.stamp - ta).seconds() / (tb - ta).seconds();
-      c = core::Pose2(ca.x + f * (cb.x - ca.x), ca.y + f * (cb.y - ca.y), ca.yaw + f * core::wrapAngle(cb.yaw - ca.yaw));
+      c = core::Pose2(ca.x + f * (cb.x - ca.x), ca.y + f * (cb.y - ca.y),
+                      ca.yaw + f * core::wrapAngle(cb.yaw - ca.yaw));
     }
     body.push_back({sp.stamp, core::toPose3(c * core::toPose2(sp.pose))});
   }

@@ -3,7 +3,9 @@
 // interpolated between the poses at the first and the last beam (the scan's sweep), and
 // becomes an origin, an end point and whether the end is a return (mark) or only the
 // limit of free space (a max-range beam: clear, mark nothing). NaN / -Inf ranges and
-// returns closer than the minimum range are skipped and counted.
+// returns closer than the minimum range are skipped and counted. With near-field
+// thinning, a ray's origin moves out along the beam to where its neighbours thin out
+// (each cell near the sensor is still crossed by some beam; see scan_rays.cpp).
 
 #include <Eigen/Core>
 #include <cstddef>
@@ -33,10 +35,10 @@ struct BeamCounts {
 core::Stamp scanEnd(const core::LaserScan2D& scan);
 
 /// Flattened: poses in the plane (the paper's method).
-void scanRays(const core::LaserScan2D& scan, const core::Pose2& first, const core::Pose2& last,
-              const MappingParams& p, std::vector<Ray>& rays, BeamCounts& counts);
+void scanRays(const core::LaserScan2D& scan, const core::Pose2& first, const core::Pose2& last, const MappingParams& p,
+              std::vector<Ray>& rays, BeamCounts& counts);
 /// Tilted: each beam in the laser's 3D plane, projected to the map plane (end point's x, y).
-void scanRays(const core::LaserScan2D& scan, const core::Pose3& first, const core::Pose3& last,
-              const MappingParams& p, std::vector<Ray>& rays, BeamCounts& counts);
+void scanRays(const core::LaserScan2D& scan, const core::Pose3& first, const core::Pose3& last, const MappingParams& p,
+              std::vector<Ray>& rays, BeamCounts& counts);
 
 }  // namespace adit::grid

@@ -1,6 +1,7 @@
 #include "engine/project/steps.hpp"
 
 #include "engine/core/error.hpp"
+#include "engine/project/grid_step.hpp"
 #include "engine/project/simulate_step.hpp"
 #include "engine/project/slam_step.hpp"
 
@@ -8,7 +9,7 @@ namespace adit::project {
 
 const std::vector<Step>& steps() {
   // grid, localize, correct and merge join here as their engine modules land.
-  static const std::vector<Step> registry = {makeSimulateStep(), makeSlamStep()};
+  static const std::vector<Step> registry = {makeSimulateStep(), makeSlamStep(), makeGridStep()};
   return registry;
 }
 

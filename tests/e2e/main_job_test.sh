@@ -65,5 +65,13 @@ p95 = ev["map_accuracy"]["p95_m"]
 assert p95 < 0.10, f"3D map p95 distance to the true surface {p95} m"
 slam = json.load(open(f"{out}/slam/slam.json"))
 assert slam["loop_closure"]["accepted"] >= 1, "the sample loop closes"
+mc = json.load(open(f"{out}/mapcheck/mapcheck.json"))
+# rp_loop_60s has a 4 m floor rise and leaning walls: the tilted 2D LiDAR plane is not the
+# truth map's slice, so the bounds are what the true trajectory gives there (about 0.07 m
+# mean, 0.2 m p95, omega 0.994), with a margin.
+assert mc["wall_distance"]["mean"] < 0.09, mc["wall_distance"]
+assert mc["wall_distance"]["p95"] < 0.3, mc["wall_distance"]
+assert mc["omega"]["value"] > 0.98, mc["omega"]
+assert mc["recall"] > 0.65 and mc["precision"] > 0.55, (mc["precision"], mc["recall"])
 print("main job round trips: OK", len(a), "poses,", n1, "points,", size0[0].decode(), "x", size0[1].decode(), "map")
 PY

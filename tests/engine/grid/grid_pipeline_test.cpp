@@ -1,0 +1,137 @@
+// The grid pipeline on the simulated flat loop (rp_flat_loop): the pose chain against the
+// simulator's truth, maps from the true trajectory and from 2D scan matching checked
+// against the true map, and the bad-input messages.
+#include "engine/grid/grid_pipeline.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "engine/core/error.hpp"
+#include "engine/grid/map_metrics.hpp"
+#include "engine/grid/pose_chain.hpp"
+#include "engine/io/bag_reader.hpp"
+#include "engine/io/grid_map_file.hpp"
+#include "engine/io/trajectory_file.hpp"
+#include "tests/support/sample_logs.hpp"
+#include "tests/support/temp_dir.hpp"
+
+using namespace adit;
+
+namespace {
+
+const std::string& flatLog() {
+  static const std::string dir = test::sampleLog("rp_flat_loop");
+  return dir;
+}
+
+grid::MapMetrics check(const std::string& mapYaml) {
+  return grid::compareMaps(io::readGridMap(mapYaml).map, io::readGridMap(flatLog() + "/truth_map.yaml").map, {});
+}
+
+}  // namespace
+
+TEST(PoseChain, RearLaserPoseFromTheFrontBodyTrajectoryMatchesTheRearBodyTruth) {
+  const io::LogReader log(flatLog() + "/log.bag");
+  const auto topics = grid::laserTopicsOf(log, "");
+  EXPECT_EQ(grid::defaultBaseFrame(log, topics), "front_body");
+  const grid::PoseChain chain(log, io::readTum(flatLog() + "/truth_front_body.tum"), "front_body", topics, {});
+  ASSERT_TRUE(chain.usesJoint());
+  const core::Trajectory rear = io::readTum(flatLog() + "/truth_rear_body.tum");
+  const core::Pose2 mount = core::toPose2(log.staticTransforms().lookup("rear_body", "laser_rear"));
+  // In the plane (the bodies pitch independently on the floor's bumps, which the chain
+  // cannot know and the flattening drops): through the four turns of the loop.
+  double worst = 0, worstYaw = 0, largestJoint = 0;
+  for (std::size_t i = 10; i + 10 < rear.size(); i += 7) {
+    const core::Stamp t = rear[i].stamp + core::Duration::fromSeconds(0.013);
+    const core::Pose2 expect = core::toPose2(*rear.at(t)) * mount;
+    const core::Pose2 got = *chain.laserPose2("laser_rear", t);
+    worst = std::max(worst, (expect.translation() - got.translation()).norm());
+    worstYaw = std::max(worstYaw, std::abs(core::wrapAngle(expect.yaw - got.yaw)));
+    largestJoint = std::max(largestJoint, std::abs(chain.jointAngle(t)));
+  }
+  EXPECT_GT(largestJoint, 10 * M_PI / 180);
+  EXPECT_LT(worst, 0.01);
+  EXPECT_LT(worstYaw, 0.2 * M_PI / 180);
+}
+
+TEST(PoseChain, AJointThatIsNotAFrameOfTheTrajectoryBodyIsNamed) {
+  const io::LogReader log(flatLog() + "/log.bag");
+  grid::PoseChainParams p;
+  p.joint_name = "hinge";
+  try {
+    grid::PoseChain(log, io::readTum(flatLog() + "/truth_front_body.tum"), "front_body", grid::laserTopicsOf(log, ""),
+                    p);
+    FAIL();
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'hinge'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(GridPipeline, TheTrueTrajectoryOnAFlatFloorGivesWallsWithinACell) {
+  test::TempDir tmp;
+  core::Progress progress;
+  const grid::GridSummary s = grid::runGrid({flatLog() + "/log.bag", flatLog() + "/truth_front_body.tum", ""},
+                                            grid::GridParams{}, tmp.path() + "/grid", progress);
+  EXPECT_EQ(s.scans_mapped, s.scans_total);
+  EXPECT_GT(s.beams.non_finite, 0u);  // the simulator drops 0.2 % of the returns as NaN
+  for (const char* f :
+       {"map.yaml", "map.pgm", "map_prob.yaml", "map_prob.png", "map.png", "trajectory.tum", "grid.json"})
+    EXPECT_TRUE(std::filesystem::exists(tmp.path() + "/grid/" + f)) << f;
+  const grid::MapMetrics m = check(tmp.path() + "/grid/map.yaml");
+  EXPECT_GT(m.precision, 0.85);
+  EXPECT_GT(m.recall, 0.8);
+  EXPECT_LT(m.wall_mean, 0.05);
+  EXPECT_LE(m.wall_p95, 0.1 + 1e-6);
+  EXPECT_TRUE(m.double_walls.empty());
+  EXPECT_GT(m.omega, 0.99);
+}
+
+TEST(GridPipeline, ScanMatchingFromWheelOdometryAlignedToTheTruthMapsTheFlatLoop) {
+  test::TempDir tmp;
+  core::Progress progress;
+  grid::GridParams p;
+  p.method = "scan-matching";
+  const grid::GridSummary s = grid::runGrid({flatLog() + "/log.bag", "", flatLog()}, p, tmp.path() + "/sm", progress);
+  EXPECT_EQ(s.base_frame, "rear_body");
+  EXPECT_LT(s.align_rmse, 0.3);
+  const grid::MapMetrics m = check(tmp.path() + "/sm/map.yaml");
+  EXPECT_LT(m.wall_mean, 0.1);
+  EXPECT_GT(m.omega, 0.98);
+}
+
+TEST(GridPipeline, ATrajectoryCoveringPartOfTheLogIsRefusedSayingHowMuchUnlessPartialIsAsked) {
+  test::TempDir tmp;
+  const core::Trajectory truth = io::readTum(flatLog() + "/truth_front_body.tum");
+  std::vector<core::StampedPose> half(truth.poses().begin(), truth.poses().begin() + truth.size() / 2);
+  io::writeTum(tmp.path() + "/half.tum", core::Trajectory(half));
+  core::Progress progress;
+  grid::GridParams p;
+  try {
+    grid::runGrid({flatLog() + "/log.bag", tmp.path() + "/half.tum", ""}, p, tmp.path() + "/g", progress);
+    FAIL();
+  } catch (const core::Error& e) {
+    EXPECT_EQ(e.file(), tmp.path() + "/half.tum");
+    EXPECT_NE(std::string(e.what()).find("(50 %"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--partial"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(tmp.path() + "/g"));
+  p.chain.min_coverage = 0;
+  const grid::GridSummary s =
+      grid::runGrid({flatLog() + "/log.bag", tmp.path() + "/half.tum", ""}, p, tmp.path() + "/g", progress);
+  EXPECT_NEAR(static_cast<double>(s.scans_mapped) / static_cast<double>(s.scans_total), 0.5, 0.02);
+  EXPECT_GT(s.scans_uncovered, 0u);
+}
+
+TEST(GridPipeline, ATrajectoryFrameMissingFromTheExtrinsicsIsNamed) {
+  test::TempDir tmp;
+  core::Progress progress;
+  grid::GridParams p;
+  p.chain.trajectory_frame = "base_link";
+  try {
+    grid::runGrid({flatLog() + "/log.bag", flatLog() + "/truth_front_body.tum", ""}, p, tmp.path() + "/g", progress);
+    FAIL();
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'base_link'"), std::string::npos) << e.what();
+  }
+}

@@ -72,6 +72,7 @@ struct OutputSpec {
   double survey_density = 15;          ///< [points/m^2] survey (prior map) cloud
   double survey_noise = 0.02;          ///< [m] survey point noise
   double truth_map_resolution = 0.05;  ///< [m] true 2D map (LHD)
+  double truth_map_band = 0.5;         ///< [m] the true map's walls: LiDAR height +- this
   double ground_truth_rate = 50;       ///< [Hz] ground-truth topics and TUM files
   template <class V>
   void visit(V& v) {
@@ -81,6 +82,7 @@ struct OutputSpec {
     v.field("survey_density", survey_density, {"1/m^2", "survey cloud density", 0.1, 10000});
     v.field("survey_noise", survey_noise, {"m", "survey noise (1 sigma)", 0, 1});
     v.field("truth_map_resolution", truth_map_resolution, {"m", "true 2D map resolution", 0.01, 1});
+    v.field("truth_map_band", truth_map_band, {"m", "half height of the true map's band around the 2D LiDARs", 0, 2});
     v.field("ground_truth_rate", ground_truth_rate, {"Hz", "ground truth rate", 1, 1000});
   }
 };

@@ -92,6 +92,7 @@ void writeGroundTruth(const TruthInputs& in, const std::string& dir, core::Progr
     TruthMapSpec spec;
     spec.resolution = o.truth_map_resolution;
     spec.height_above_floor = in.scenario.sensors.laser_front.mount[2];
+    spec.band_half_height = o.truth_map_band;
     const Eigen::Vector2d seedPoint = in.lhd->rear.samples().front().translation().head<2>();
     io::writeGridMap(dir + "/truth_map.yaml", makeTruthMap(in.world, in.rays, spec, seedPoint, &progress));
   }

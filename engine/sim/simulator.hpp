@@ -20,7 +20,7 @@
 namespace adit::sim {
 
 /// Changes whenever the simulator's output for a given scenario changes (cache key).
-constexpr const char* kSimulatorVersion = "1";
+constexpr const char* kSimulatorVersion = "2";
 
 struct SimulationSummary {
   std::string out_dir;

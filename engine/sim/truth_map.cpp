@@ -22,29 +22,34 @@ core::GridMap makeTruthMap(const World& world, const RayCaster& rays, const Trut
   // blockedX[i]: the segment from cell i to its east neighbour crosses a wall; blockedY: north.
   const std::size_t n = static_cast<std::size_t>(w) * h;
   std::vector<std::uint8_t> blockedX(n, 0), blockedY(n, 0), wall(n, 0);
-  const auto centre = [&](int x, int y) {
+  std::vector<double> heights;
+  for (int k = 0; k < std::max(1, spec.band_levels); ++k)
+    heights.push_back(spec.height_above_floor +
+                      (spec.band_levels > 1 ? spec.band_half_height * (2.0 * k / (spec.band_levels - 1) - 1.0) : 0.0));
+  const auto centre = [&](int x, int y, double h) {
     const double cx = lo.x() + (x + 0.5) * res, cy = lo.y() + (y + 0.5) * res;
     return Eigen::Vector3f(static_cast<float>(cx), static_cast<float>(cy),
-                           static_cast<float>(world.baseFloorHeight(cx, cy) + spec.height_above_floor));
+                           static_cast<float>(world.baseFloorHeight(cx, cy) + h));
   };
   if (progress) progress->begin("true 2D map", h, "rows");
   std::vector<std::vector<Eigen::Vector2i>> hitsPerRow(static_cast<std::size_t>(h));
   tbb::parallel_for(0, h, [&](int y) {
-    for (int x = 0; x < w; ++x) {
-      const Eigen::Vector3f c = centre(x, y);
-      for (int dir = 0; dir < 2; ++dir) {
-        const int nx = x + (dir == 0), ny = y + (dir == 1);
-        if (nx >= w || ny >= h) continue;
-        const Eigen::Vector3f d = centre(nx, ny) - c;
-        const float len = d.norm();
-        const RayHit hit = rays.cast(c, d / len, 0.0f, len);
-        if (!hit.hit) continue;
-        (dir == 0 ? blockedX : blockedY)[static_cast<std::size_t>(y) * w + x] = 1;
-        const Eigen::Vector3f p = c + d / len * hit.range;
-        hitsPerRow[static_cast<std::size_t>(y)].emplace_back(static_cast<int>(std::floor((p.x() - lo.x()) / res)),
-                                                             static_cast<int>(std::floor((p.y() - lo.y()) / res)));
+    for (int x = 0; x < w; ++x)
+      for (const double band : heights) {
+        const Eigen::Vector3f c = centre(x, y, band);
+        for (int dir = 0; dir < 2; ++dir) {
+          const int nx = x + (dir == 0), ny = y + (dir == 1);
+          if (nx >= w || ny >= h) continue;
+          const Eigen::Vector3f d = centre(nx, ny, band) - c;
+          const float len = d.norm();
+          const RayHit hit = rays.cast(c, d / len, 0.0f, len);
+          if (!hit.hit) continue;
+          (dir == 0 ? blockedX : blockedY)[static_cast<std::size_t>(y) * w + x] = 1;
+          const Eigen::Vector3f p = c + d / len * hit.range;
+          hitsPerRow[static_cast<std::size_t>(y)].emplace_back(static_cast<int>(std::floor((p.x() - lo.x()) / res)),
+                                                               static_cast<int>(std::floor((p.y() - lo.y()) / res)));
+        }
       }
-    }
     if (progress) progress->advance();
   });
   for (const auto& row : hitsPerRow)

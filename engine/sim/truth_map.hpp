@@ -1,6 +1,8 @@
 #pragma once
-// The true 2D occupancy grid of a world at a height above the local floor (the 2D
-// LiDARs' mounting height): the ground truth that grid maps are measured against.
+// The true 2D occupancy grid of a world in the height band the 2D LiDARs sweep (their
+// mounting height above the local floor, plus and minus half a band: a LiDAR on a vehicle
+// that pitches on ramps meets a leaning wall higher or lower than its own mount): the
+// ground truth that grid maps are measured against.
 // Walls are found by casting short horizontal rays between neighbouring cell centres
 // through the world's mesh, so the map follows the real (rough, leaning) walls at that
 // height. Cells reachable from a seed without crossing a wall are free, the cells a
@@ -17,7 +19,9 @@ namespace adit::sim {
 
 struct TruthMapSpec {
   double resolution = 0.05;         ///< [m/cell]
-  double height_above_floor = 2.8;  ///< [m]
+  double height_above_floor = 2.8;  ///< [m] centre of the band
+  double band_half_height = 0.5;    ///< [m] the band spans centre +- this
+  int band_levels = 5;              ///< heights sampled across the band
   double margin = 1.0;              ///< [m] around the world's extent
 };
 

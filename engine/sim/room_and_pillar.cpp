@@ -206,7 +206,6 @@ void RoomAndPillarWorld::buildWalls() {
   const double tanMax = std::tan(spec_.wall_tilt_max_deg * kDegToRad);
   const int levels = static_cast<int>(std::ceil((spec_.ceiling_max + 1.2) / 0.5));
   struct Column {
-    Eigen::Vector2d normalSum = Eigen::Vector2d::Zero();
     std::vector<Eigen::Vector2d> normals;
     std::uint32_t first = 0;  // vertex index of level 0
   };
@@ -217,9 +216,7 @@ void RoomAndPillarWorld::buildWalls() {
   std::vector<Edge> edges;
   const auto addEdge = [&](std::pair<int, int> a, std::pair<int, int> b, Eigen::Vector2d n) {
     edges.push_back({a, b});
-    for (const auto& c : {a, b}) {
-      columns[c].normals.push_back(n);
-    }
+    for (const auto& c : {a, b}) columns[c].normals.push_back(n);
   };
   for (int iy = 0; iy < plan_.height(); ++iy)
     for (int ix = 0; ix < plan_.width(); ++ix) {

@@ -6,7 +6,6 @@
 #include "engine/io/grid_map_file.hpp"
 #include "engine/io/point_cloud_file.hpp"
 #include "engine/io/trajectory_file.hpp"
-#include "engine/sim/coal_roadway.hpp"
 #include "engine/sim/noise.hpp"
 #include "engine/sim/room_and_pillar.hpp"
 #include "engine/sim/simulator.hpp"

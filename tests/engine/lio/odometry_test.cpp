@@ -111,6 +111,37 @@ TEST(Slam, AskingForTheImuOfALogWithoutOneIsAClearError) {
   }
 }
 
+TEST(Slam, ImuAndLidarClocksThatDoNotOverlapAreAClearError) {
+  test::TempDir dir;
+  {
+    // The same log with the IMU's clock an hour ahead.
+    const io::LogReader in(drive().log);
+    io::LogWriter w(dir.file("shifted.bag"));
+    io::LogStream s = in.stream({"/os_cloud_node/points", "/imu", "/tf_static"});
+    const core::Duration hour = core::Duration::fromSeconds(3600);
+    while (auto r = s.next()) {
+      if (const auto* c = std::get_if<core::LidarScan>(&r->message)) {
+        w.write(r->topic, r->receive_time, *c, io::CloudFieldLayout::Ouster);
+      } else if (const auto* imu = std::get_if<core::ImuSample>(&r->message)) {
+        core::ImuSample m = *imu;
+        m.stamp = m.stamp + hour;
+        w.write(r->topic, r->receive_time + hour, m);
+      } else {
+        w.write(r->topic, r->receive_time, std::get<std::vector<core::TransformStamped>>(r->message));
+      }
+    }
+    w.close();
+  }
+  core::Progress p;
+  try {
+    lio::runSlam(dir.file("shifted.bag"), lio::SlamParams{}, dir.file("out"), p);
+    FAIL();
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("do not overlap in time"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("/imu"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Odometry, BlockedScansAndTimeGoingBackwardsAreCountedNotFatal) {
   const io::LogReader log(drive().log);
   const core::TransformTree tree = log.staticTransforms();

@@ -45,7 +45,7 @@ class StudioE2eTest : public QObject {
   QString runFolder_;
 
  private slots:
-  void simulatingThenSlamThroughTheGuiRecordsTheRunsAndShowsTheirOutputs() {
+  void simulatingThenSlamThenGridThroughTheGuiRecordsTheRunsAndShowsTheirOutputs() {
     MainWindow w(MainWindow::Options{false, false});
     w.resize(1280, 800);
     w.show();
@@ -91,6 +91,18 @@ class StudioE2eTest : public QObject {
     QVERIFY2(w.project()->runs()[1].status == RunStatus::Succeeded, w.project()->runs()[1].error.c_str());
     QVERIFY(fs::exists(w.project()->outputFolder(w.project()->runs()[1]) + "/optimised.tum"));
     QCOMPARE(w.projectTree()->section("runs")->child(0)->text(0), QString("0002 slam — succeeded"));  // newest first
+    QCOMPARE(w.errorCount(), 0);
+    // A grid map from the log and a trajectory of the project, shown in the grid view.
+    w.action("step:grid")->trigger();
+    QVERIFY(w.stepPage()->step());
+    QCOMPARE(w.stepPage()->inputs().size(), 2);
+    QVERIFY2(w.stepPage()->inputs().at(1).endsWith(".tum"), qPrintable(w.stepPage()->inputs().join(",")));
+    QTest::mouseClick(w.stepPage()->runButton(), Qt::LeftButton);
+    QVERIFY(w.waitForJobs(kSimTimeoutMs));
+    QCOMPARE(w.project()->runs().size(), std::size_t(3));
+    QVERIFY2(w.project()->runs()[2].status == RunStatus::Succeeded, w.project()->runs()[2].error.c_str());
+    QVERIFY(fs::exists(w.project()->outputFolder(w.project()->runs()[2]) + "/map.yaml"));
+    QVERIFY(w.gridView()->hasMap());
     QCOMPARE(w.errorCount(), 0);
     // The project on disk has the runs.
     QVERIFY(w.closeProject());

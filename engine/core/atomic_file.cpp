@@ -16,14 +16,6 @@ namespace adit::core {
 namespace fs = std::filesystem;
 namespace {
 
-std::string tempPathFor(const std::string& path) {
-  static std::atomic<unsigned> counter{0};
-  const fs::path p(path);
-  const std::string tag = ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  // Keep the extension last: libraries such as PCL pick the format from it.
-  return (p.parent_path() / (p.stem().string() + tag + p.extension().string())).string();
-}
-
 void syncFile(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY);
   if (fd >= 0) {
@@ -32,7 +24,17 @@ void syncFile(const std::string& path) {
   }
 }
 
-void commit(const std::string& tmp, const std::string& path) {
+}  // namespace
+
+std::string tempPathFor(const std::string& path) {
+  static std::atomic<unsigned> counter{0};
+  const fs::path p(path);
+  const std::string tag = ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  // Keep the extension last: libraries such as PCL pick the format from it.
+  return (p.parent_path() / (p.stem().string() + tag + p.extension().string())).string();
+}
+
+void commitTempFile(const std::string& tmp, const std::string& path) {
   syncFile(tmp);
   std::error_code ec;
   fs::rename(tmp, path, ec);
@@ -41,8 +43,6 @@ void commit(const std::string& tmp, const std::string& path) {
     throw Error(path, "", "cannot replace the file: " + ec.message());
   }
 }
-
-}  // namespace
 
 void writeViaTempPath(const std::string& path, const std::function<void(const std::string& tmp)>& write) {
   const fs::path parent = fs::path(path).parent_path();
@@ -56,7 +56,7 @@ void writeViaTempPath(const std::string& path, const std::function<void(const st
     throw;
   }
   if (!fs::exists(tmp)) throw Error(path, "", "the writer produced no file");
-  commit(tmp, path);
+  commitTempFile(tmp, path);
 }
 
 void writeFileAtomic(const std::string& path, const std::function<void(std::ostream&)>& write) {

@@ -19,6 +19,12 @@ void writeFileAtomic(const std::string& path, std::string_view bytes);
 /// to `path`, on an exception it is removed and the exception propagates.
 void writeViaTempPath(const std::string& path, const std::function<void(const std::string& tmp)>& write);
 
+/// For writers that keep a file open over many calls (the bag writer): a temporary path
+/// next to `path` with its extension kept, and the step that fsyncs it and renames it over
+/// `path` (removing it and throwing core::Error naming `path` on failure).
+std::string tempPathFor(const std::string& path);
+void commitTempFile(const std::string& tmp, const std::string& path);
+
 /// Reads a whole file; throws core::Error naming `path` if it cannot be read.
 std::string readFile(const std::string& path);
 

@@ -1,13 +1,11 @@
 #include "engine/io/bag_writer.hpp"
 
-#include <fcntl.h>
 #include <rosbag/bag.h>
-#include <unistd.h>
 
-#include <atomic>
 #include <filesystem>
 #include <functional>
 
+#include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
 #include "engine/io/ros_messages.hpp"
 #include "engine/io/ros_pointcloud2.hpp"
@@ -17,14 +15,6 @@ namespace adit::io {
 namespace fs = std::filesystem;
 namespace {
 
-/// "dir/name.tmp-<pid>-<n>.bag": next to the target, extension kept (as core::writeViaTempPath).
-std::string tempPathFor(const std::string& path) {
-  static std::atomic<unsigned> counter{0};
-  const fs::path p(path);
-  const std::string tag = ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  return (p.parent_path() / (p.stem().string() + tag + p.extension().string())).string();
-}
-
 rosbag::CompressionType rosCompression(BagCompression c) {
   switch (c) {
     case BagCompression::LZ4: return rosbag::compression::LZ4;
@@ -32,14 +22,6 @@ rosbag::CompressionType rosCompression(BagCompression c) {
     case BagCompression::None: break;
   }
   return rosbag::compression::Uncompressed;
-}
-
-void syncFile(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
 }
 
 }  // namespace
@@ -63,7 +45,7 @@ LogWriter::LogWriter(const std::string& path, BagCompression compression)
     : path_(path), impl_(std::make_unique<Impl>()) {
   const fs::path parent = fs::path(path).parent_path();
   if (!parent.empty() && !fs::is_directory(parent)) throw core::Error(path, "", "the folder does not exist");
-  impl_->tmp = tempPathFor(path);
+  impl_->tmp = core::tempPathFor(path);
   try {
     impl_->bag.open(impl_->tmp, rosbag::bagmode::Write);
     impl_->bag.setCompression(rosCompression(compression));
@@ -138,12 +120,7 @@ void LogWriter::close() {
     fs::remove(impl_->tmp, ec);
     throw core::Error(path_, "", std::string("cannot finish the bag: ") + e.what());
   }
-  syncFile(impl_->tmp);
-  fs::rename(impl_->tmp, path_, ec);
-  if (ec) {
-    fs::remove(impl_->tmp, ec);
-    throw core::Error(path_, "", "cannot replace the file: " + ec.message());
-  }
+  core::commitTempFile(impl_->tmp, path_);
 }
 
 }  // namespace adit::io

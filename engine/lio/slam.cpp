@@ -145,7 +145,11 @@ SlamSummary runSlam(const std::string& logPath, const SlamParams& params, const 
   if (!imuTopic.empty()) topics.push_back(imuTopic);
   io::LogStream stream = log.stream(topics);
   progress.begin("LiDAR-inertial odometry", static_cast<std::int64_t>(log.topic(lidarTopic)->count), "scans");
-  std::deque<core::LidarScan> pending;
+  struct PendingScan {
+    core::LidarScan scan;
+    core::Stamp end;  // computed once: the wait loop below checks it at every IMU sample
+  };
+  std::deque<PendingScan> pending;
 
   const auto handle = [&](const core::LidarScan& scan) {
     const auto r = odo.addScan(scan);
@@ -184,19 +188,19 @@ SlamSummary runSlam(const std::string& logPath, const SlamParams& params, const 
     if (const auto* imu = std::get_if<core::ImuSample>(&rec->message)) {
       odo.addImu(*imu);
     } else {
-      pending.push_back(std::get<core::LidarScan>(rec->message));
+      core::LidarScan scan = std::get<core::LidarScan>(std::move(rec->message));
+      const core::Stamp end = scanEndTime(scan);
+      pending.push_back({std::move(scan), end});
     }
     // A scan waits until the IMU has passed its end (or there is no IMU).
     while (!pending.empty()) {
-      const core::LidarScan& s = pending.front();
-      const core::Stamp end = scanEndTime(s);
       const auto latest = odo.latestImu();
-      if (op.use_imu && (!latest || *latest < end)) break;
-      handle(s);
+      if (op.use_imu && (!latest || *latest < pending.front().end)) break;
+      handle(pending.front().scan);
       pending.pop_front();
     }
   }
-  for (const auto& s : pending) handle(s);  // IMU ended first: propagate on the last sample
+  for (const auto& s : pending) handle(s.scan);  // IMU ended first: propagate on the last sample
   if (inDegenerate)
     degenerate.push_back({{"start", degStart.seconds()},
                           {"end", summary.odometry.endTime().seconds()},

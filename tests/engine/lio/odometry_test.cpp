@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "engine/core/error.hpp"
 #include "engine/io/bag_reader.hpp"
 #include "engine/io/bag_writer.hpp"
@@ -64,6 +66,27 @@ double maxDrift(const core::Trajectory& est, const core::Trajectory& truth) {
   return worst;
 }
 
+// Copies the drive's LiDAR, /tf_static and (if imuShift is set) its IMU shifted in time.
+void copyDrive(const std::string& out, std::optional<core::Duration> imuShift) {
+  const io::LogReader in(drive().log);
+  io::LogWriter w(out);
+  std::vector<std::string> topics{"/os_cloud_node/points", "/tf_static"};
+  if (imuShift) topics.push_back("/imu");
+  io::LogStream s = in.stream(topics);
+  while (auto r = s.next()) {
+    if (const auto* c = std::get_if<core::LidarScan>(&r->message)) {
+      w.write(r->topic, r->receive_time, *c, io::CloudFieldLayout::Ouster);
+    } else if (const auto* imu = std::get_if<core::ImuSample>(&r->message)) {
+      core::ImuSample m = *imu;
+      m.stamp = m.stamp + *imuShift;
+      w.write(r->topic, r->receive_time + *imuShift, m);
+    } else {
+      w.write(r->topic, r->receive_time, std::get<std::vector<core::TransformStamped>>(r->message));
+    }
+  }
+  w.close();
+}
+
 }  // namespace
 
 TEST(Slam, LidarInertialOdometryFollowsTheTruthWithinFewCentimetres) {
@@ -89,19 +112,7 @@ TEST(Slam, LidarOnlyModeWorksWithoutAnImu) {
 
 TEST(Slam, AskingForTheImuOfALogWithoutOneIsAClearError) {
   test::TempDir dir;
-  {
-    // Copy the LiDAR topic only.
-    const io::LogReader in(drive().log);
-    io::LogWriter w(dir.file("noimu.bag"));
-    io::LogStream s = in.stream({"/os_cloud_node/points", "/tf_static"});
-    while (auto r = s.next()) {
-      if (const auto* c = std::get_if<core::LidarScan>(&r->message))
-        w.write(r->topic, r->receive_time, *c, io::CloudFieldLayout::Ouster);
-      else
-        w.write(r->topic, r->receive_time, std::get<std::vector<core::TransformStamped>>(r->message));
-    }
-    w.close();
-  }
+  copyDrive(dir.file("noimu.bag"), std::nullopt);  // the LiDAR only
   core::Progress p;
   try {
     lio::runSlam(dir.file("noimu.bag"), lio::SlamParams{}, dir.file("out"), p);
@@ -113,25 +124,7 @@ TEST(Slam, AskingForTheImuOfALogWithoutOneIsAClearError) {
 
 TEST(Slam, ImuAndLidarClocksThatDoNotOverlapAreAClearError) {
   test::TempDir dir;
-  {
-    // The same log with the IMU's clock an hour ahead.
-    const io::LogReader in(drive().log);
-    io::LogWriter w(dir.file("shifted.bag"));
-    io::LogStream s = in.stream({"/os_cloud_node/points", "/imu", "/tf_static"});
-    const core::Duration hour = core::Duration::fromSeconds(3600);
-    while (auto r = s.next()) {
-      if (const auto* c = std::get_if<core::LidarScan>(&r->message)) {
-        w.write(r->topic, r->receive_time, *c, io::CloudFieldLayout::Ouster);
-      } else if (const auto* imu = std::get_if<core::ImuSample>(&r->message)) {
-        core::ImuSample m = *imu;
-        m.stamp = m.stamp + hour;
-        w.write(r->topic, r->receive_time + hour, m);
-      } else {
-        w.write(r->topic, r->receive_time, std::get<std::vector<core::TransformStamped>>(r->message));
-      }
-    }
-    w.close();
-  }
+  copyDrive(dir.file("shifted.bag"), core::Duration::fromSeconds(3600));  // the IMU's clock an hour ahead
   core::Progress p;
   try {
     lio::runSlam(dir.file("shifted.bag"), lio::SlamParams{}, dir.file("out"), p);

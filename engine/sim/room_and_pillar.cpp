@@ -151,6 +151,12 @@ double RoomAndPillarWorld::ceilingHeight(double x, double y) const {
          0.04 * valueNoise2(x / 0.8, y / 0.8, seed_ + 22);
 }
 
+bool RoomAndPillarWorld::isVisibleSurface(const Eigen::Vector3f& p, const Eigen::Vector3f& normal) const {
+  const double x = p.x(), y = p.y();
+  if (std::abs(normal.z()) > 0.7) return plan_.openAt(x, y);  // floor or ceiling
+  return p.z() >= floorHeight(x, y) - 0.1 && p.z() <= ceilingHeight(x, y) + 0.1;
+}
+
 bool RoomAndPillarWorld::isFree(double x, double y, double clearance) const {
   return plan_.openAt(x, y) && plan_.clearanceAt(x, y) >= clearance;
 }

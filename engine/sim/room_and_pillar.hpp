@@ -97,6 +97,9 @@ class RoomAndPillarWorld : public World {
   double floorHeight(double x, double y) const override;
   bool isFree(double x, double y, double clearance) const override;
   Eigen::AlignedBox2d extent() const override;
+  /// Walls extend below the floor and above the ceiling, and floors and ceilings run
+  /// under the pillars: no ray reaches those parts.
+  bool isVisibleSurface(const Eigen::Vector3f& p, const Eigen::Vector3f& normal) const override;
 
   /// Floor without muck piles, and the ceiling, at (x, y) [m].
   double baseFloorHeight(double x, double y) const override;

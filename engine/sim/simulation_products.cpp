@@ -18,22 +18,12 @@ core::TransformStamped tf(core::Stamp t, const std::string& parent, const std::s
   return core::TransformStamped{t, parent, child, T};
 }
 
-// Keeps surface samples a sensor could see: room-and-pillar meshes extend walls below the
-// floor and above the ceiling, and floors and ceilings under pillars, where no ray reaches.
-bool visible(const World& w, const Eigen::Vector3f& p, const Eigen::Vector3f& normal) {
-  const auto* rp = dynamic_cast<const RoomAndPillarWorld*>(&w);
-  if (!rp) return true;
-  const double x = p.x(), y = p.y();
-  if (std::abs(normal.z()) > 0.7) return rp->plan().openAt(x, y);  // floor or ceiling
-  return p.z() >= rp->floorHeight(x, y) - 0.1 && p.z() <= rp->ceilingHeight(x, y) + 0.1;
-}
-
 core::PointCloud cloudOf(const World& w, double density, double noise, std::uint64_t seed) {
   const SurfaceSample s = sampleSurface(w.mesh(), density, seed);
   core::PointCloud c;
   Rng rng(hashCombine(seed, 7));
   for (std::size_t i = 0; i < s.points.size(); ++i) {
-    if (!visible(w, s.points[i], s.normals[i])) continue;
+    if (!w.isVisibleSurface(s.points[i], s.normals[i])) continue;
     Eigen::Vector3f p = s.points[i];
     if (noise > 0)
       p += Eigen::Vector3f(static_cast<float>(rng.gaussian()), static_cast<float>(rng.gaussian()),

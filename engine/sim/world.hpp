@@ -35,6 +35,10 @@ class World {
   /// Planar bounding box of the free space.
   virtual Eigen::AlignedBox2d extent() const = 0;
   virtual std::vector<Marker> markers() const { return {}; }
+  /// Whether a point of the mesh's surface (with its triangle's unit normal) can be seen
+  /// from open ground; meshes may hold hidden parts (walls reaching below the floor),
+  /// which ground-truth clouds leave out. Defaults to every point.
+  virtual bool isVisibleSurface(const Eigen::Vector3f& /*p*/, const Eigen::Vector3f& /*normal*/) const { return true; }
 };
 
 }  // namespace adit::sim

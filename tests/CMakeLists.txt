@@ -41,4 +41,6 @@ adit_gtest(adit_lio_tests lio DEPS adit_lio adit_sim adit_simulator adit_io_ros 
 if(ADIT_BUILD_GUI)
   add_subdirectory(widgets)
 endif()
+file(GLOB amcl_tests RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS engine/amcl/*_test.cpp)
+adit_gtest(adit_amcl_tests amcl DEPS adit_amcl SOURCES ${amcl_tests} engine/amcl/test_world.cpp)
 adit_gtest(adit_grid_tests grid DEPS adit_grid adit_io_ros adit_io_files adit_test_sample_logs)

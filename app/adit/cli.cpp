@@ -19,6 +19,7 @@ int runCli(int argc, const char* const* argv, Streams io) {
   addSlamCommand(app, io);
   addGridCommand(app, io);
   addMapcheckCommand(app, io);
+  addLocalizeCommand(app, io);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version

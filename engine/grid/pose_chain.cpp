@@ -33,6 +33,16 @@ std::vector<std::string> laserTopicsOf(const io::LogReader& log, const std::stri
   return topics;
 }
 
+std::string odometryTopicOf(const io::LogReader& log, const std::string& wanted) {
+  if (!wanted.empty()) {
+    if (!log.topic(wanted)) throw core::Error(log.path(), "topic '" + wanted + "'", "no such topic in the log");
+    return wanted;
+  }
+  for (const auto& t : log.topicsOfKind(io::MessageKind::Odometry))
+    if (t.find("ground_truth") == std::string::npos) return t;
+  throw core::Error(log.path(), "", "the log has no wheel odometry (nav_msgs/Odometry) topic");
+}
+
 std::string defaultBaseFrame(const io::LogReader& log, const std::vector<std::string>& laserTopics) {
   const core::TransformTree tree = log.staticTransforms();
   for (const auto& t : log.topicsOfKind(io::MessageKind::PointCloud2)) {

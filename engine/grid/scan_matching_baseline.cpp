@@ -6,21 +6,12 @@
 #include "engine/core/error.hpp"
 #include "engine/grid/correlative_matcher.hpp"
 #include "engine/grid/occupancy_mapper.hpp"
+#include "engine/grid/pose_chain.hpp"
 #include "engine/grid/scan_rays.hpp"
 #include "engine/io/bag_reader.hpp"
 
 namespace adit::grid {
 namespace {
-
-std::string odometryTopic(const io::LogReader& log, const std::string& wanted) {
-  if (!wanted.empty()) {
-    if (!log.topic(wanted)) throw core::Error(log.path(), "topic '" + wanted + "'", "no such topic in the log");
-    return wanted;
-  }
-  for (const auto& t : log.topicsOfKind(io::MessageKind::Odometry))
-    if (t.find("ground_truth") == std::string::npos) return t;
-  throw core::Error(log.path(), "", "the log has no wheel odometry (nav_msgs/Odometry) topic for scan matching");
-}
 
 struct LastScan {
   core::LaserScan2D scan;
@@ -45,7 +36,7 @@ void bodyPoints(const LastScan& s, const core::Pose2& mount, const core::Pose2& 
 ScanMatchingResult runScanMatching(const io::LogReader& log, const std::vector<std::string>& laserTopics,
                                    const MappingParams& mapping, const MatchingParams& p, core::Progress& progress) {
   ScanMatchingResult out;
-  out.odom_topic = odometryTopic(log, p.odom_topic);
+  out.odom_topic = odometryTopicOf(log, p.odom_topic);
   std::vector<core::StampedPose> odomPoses;
   {
     io::LogStream s = log.stream({out.odom_topic});

@@ -1,0 +1,60 @@
+#include "engine/amcl/beam_set.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/amcl/amcl_params.hpp"
+
+namespace adit::amcl {
+
+void BeamSet::clear() {
+  ends.clear(), origins.clear(), angles.clear(), ranges.clear(), max_reading.clear();
+}
+
+void addScanBeams(const core::LaserScan2D& scan, const core::Pose2& mount, const core::Pose2& first,
+                  const core::Pose2& last, const LaserParams& p, bool withMaxReadings, BeamSet& out,
+                  BeamCounts& counts) {
+  ++counts.scans;
+  const double maxRange = std::min(static_cast<double>(scan.range_max), p.max_range);
+  const double minRange = scan.range_min;
+  std::vector<std::size_t> valid;
+  valid.reserve(scan.ranges.size());
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+    const float r = scan.ranges[i];
+    const bool ret = std::isfinite(r) && r >= minRange && r < maxRange;
+    const bool maxReading = withMaxReadings && !std::isnan(r) && r >= maxRange;
+    if (ret || maxReading)
+      valid.push_back(i);
+    else
+      ++counts.invalid;
+  }
+  counts.valid += valid.size();
+  if (valid.empty()) {
+    ++counts.empty_scans;
+    return;
+  }
+  const std::size_t n = std::min<std::size_t>(valid.size(), static_cast<std::size_t>(p.max_beams));
+  const double step = n > 1 ? static_cast<double>(valid.size() - 1) / static_cast<double>(n - 1) : 0.0;
+  const double span = scan.ranges.size() > 1 ? static_cast<double>(scan.ranges.size() - 1) : 1.0;
+  const double dyaw = core::wrapAngle(last.yaw - first.yaw);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = valid[static_cast<std::size_t>(std::lround(static_cast<double>(k) * step))];
+    // The body's pose when this beam fired, interpolated over the sweep.
+    const double f = static_cast<double>(i) / span;
+    const core::Pose2 body(first.x + f * (last.x - first.x), first.y + f * (last.y - first.y),
+                           first.yaw + f * dyaw);
+    const core::Pose2 laser = body * mount;
+    const double a = laser.yaw + scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+    const float r = scan.ranges[i];
+    const bool maxReading = !(std::isfinite(r) && r < maxRange);
+    const double range = maxReading ? maxRange : static_cast<double>(r);
+    out.origins.emplace_back(laser.x, laser.y);
+    out.angles.push_back(a);
+    out.ranges.push_back(range);
+    out.max_reading.push_back(maxReading);
+    out.ends.emplace_back(laser.x + range * std::cos(a), laser.y + range * std::sin(a));
+  }
+  counts.used += n;
+}
+
+}  // namespace adit::amcl

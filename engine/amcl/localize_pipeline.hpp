@@ -1,0 +1,46 @@
+#pragma once
+// `adit localize`: replays a log's 2D LiDARs and wheel odometry through the Localizer on a
+// map_server map and writes into the output folder
+//   poses.tum        the body's pose in the map frame at every scan
+//   covariance.csv   per scan: pose, standard deviations, covariance, particles, scan agreement, state
+//   events.json      initialisation, loading, delocalization / recovery, map disagreement, off-map
+//   localize.json    summary: inputs, frames, counts, timing, statistics (histograms), accuracy
+//   localize.md      the same for people
+// The body is the odometry's child frame (the LHD's rear body, which carries both 2D LiDARs).
+
+#include <string>
+
+#include "engine/amcl/amcl_params.hpp"
+#include "engine/core/pose.hpp"
+#include "engine/core/progress.hpp"
+
+namespace adit::amcl {
+
+struct LocalizeInputs {
+  std::string log;               ///< ROS1 bag
+  std::string map;               ///< map_server YAML
+  std::string initial_pose_from; ///< TUM file or simulator run folder: the start pose at the first scan
+  std::string truth;             ///< TUM file or simulator run folder: ground truth for the accuracy section
+};
+
+struct LocalizeSummary {
+  std::string body_frame, odom_topic;
+  std::size_t scans = 0, steps = 0, updates = 0, empty_scans = 0, scans_outside_odometry = 0, odometry_gaps = 0;
+  double update_ms_median = 0, update_ms_p95 = 0;  ///< filter update wall time
+  double replay_s = 0;                              ///< wall time of the replay (log reading included)
+  double log_s = 0;                                 ///< log duration
+  std::size_t events = 0, delocalizations = 0, recoveries = 0;
+  double clearance_share_above = 0;  ///< share of time the wall clearance is above the threshold
+  double position_rmse = -1, heading_rmse_deg = -1, longest_error_episode = -1;  ///< -1 without truth
+  std::string warning;                                                           ///< e.g. beams off the map
+};
+
+/// Throws core::Error naming the file for unusable input (map, log topics, extrinsics,
+/// an initial pose outside free space).
+LocalizeSummary runLocalize(const LocalizeInputs& in, const AmclParams& p, const std::string& outDir,
+                            core::Progress& progress);
+
+/// "x,y,yaw_deg" -> pose; throws core::Error(source, "initial pose", ...) on a bad string.
+core::Pose2 parseInitialPose(const std::string& text, const std::string& source);
+
+}  // namespace adit::amcl

@@ -5,7 +5,8 @@
 # it with `adit info`, take every file format through a round trip (bag odometry -> TUM ->
 # KITTI -> TUM, bag scan -> PCD -> PLY -> PCD, true map -> scale -> trinary), run
 # LiDAR-inertial SLAM on it and evaluate the trajectory against the ground truth, build the
-# 2D grid map from the flattened trajectory and check it against the true map.
+# 2D grid map from the flattened trajectory and check it against the true map, then replay
+# AMCL localization on that map with the 2D LiDARs and wheel odometry only.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=$1
@@ -48,5 +49,11 @@ step "2D occupancy grid from the flattened SLAM trajectory (adit grid), aligned 
 
 step "grid map against the true map (adit mapcheck)"
 "$adit" mapcheck "$out/grid/map.yaml" --truth "$log/truth_map.yaml" --out "$out/mapcheck"
+
+step "AMCL localization on the grid map from the 2D LiDARs and wheel odometry (adit localize)"
+"$adit" localize "$log/log.bag" --map "$out/grid/map.yaml" --initial-pose-from "$log" --truth "$log" --out "$out/localize"
+
+step "global localization without an initial pose (adit localize)"
+"$adit" localize "$log/log.bag" --map "$out/grid/map.yaml" --truth "$log" --out "$out/localize-global"
 
 step "done: results in $out"

@@ -1,5 +1,5 @@
 # End-to-end tests: run the built `adit` CLI and the main job as a user would.
-add_executable(adit_e2e_tests cli_test.cpp eval_cli_test.cpp run_command.cpp)
+add_executable(adit_e2e_tests cli_test.cpp eval_cli_test.cpp localize_cli_test.cpp run_command.cpp)
 target_link_libraries(adit_e2e_tests PRIVATE adit_test_bag_support adit_test_support adit_io_files adit_eval GTest::gtest
                                              GTest::gtest_main)
 target_compile_definitions(adit_e2e_tests PRIVATE ADIT_CLI="$<TARGET_FILE:adit>" ADIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

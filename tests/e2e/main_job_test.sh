@@ -73,5 +73,14 @@ assert mc["wall_distance"]["mean"] < 0.09, mc["wall_distance"]
 assert mc["wall_distance"]["p95"] < 0.3, mc["wall_distance"]
 assert mc["omega"]["value"] > 0.98, mc["omega"]
 assert mc["recall"] > 0.65 and mc["precision"] > 0.55, (mc["precision"], mc["recall"])
+# AMCL on the grid map: the target is 0.05 m / 0.5 deg; the grid map itself is about 0.05 m
+# off the true walls here, so the bound keeps a margin.
+for run in ("localize", "localize-global"):
+    loc = json.load(open(f"{out}/{run}/localize.json"))
+    acc = loc["accuracy"]
+    assert acc["position_rmse_m"] < 0.07, (run, acc)
+    assert acc["heading_rmse_deg"] < 0.5, (run, acc)
+    assert acc["longest_episode_s"] < 1.0, (run, acc)
+    assert loc["events"]["delocalized"] == 0, (run, loc["events"])
 print("main job round trips: OK", len(a), "poses,", n1, "points,", size0[0].decode(), "x", size0[1].decode(), "map")
 PY

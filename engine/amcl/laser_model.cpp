@@ -28,23 +28,34 @@ double applyScores(const std::vector<double>& score, bool logProduct, double bea
 
 double weighLikelihoodField(const LikelihoodField& field, const BeamSet& beams, const LaserParams& p,
                             std::vector<Particle>& particles) {
-  // Only returns: gather them once so that the inner loop is branch-free.
+  // The hot loop: beam ends in cell units, gathered once, so that each particle-beam pair is
+  // a rotation, a truncation, a bounds check and one load.
+  const float inv = static_cast<float>(1.0 / field.resolution());
   std::vector<float> bx, by;
   bx.reserve(beams.size()), by.reserve(beams.size());
   for (std::size_t i = 0; i < beams.size(); ++i)
     if (!beams.max_reading[i])
-      bx.push_back(static_cast<float>(beams.ends[i].x())), by.push_back(static_cast<float>(beams.ends[i].y()));
+      bx.push_back(static_cast<float>(beams.ends[i].x()) * inv), by.push_back(static_cast<float>(beams.ends[i].y()) * inv);
   const bool logProduct = p.combination == "log_product";
+  const std::uint8_t* cells = logProduct ? field.logPzCodes() : field.pzCubedCodes();
+  const float* table = logProduct ? field.logPzTable() : field.pzCubedTable();
+  const std::uint8_t off = 255;
+  const int w = field.width(), h = field.height();
+  const auto fw = static_cast<float>(w), fh = static_cast<float>(h);
+  const Eigen::Vector2d origin = field.origin();
   std::vector<double> score(particles.size());
   for (std::size_t k = 0; k < particles.size(); ++k) {
     const Particle& q = particles[k];
     const float c = static_cast<float>(std::cos(q.yaw)), s = static_cast<float>(std::sin(q.yaw));
-    const float px = static_cast<float>(q.x), py = static_cast<float>(q.y);
+    const float px = static_cast<float>((q.x - origin.x()) * inv), py = static_cast<float>((q.y - origin.y()) * inv);
     float sum = logProduct ? 0.f : 1.f;
-    if (logProduct)
-      for (std::size_t i = 0; i < bx.size(); ++i) sum += field.logPz(px + c * bx[i] - s * by[i], py + s * bx[i] + c * by[i]);
-    else
-      for (std::size_t i = 0; i < bx.size(); ++i) sum += field.pzCubed(px + c * bx[i] - s * by[i], py + s * bx[i] + c * by[i]);
+    for (std::size_t i = 0; i < bx.size(); ++i) {
+      const float fx = px + c * bx[i] - s * by[i], fy = py + s * bx[i] + c * by[i];
+      sum += table[(fx >= 0.f && fy >= 0.f && fx < fw && fy < fh)
+                       ? cells[static_cast<std::size_t>(static_cast<int>(fy)) * static_cast<std::size_t>(w) +
+                               static_cast<std::size_t>(static_cast<int>(fx))]
+                       : off];
+    }
     score[k] = sum;
   }
   return applyScores(score, logProduct, p.beam_weight, bx.size(), particles);

@@ -43,6 +43,16 @@ LikelihoodField::LikelihoodField(const core::GridMap& map, const LaserParams& p)
       pz3_[i] = static_cast<float>(pz * pz * pz);
       log_pz_[i] = static_cast<float>(std::log(pz));
     }
+  // One-byte codes by distance: code k <-> d = k / 255 * max_dist (255 = max_dist and off
+  // the map); the tables hold each code's value.
+  pz3_code_.resize(n), log_pz_code_.resize(n);
+  for (int k = 0; k < 256; ++k) {
+    const double pz = pzOf(k / 255.0 * max_dist_);
+    pz3_table_[k] = static_cast<float>(pz * pz * pz);
+    log_pz_table_[k] = static_cast<float>(std::log(pz));
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    pz3_code_[i] = log_pz_code_[i] = static_cast<std::uint8_t>(std::lround(dist_[i] / max_dist_ * 255.0));
   const double pzOff = pzOf(max_dist_);
   pz3_off_ = static_cast<float>(pzOff * pzOff * pzOff);
   log_pz_off_ = static_cast<float>(std::log(pzOff));

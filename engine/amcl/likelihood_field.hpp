@@ -33,9 +33,10 @@ class LikelihoodField {
 
   /// Cell of a map-frame point; false when it is off the map.
   bool cellOf(double x, double y, int& cx, int& cy) const {
-    cx = static_cast<int>(std::floor((x - ox_) * inv_res_));
-    cy = static_cast<int>(std::floor((y - oy_) * inv_res_));
-    return cx >= 0 && cy >= 0 && cx < w_ && cy < h_;
+    const double fx = (x - ox_) * inv_res_, fy = (y - oy_) * inv_res_;
+    if (!(fx >= 0 && fy >= 0)) return false;  // also NaN; truncation is floor from here on
+    cx = static_cast<int>(fx), cy = static_cast<int>(fy);
+    return cx < w_ && cy < h_;
   }
   /// pz^3 of a beam ending at (x, y).
   float pzCubed(double x, double y) const {
@@ -59,6 +60,13 @@ class LikelihoodField {
   CellState stateAt(int cx, int cy) const { return state_[static_cast<std::size_t>(cy) * w_ + cx]; }
   /// Centre of cell (cx, cy) in the map frame.
   Eigen::Vector2d cellCentre(int cx, int cy) const { return {ox_ + (cx + 0.5) * res_, oy_ + (cy + 0.5) * res_}; }
+  /// The layers for the measurement loop, quantised to one byte per cell so that a
+  /// 2400 x 1800 map stays in cache (4 MB instead of 17): row-major, width() x height(),
+  /// decoded through a 256-entry table; the code 255 is also the value off the map.
+  const std::uint8_t* pzCubedCodes() const { return pz3_code_.data(); }
+  const std::uint8_t* logPzCodes() const { return log_pz_code_.data(); }
+  const float* pzCubedTable() const { return pz3_table_; }
+  const float* logPzTable() const { return log_pz_table_; }
   /// Indices (cy * width + cx) of the free cells.
   const std::vector<std::uint32_t>& freeCells() const { return free_; }
   /// Range along a ray from (x, y) at angle a to the first occupied cell, up to maxRange
@@ -70,6 +78,8 @@ class LikelihoodField {
   double res_ = 0.05, inv_res_ = 20, ox_ = 0, oy_ = 0, max_dist_ = 2;
   std::vector<float> dist_, pz3_, log_pz_;
   float pz3_off_ = 0, log_pz_off_ = 0;
+  std::vector<std::uint8_t> pz3_code_, log_pz_code_;
+  float pz3_table_[256] = {}, log_pz_table_[256] = {};
   std::vector<CellState> state_;
   std::vector<std::uint32_t> free_;
 };

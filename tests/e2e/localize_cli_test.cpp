@@ -58,7 +58,9 @@ TEST_F(LocalizeCli, TracksTheCorridorAndReportsTheLoadingMode) {
   ASSERT_GT(poses.size(), 100u);
   // The vehicle drives along the corridor's axis: the walls keep the estimate on it.
   for (const auto& p : poses.poses()) EXPECT_NEAR(p.pose.translation().y(), 0.0, 0.1);
-  EXPECT_NEAR(poses.poses().back().pose.translation().x(), sb::kSpeed * sb::kDuration, 0.5);
+  // Along the featureless corridor only odometry says how far: the estimate follows it within
+  // the random walk of the motion noise (about 0.25 m, 1 sigma, over the 5 m).
+  EXPECT_NEAR(poses.poses().back().pose.translation().x(), sb::kSpeed * sb::kDuration, 0.75);
   const std::string events = read(out + "/events.json");
   EXPECT_NE(events.find("\"loading_start\""), std::string::npos) << events;
   for (const char* f : {"covariance.csv", "localize.json", "localize.md"}) EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;

@@ -28,7 +28,8 @@ adit_gtest(adit_sim_tests sim DEPS adit_sim SOURCES engine/sim/ray_caster_test.c
                                            engine/sim/sensor_models_test.cpp engine/sim/lhd_motion_test.cpp)
 include(${CMAKE_CURRENT_SOURCE_DIR}/engine/sim/roadway_tests.cmake)
 adit_gtest(adit_simulator_tests sim DEPS adit_simulator adit_io_ros adit_io_files nlohmann_json::nlohmann_json
-           SOURCES engine/sim/scenario_test.cpp engine/sim/simulator_test.cpp)
+           SOURCES engine/sim/scenario_test.cpp engine/sim/simulator_test.cpp
+                   engine/sim/localization_log_test.cpp)
 target_compile_definitions(adit_simulator_tests PRIVATE ADIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 adit_gtest(adit_cli_tests app DEPS adit_cli SOURCES app/progress_printer_test.cpp)
 add_subdirectory(e2e)

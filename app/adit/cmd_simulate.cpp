@@ -1,5 +1,5 @@
-// `adit simulate SCENARIO.yaml --out DIR`: a simulated vehicle log with ground truth
-// (engine/sim/simulator.hpp says what DIR holds).
+// `adit simulate SCENARIO.yaml --out DIR [--seed N]`: a simulated vehicle log with ground
+// truth (engine/sim/simulator.hpp says what DIR holds).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <ostream>
@@ -16,15 +16,21 @@ void addSimulateCommand(CLI::App& app, Streams io) {
   auto scenario = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto cache = std::make_shared<std::string>();
+  auto seed = std::make_shared<int>(-1);
   cmd->add_option("SCENARIO", *scenario, "Scenario YAML (see sample_logs/)")->required();
   auto* outOpt = cmd->add_option("--out", *out, "Output folder (must not exist or be empty)");
   auto* cacheOpt = cmd->add_option("--cache", *cache,
                                    "Reuse or fill a cache folder instead: results go to CACHE/<name>-<key>, the key "
                                    "hashing the scenario and the simulator version; prints that folder");
   outOpt->excludes(cacheOpt);
+  auto* seedOpt = cmd->add_option("--seed", *seed,
+                                  "Seed instead of the scenario's: the same mission and zone layout with other sensor "
+                                  "noise and wall, floor and ceiling detail (the cache key includes it)")
+                      ->check(CLI::Range(0, 2147483647));
   cmd->callback([=] {
     if (out->empty() && cache->empty()) throw CLI::RequiredError("--out or --cache");
-    const sim::Scenario s = sim::loadScenario(*scenario);
+    sim::Scenario s = sim::loadScenario(*scenario);
+    if (*seedOpt) s.seed = *seed;
     core::Progress progress;
     if (!cache->empty()) {
       std::string dir;

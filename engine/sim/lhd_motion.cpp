@@ -120,20 +120,41 @@ class Driver {
   }
 
   void drive(const LegSpec& leg, std::size_t legIndex) {
+    const core::Stamp legStart = now();
+    driveLeg(leg, legIndex);
+    legs_.push_back({legStart, now()});
+  }
+
+  LhdMotion finish() {
+    LhdMotion m;
+    m.front = MotionTrack(start_, kDt, std::move(front_), jumps_);
+    m.rear = MotionTrack(start_, kDt, std::move(rear_), jumps_);
+    m.articulation = std::move(articulation_);
+    m.wheel_speed = std::move(wheel_);
+    m.modes = std::move(modes_);
+    m.legs = std::move(legs_);
+    m.teleports = std::move(teleports_);
+    m.distance = distance_;
+    return m;
+  }
+
+ private:
+  void driveLeg(const LegSpec& leg, std::size_t legIndex) {
     setMode(leg.mode);
     legName_ = "key 'vehicle.mission.legs[" + std::to_string(legIndex) + "]'";
-    if (leg.waypoints.empty()) {
+    for (std::size_t i = 0; i < leg.waypoints.size(); ++i)
+      if (leg.waypoints[i].size() != 2)
+        throw core::Error(source_, "key 'vehicle.mission.legs[" + std::to_string(legIndex) + "].waypoints'",
+                          "waypoint " + std::to_string(i) + " is not [x, y]");
+    if (leg.teleport) teleport(leg, legIndex);
+    if (leg.waypoints.size() <= (leg.teleport ? 1u : 0u)) {
       stand(leg.dwell, leg.mode);
       return;
     }
     Polyline path;
     path.p.push_back(leg.reverse ? R_ : F_);
-    for (std::size_t i = 0; i < leg.waypoints.size(); ++i) {
-      if (leg.waypoints[i].size() != 2)
-        throw core::Error(source_, "key 'vehicle.mission.legs[" + std::to_string(legIndex) + "].waypoints'",
-                          "waypoint " + std::to_string(i) + " is not [x, y]");
+    for (std::size_t i = leg.teleport ? 1 : 0; i < leg.waypoints.size(); ++i)
       path.p.emplace_back(leg.waypoints[i][0], leg.waypoints[i][1]);
-    }
     path.p = filleted(path.p, g_.turn_radius);
     path.s.push_back(0);
     for (std::size_t i = 1; i < path.p.size(); ++i)
@@ -195,18 +216,25 @@ class Driver {
     stand(leg.dwell, leg.mode);
   }
 
-  LhdMotion finish() {
-    LhdMotion m;
-    m.front = MotionTrack(start_, kDt, std::move(front_));
-    m.rear = MotionTrack(start_, kDt, std::move(rear_));
-    m.articulation = std::move(articulation_);
-    m.wheel_speed = std::move(wheel_);
-    m.modes = std::move(modes_);
-    m.distance = distance_;
-    return m;
+  // The kidnapped vehicle: lifted while at rest and put down at the leg's first waypoint,
+  // bodies aligned towards the second. The tracks jump; the wheels turn not at all.
+  void teleport(const LegSpec& leg, std::size_t legIndex) {
+    if (leg.waypoints.size() < 2)
+      throw core::Error(source_, legName_,
+                        "a teleport needs two waypoints: where the front axle is put down and where it heads");
+    if (leg.reverse)
+      throw core::Error(source_, legName_, "a teleport leg drives forward from where the front axle is put down");
+    const Eigen::Vector2d to(leg.waypoints[0][0], leg.waypoints[0][1]), next(leg.waypoints[1][0], leg.waypoints[1][1]);
+    if ((next - to).norm() < 0.5)
+      throw core::Error(source_, legName_, "the first two waypoints of a teleport are too close to give a heading");
+    const core::Pose3 from = front_.back();
+    place(to.x(), to.y(), std::atan2(next.y() - to.y(), next.x() - to.x()));
+    checkClearance("the teleport puts the vehicle on rock");
+    jumps_.push_back(front_.size());
+    record(0.0);
+    teleports_.push_back({now() - core::Duration::fromSeconds(kDt), legIndex, from, front_.back()});
   }
 
- private:
   void setMode(const std::string& mode) {
     if (modes_.empty() || modes_.back().mode != mode) modes_.push_back({now(), mode});
   }
@@ -230,14 +258,14 @@ class Driver {
     if (std::abs(q) > g_.max_articulation_deg * kDeg + 1e-6)
       throw core::Error(source_, legName_,
                         "the route turns more sharply than the articulation allows near " + where(F_));
-    if (front_.size() % 50 == 0) checkClearance();
+    if (front_.size() % 50 == 0) checkClearance("the route leaves free space");
     front_.push_back(bodyPose(F_, thetaF_, J, g_.front_length, true));
     rear_.push_back(bodyPose(R_, thetaR_, J, g_.rear_length, false));
     articulation_.push_back(q);
     wheel_.push_back(wheelSpeed);
   }
 
-  void checkClearance() const {
+  void checkClearance(const std::string& what) const {
     const Eigen::Vector2d J = F_ - g_.front_length * unit(thetaF_);
     const Eigen::Vector2d points[] = {F_ + g_.front_overhang * unit(thetaF_), F_, J, R_,
                                       R_ - g_.rear_overhang * unit(thetaR_)};
@@ -245,7 +273,7 @@ class Driver {
       if (!world_.isFree(p.x(), p.y(), 0.5 * g_.width))
         throw core::Error(
             source_, legName_.empty() ? "key 'vehicle.mission.start'" : legName_,
-            "the route leaves free space: the vehicle (" + num(g_.width) + " m wide) touches rock near " + where(p));
+            what + ": the vehicle (" + num(g_.width) + " m wide) touches rock near " + where(p));
   }
 
   const LhdGeometry& g_;
@@ -260,6 +288,9 @@ class Driver {
   std::vector<core::Pose3> front_, rear_;
   std::vector<double> articulation_, wheel_;
   std::vector<LhdMotion::ModeChange> modes_;
+  std::vector<LhdMotion::LegSpan> legs_;
+  std::vector<LhdMotion::Teleport> teleports_;
+  std::vector<std::size_t> jumps_;
 };
 
 }  // namespace

@@ -51,6 +51,9 @@ struct LegSpec {
   double speed_kmh = 0;  ///< 0: 8.5 km/h on straights, 4 km/h in turns
   double dwell = 0;      ///< [s] standing at the end of the leg
   double slip = 0;       ///< share of wheel travel lost (pushing into a muck pile)
+  bool teleport = false;  ///< kidnapping: put down at the first waypoint when the leg starts
+  std::vector<double> occlude_front;  ///< [from_deg, to_deg] of the front 2D LiDAR hidden by the full bucket
+  double occluder_range = 2.0;        ///< [m] what the hidden beams measure
 
   template <class V>
   void visit(V& v) {
@@ -60,6 +63,13 @@ struct LegSpec {
     v.field("speed_kmh", speed_kmh, {"km/h", "speed (0 = automatic)", 0, 30});
     v.field("dwell", dwell, {"s", "standing time at the end", 0, 3600});
     v.field("slip", slip, {"", "share of wheel travel lost", 0, 0.95});
+    v.field("teleport", teleport,
+            {"", "kidnapping: at the leg's start the front axle is put down at the first waypoint, heading to the "
+                 "second (articulation 0); the odometry does not see it"});
+    v.field("occlude_front", occlude_front,
+            {"deg", "sector [from, to] of the front 2D LiDAR (its own frame) that the bucket hides during the leg "
+                    "and its dwell"});
+    v.field("occluder_range", occluder_range, {"m", "range the hidden beams of occlude_front measure", 0.1, 50});
   }
 };
 
@@ -86,12 +96,23 @@ struct LhdMotion {
     std::string mode;
   };
   std::vector<ModeChange> modes;
-  double distance = 0;  ///< [m] driven by the front axle
+  struct LegSpan {
+    core::Stamp from, to;  ///< the leg's first sample and the first sample after its dwell
+  };
+  std::vector<LegSpan> legs;  ///< one per mission leg
+  struct Teleport {
+    core::Stamp stamp;  ///< the first sample at the new place
+    std::size_t leg = 0;
+    core::Pose3 from, to;  ///< front body just before and just after
+  };
+  std::vector<Teleport> teleports;  ///< also jumps of the front and rear tracks
+  double distance = 0;              ///< [m] driven by the front axle
 };
 
 /// `ground(x, y)` is the floor height the wheels roll on; `source` names the scenario
 /// in errors. Throws core::Error when the route leaves free space (naming the leg and
-/// the place) or needs more articulation than the vehicle has.
+/// the place), a teleport puts the vehicle on rock, or the route needs more articulation
+/// than the vehicle has.
 LhdMotion simulateLhd(const LhdGeometry& geometry, const MissionSpec& mission, const World& world,
                       const std::function<double(double, double)>& ground, core::Stamp start,
                       const std::string& source = "");

@@ -125,12 +125,14 @@ core::LidarScan LidarSimulator::scan(const MotionTrack& body, core::Stamp start,
   return scan;
 }
 
-Laser2DSimulator::Laser2DSimulator(const Lidar2DSpec& spec, const RayCaster& rays, std::uint64_t seed)
+Laser2DSimulator::Laser2DSimulator(const Lidar2DSpec& spec, const RayCaster& rays, std::uint64_t seed,
+                                   std::vector<SectorOccluder> occluders)
     : spec_(spec),
       rays_(rays),
       seed_(seed),
       mount_(mountPose(spec.mount)),
-      beams_(static_cast<int>(std::lround(spec.fov_deg / spec.step_deg)) + 1) {}
+      beams_(static_cast<int>(std::lround(spec.fov_deg / spec.step_deg)) + 1),
+      occluders_(std::move(occluders)) {}
 
 core::LaserScan2D Laser2DSimulator::scan(const MotionTrack& body, core::Stamp start, std::uint64_t scanIndex) const {
   core::LaserScan2D s;
@@ -147,12 +149,21 @@ core::LaserScan2D Laser2DSimulator::scan(const MotionTrack& body, core::Stamp st
   s.ranges.resize(static_cast<std::size_t>(beams_));
   s.intensities.resize(static_cast<std::size_t>(beams_));
   for (int i = 0; i < beams_; ++i) {
-    const core::Pose3 pose =
-        body.poseAt(start + core::Duration::fromSeconds(static_cast<double>(i) * s.time_increment)) * mount_;
+    const core::Stamp t = start + core::Duration::fromSeconds(static_cast<double>(i) * s.time_increment);
+    const core::Pose3 pose = body.poseAt(t) * mount_;
     const double a = s.angle_min + i * static_cast<double>(s.angle_increment);
     const Eigen::Vector3d dir = pose.linear() * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
-    const RayHit hit = rays_.cast(pose.translation().cast<float>(), dir.cast<float>(),
-                                  static_cast<float>(spec_.min_range), static_cast<float>(spec_.max_range));
+    RayHit hit;
+    for (const auto& o : occluders_)
+      if (t >= o.from && t < o.to && a >= o.angle_min && a <= o.angle_max) {
+        hit.hit = true;
+        hit.range = static_cast<float>(o.range);
+        hit.normal = -dir.cast<float>();  // faces the sensor
+        hit.material = Material::Muck;
+      }
+    if (!hit.hit)
+      hit = rays_.cast(pose.translation().cast<float>(), dir.cast<float>(), static_cast<float>(spec_.min_range),
+                       static_cast<float>(spec_.max_range));
     const std::uint64_t h = hash3(seed_, scanIndex, static_cast<std::uint64_t>(i));
     float range = std::numeric_limits<float>::infinity();  // REP 117: nothing within range
     float intensity = 0.f;

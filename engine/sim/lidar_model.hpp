@@ -100,9 +100,19 @@ class LidarSimulator {
   std::vector<std::uint16_t> rings_;
 };
 
+/// Something on the vehicle that hides a sector of a 2D LiDAR for a while (the full bucket
+/// in front of the front laser while loading): beams inside the sector measure its range
+/// (with the sensor's noise) instead of the world.
+struct SectorOccluder {
+  core::Stamp from, to;        ///< while a beam's time is in [from, to)
+  double angle_min, angle_max;  ///< [rad] in the sensor frame
+  double range;                 ///< [m]
+};
+
 class Laser2DSimulator {
  public:
-  Laser2DSimulator(const Lidar2DSpec& spec, const RayCaster& rays, std::uint64_t seed);
+  Laser2DSimulator(const Lidar2DSpec& spec, const RayCaster& rays, std::uint64_t seed,
+                   std::vector<SectorOccluder> occluders = {});
   /// The scan's first beam is measured at `start`; beams follow at time_increment.
   core::LaserScan2D scan(const MotionTrack& body, core::Stamp start, std::uint64_t scanIndex) const;
   double period() const { return 1.0 / spec_.rate_hz; }
@@ -113,6 +123,7 @@ class Laser2DSimulator {
   std::uint64_t seed_;
   core::Pose3 mount_;
   int beams_;
+  std::vector<SectorOccluder> occluders_;
 };
 
 }  // namespace adit::sim

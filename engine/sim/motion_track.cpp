@@ -6,10 +6,24 @@
 
 namespace adit::sim {
 
-MotionTrack::MotionTrack(core::Stamp start, double dt_s, std::vector<core::Pose3> poses)
-    : start_(start), dt_(dt_s), poses_(std::move(poses)) {
+MotionTrack::MotionTrack(core::Stamp start, double dt_s, std::vector<core::Pose3> poses,
+                         std::vector<std::size_t> jumps)
+    : start_(start), dt_(dt_s), poses_(std::move(poses)), jumps_(std::move(jumps)) {
   if (poses_.size() < 3) throw std::invalid_argument("a motion track needs at least 3 samples");
   if (!(dt_ > 0)) throw std::invalid_argument("a motion track needs a positive sample period");
+  if (!std::is_sorted(jumps_.begin(), jumps_.end()) ||
+      (!jumps_.empty() && (jumps_.front() < 1 || jumps_.back() >= poses_.size())))
+    throw std::invalid_argument("a motion track's jumps must be sorted sample indices inside the track");
+}
+
+bool MotionTrack::jumpsAt(std::size_t i) const { return std::binary_search(jumps_.begin(), jumps_.end(), i); }
+
+std::size_t MotionTrack::segmentAt(double s) const {
+  const auto i = std::min(static_cast<std::size_t>(s), poses_.size() - 2);
+  if (!jumpsAt(i + 1)) return i;
+  // The nearer side of the jump; the vehicle stands still there, so either is right.
+  if ((s - static_cast<double>(i) < 0.5 && i >= 1) || i + 2 >= poses_.size()) return i - 1;
+  return i + 1;
 }
 
 core::Stamp MotionTrack::endTime() const {
@@ -24,6 +38,7 @@ double MotionTrack::sampleIndex(core::Stamp t) const {
 core::Pose3 MotionTrack::poseAt(core::Stamp t) const {
   const double s = sampleIndex(t);
   const auto i = std::min(static_cast<std::size_t>(s), poses_.size() - 2);
+  if (jumpsAt(i + 1)) return s - static_cast<double>(i) < 1.0 ? poses_[i] : poses_[i + 1];  // no pose in between
   return core::interpolate(poses_[i], poses_[i + 1], s - static_cast<double>(i));
 }
 
@@ -35,20 +50,23 @@ std::size_t centre(double s, std::size_t n) {
 }  // namespace
 
 Eigen::Vector3d MotionTrack::velocityAt(core::Stamp t) const {
-  const double s = sampleIndex(t);
-  const auto i = std::min(static_cast<std::size_t>(s), poses_.size() - 2);
+  const std::size_t i = segmentAt(sampleIndex(t));
   // Between samples i and i+1 the interpolated position moves at this velocity exactly.
   return (poses_[i + 1].translation() - poses_[i].translation()) / dt_;
 }
 
 Eigen::Vector3d MotionTrack::accelerationAt(core::Stamp t) const {
-  const std::size_t i = centre(sampleIndex(t), poses_.size());
+  std::size_t i = centre(sampleIndex(t), poses_.size());
+  if (jumpsAt(i))
+    ++i;
+  else if (jumpsAt(i + 1))
+    --i;
+  if (i < 1 || i + 1 >= poses_.size() || jumpsAt(i) || jumpsAt(i + 1)) return Eigen::Vector3d::Zero();
   return (poses_[i + 1].translation() - 2.0 * poses_[i].translation() + poses_[i - 1].translation()) / (dt_ * dt_);
 }
 
 Eigen::Vector3d MotionTrack::angularVelocityAt(core::Stamp t) const {
-  const double s = sampleIndex(t);
-  const auto i = std::min(static_cast<std::size_t>(s), poses_.size() - 2);
+  const std::size_t i = segmentAt(sampleIndex(t));
   const Eigen::AngleAxisd delta(poses_[i].linear().transpose() * poses_[i + 1].linear());
   return delta.axis() * delta.angle() / dt_;
 }
@@ -65,7 +83,7 @@ MotionTrack MotionTrack::attached(const core::Pose3& T_body_frame) const {
   std::vector<core::Pose3> out;
   out.reserve(poses_.size());
   for (const auto& p : poses_) out.push_back(p * T_body_frame);
-  return MotionTrack(start_, dt_, std::move(out));
+  return MotionTrack(start_, dt_, std::move(out), jumps_);
 }
 
 }  // namespace adit::sim

@@ -109,6 +109,37 @@ Scenario defaultScenario(const std::string& vehicleType) {
   return s;
 }
 
+namespace {
+
+// A leg's occluded sector must lie inside the front 2D LiDAR's view, and its range
+// inside what the laser can measure.
+void checkOcclusions(const Scenario& s) {
+  const Lidar2DSpec& laser = s.sensors.laser_front;
+  const auto& legs = s.vehicle.mission.legs;
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    const std::string key = "vehicle.mission.legs[" + std::to_string(i) + "]";
+    const auto fail = [&](const std::string& field, const std::string& reason) {
+      const std::string k = key + "." + field;
+      throw core::Error(s.source, "line " + std::to_string(lineOfKey(s.text, k)), "key '" + k + "': " + reason);
+    };
+    const std::vector<double>& o = legs[i].occlude_front;
+    if (o.empty()) continue;
+    if (o.size() != 2) fail("occlude_front", "expected [from_deg, to_deg]");
+    if (!(o[0] < o[1])) fail("occlude_front", "from_deg must be below to_deg");
+    const double half = 0.5 * laser.fov_deg;
+    if (o[0] < -half || o[1] > half) {
+      std::ostringstream view;
+      view << "the sector leaves the front 2D LiDAR's view [" << -half << ", " << half << "] deg";
+      fail("occlude_front", view.str());
+    }
+    if (!s.sensors.lasers_2d) fail("occlude_front", "there is no front 2D LiDAR to hide (lasers_2d is false)");
+    if (legs[i].occluder_range < laser.min_range || legs[i].occluder_range > laser.max_range)
+      fail("occluder_range", "outside the front 2D LiDAR's range [min_range, max_range]");
+  }
+}
+
+}  // namespace
+
 Scenario parseScenario(const std::string& yaml, const std::string& source) {
   const std::string type = vehicleTypeOf(yaml);
   Scenario s = defaultScenario(type == "drone" ? "drone" : "lhd");
@@ -131,6 +162,10 @@ Scenario parseScenario(const std::string& yaml, const std::string& source) {
   if (s.vehicle.type == "lhd" && s.world.type != "room_and_pillar")
     throw core::Error(source, "line " + std::to_string(lineOfKey(yaml, "world.type")),
                       "key 'world.type': the LHD drives in a room_and_pillar world");
+  if (s.vehicle.type == "drone" && !s.sensors.lidar_3d)
+    throw core::Error(source, "line " + std::to_string(lineOfKey(yaml, "sensors.lidar_3d")),
+                      "key 'sensors.lidar_3d': the drone's 3D LiDAR is its only range sensor");
+  checkOcclusions(s);
   return s;
 }
 

@@ -47,6 +47,7 @@ struct VehicleSpec {
 };
 
 struct SensorsSpec {
+  bool lidar_3d = true;  ///< false: no 3D LiDAR in the log at all (small, fast 2D localization logs; LHD only)
   Lidar3DSpec lidar;
   bool lasers_2d = true;  ///< the two horizontal 2D LiDARs (LHD only)
   Lidar2DSpec laser_front, laser_rear;
@@ -55,6 +56,7 @@ struct SensorsSpec {
   WheelOdometrySpec odometry;
   template <class V>
   void visit(V& v) {
+    v.field("lidar_3d", lidar_3d, {"", "simulate the 3D LiDAR (false: no PointCloud2 topic, LHD only)"});
     visitGroup(v, "lidar", lidar, "3D LiDAR");
     v.field("lasers_2d", lasers_2d, {"", "simulate the two 2D LiDARs"});
     visitGroup(v, "laser_front", laser_front, "forward 2D LiDAR");

@@ -20,6 +20,7 @@ std::string cacheKey(const Scenario& s) {
     h = (h ^ 0xFF) * 1099511628211ULL;
   };
   feed(s.text);
+  feed(std::to_string(s.seed));  // `adit simulate --seed` overrides the text's seed
   feed(kSimulatorVersion);
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));

@@ -48,7 +48,7 @@ std::vector<core::TransformStamped> staticTransforms(const Scenario& s, const Lh
   std::vector<core::TransformStamped> out;
   if (lhd) {
     const LhdGeometry& g = s.vehicle.lhd;
-    out.push_back(tf(t0, "front_body", sn.lidar.frame_id, mountPose(sn.lidar.mount)));
+    if (sn.lidar_3d) out.push_back(tf(t0, "front_body", sn.lidar.frame_id, mountPose(sn.lidar.mount)));
     out.push_back(tf(t0, "front_body", sn.imu.frame_id, mountPose(sn.imu.mount)));
     out.push_back(tf(t0, "front_body", "articulation_joint", core::makePose3(-g.front_length, 0, 0, 0, 0, 0)));
     out.push_back(tf(t0, "articulation_link", "rear_body", core::makePose3(-g.rear_length, 0, 0, 0, 0, 0)));
@@ -114,7 +114,8 @@ void writeManifest(const TruthInputs& in, const SimulationSummary& summary, cons
     j["markers"].push_back(
         {{"id", m.id}, {"distance_m", m.distance_m}, {"position", {m.position.x(), m.position.y(), m.position.z()}}});
   nlohmann::json sensors;
-  sensors["lidar"] = {{"topic", sn.lidar.topic},     {"frame", sn.lidar.frame_id},
+  if (sn.lidar_3d)
+    sensors["lidar"] = {{"topic", sn.lidar.topic},     {"frame", sn.lidar.frame_id},
                       {"pattern", sn.lidar.pattern}, {"rings", sn.lidar.rings},
                       {"columns", sn.lidar.columns}, {"rate_hz", sn.lidar.rate_hz},
                       {"layout", sn.lidar.layout},   {"mount", poseJson(mountPose(sn.lidar.mount))}};
@@ -145,6 +146,27 @@ void writeManifest(const TruthInputs& in, const SimulationSummary& summary, cons
                          {"files", {"truth_front_body.tum", "truth_rear_body.tum"}},
                          {"map", sn.lasers_2d ? "truth_map.yaml" : ""}};
     for (const auto& m : in.lhd->modes) j["modes"].push_back({{"time", m.stamp.seconds()}, {"mode", m.mode}});
+    const auto& legs = s.vehicle.mission.legs;
+    j["occlusions"] = nlohmann::json::array();
+    for (std::size_t i = 0; i < legs.size() && i < in.lhd->legs.size(); ++i)
+      if (legs[i].occlude_front.size() == 2 && sn.lasers_2d)
+        j["occlusions"].push_back({{"leg", i},
+                                   {"topic", sn.laser_front.topic},
+                                   {"frame", sn.laser_front.frame_id},
+                                   {"from", in.lhd->legs[i].from.seconds()},
+                                   {"to", in.lhd->legs[i].to.seconds()},
+                                   {"angles_deg", legs[i].occlude_front},
+                                   {"range_m", legs[i].occluder_range}});
+    // Kidnapping: the ground truth jumps, the odometry does not.
+    j["events"] = nlohmann::json::array();
+    for (const auto& t : in.lhd->teleports)
+      j["events"].push_back({{"type", "teleport"},
+                             {"time", t.stamp.seconds()},
+                             {"leg", t.leg},
+                             {"body", "front_body"},
+                             {"from", poseJson(t.from)},
+                             {"to", poseJson(t.to)},
+                             {"distance_m", (t.to.translation() - t.from.translation()).head<2>().norm()}});
   } else {
     j["ground_truth"] = {{"topics", {"/ground_truth/base_link"}}, {"files", {"truth_base_link.tum"}}};
   }

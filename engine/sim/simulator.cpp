@@ -149,12 +149,15 @@ class JointStream : public Periodic {
     const double s = (stamp - m_.front.startTime()).seconds() / m_.front.dt();
     const std::size_t i = std::min(static_cast<std::size_t>(std::lround(s)), m_.articulation.size() - 1);
     const std::size_t j = std::min(i + 1, m_.articulation.size() - 1), h = i > 0 ? i - 1 : 0;
+    bool jump = false;  // a teleport straightens the joint without motion
+    for (std::size_t k = h + 1; k <= j; ++k) jump = jump || m_.front.jumpsAt(k);
     core::JointStateSample js;
     js.stamp = stamp;
     js.names = {"articulation_joint"};
     js.positions = {m_.articulation[i]};
-    js.velocities = {j > h ? (m_.articulation[j] - m_.articulation[h]) / (static_cast<double>(j - h) * m_.front.dt())
-                           : 0.0};
+    js.velocities = {j > h && !jump ? (m_.articulation[j] - m_.articulation[h]) /
+                                          (static_cast<double>(j - h) * m_.front.dt())
+                                    : 0.0};
     w.write("/joint_states", receive, js);
   }
   const LhdMotion& m_;
@@ -173,6 +176,18 @@ class ModeStream : public Periodic {
   }
   const LhdMotion& m_;
 };
+
+// The sectors of the front 2D LiDAR that a leg's full bucket hides, over the leg and its dwell.
+std::vector<SectorOccluder> frontOccluders(const Scenario& s, const LhdMotion* lhd) {
+  std::vector<SectorOccluder> out;
+  if (!lhd) return out;
+  const auto& legs = s.vehicle.mission.legs;
+  for (std::size_t i = 0; i < legs.size() && i < lhd->legs.size(); ++i)
+    if (legs[i].occlude_front.size() == 2)
+      out.push_back({lhd->legs[i].from, lhd->legs[i].to, legs[i].occlude_front[0] * M_PI / 180.0,
+                     legs[i].occlude_front[1] * M_PI / 180.0, legs[i].occluder_range});
+  return out;
+}
 
 }  // namespace
 
@@ -222,14 +237,18 @@ SimulationSummary simulate(const Scenario& scenario, const std::string& outDir, 
     SimulationSummary summary;
     const SensorsSpec& sn = scenario.sensors;
     const LidarSimulator lidar(sn.lidar, rays, hashCombine(seed, 101));
-    const Laser2DSimulator laserFront(sn.laser_front, rays, hashCombine(seed, 102));
+    const Laser2DSimulator laserFront(sn.laser_front, rays, hashCombine(seed, 102),
+                                      frontOccluders(scenario, lhd ? &*lhd : nullptr));
     const Laser2DSimulator laserRear(sn.laser_rear, rays, hashCombine(seed, 103));
     const bool lasers = lhd && sn.lasers_2d;
 
     std::vector<std::unique_ptr<Stream>> streams;
-    auto lidarStream = std::make_unique<LidarStream>(sn.lidar, lidar, lidarBody, t0, t1);
-    LidarStream* lidarRaw = lidarStream.get();
-    streams.push_back(std::move(lidarStream));
+    LidarStream* lidarRaw = nullptr;
+    if (sn.lidar_3d) {
+      auto lidarStream = std::make_unique<LidarStream>(sn.lidar, lidar, lidarBody, t0, t1);
+      lidarRaw = lidarStream.get();
+      streams.push_back(std::move(lidarStream));
+    }
     std::vector<LaserStream*> laserRaw;
     if (lasers) {
       for (const auto* p : {&laserFront, &laserRear}) {
@@ -257,18 +276,23 @@ SimulationSummary simulate(const Scenario& scenario, const std::string& outDir, 
           std::make_unique<GroundTruthStream>("base_link", droneTrack, scenario.output.ground_truth_rate));
     }
 
-    const std::size_t scans = static_cast<std::size_t>(std::floor((t1 - t0).seconds() * sn.lidar.rate_hz));
-    progress.begin("simulating sensors", static_cast<std::int64_t>(scans), "scans");
+    // Progress counts the scans of the first range sensor: the 3D LiDAR, else the front 2D LiDAR.
+    const Stream* pace = lidarRaw ? static_cast<const Stream*>(lidarRaw)
+                         : laserRaw.empty() ? nullptr
+                                            : laserRaw.front();
+    const double paceRate = lidarRaw ? sn.lidar.rate_hz : sn.laser_front.rate_hz;
+    const std::size_t scans = static_cast<std::size_t>(std::floor((t1 - t0).seconds() * paceRate));
+    progress.begin("simulating sensors", pace ? static_cast<std::int64_t>(scans) : 0, "scans");
     io::LogWriter bag(partial + "/log.bag", compressionOf(scenario.output.compression));
     bag.write("/tf_static", t0, staticTransforms(scenario, lhd ? &*lhd : nullptr, t0));
     mergeStreams(streams, bag, [&](const Stream& s) {
-      if (&s == lidarRaw) {
+      if (&s == pace) {
         progress.advance();
         progress.throwIfCancelled();
       }
     });
     bag.close();
-    summary.lidar_scans = lidarRaw->count();
+    summary.lidar_scans = lidarRaw ? lidarRaw->count() : 0;
     for (const auto* l : laserRaw) summary.laser_scans += l->count();
 
     // 3. Ground truth products.
@@ -280,7 +304,7 @@ SimulationSummary simulate(const Scenario& scenario, const std::string& outDir, 
     summary.distance_m = lhd ? lhd->distance : droneTrack.toTrajectory(10.0).length();
     summary.triangles = world->mesh().size();
     summary.rays_cast =
-        static_cast<double>(lidarRaw->points) +
+        static_cast<double>(lidarRaw ? lidarRaw->points : 0) +
         static_cast<double>(summary.laser_scans) * (std::lround(sn.laser_front.fov_deg / sn.laser_front.step_deg) + 1);
     summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
     writeManifest(truth, summary, partial);

@@ -8,7 +8,8 @@
 //   world_survey.pcd   a "survey" of it with its own noise and density
 //   truth_map.yaml/pgm the true 2D occupancy map at the 2D LiDARs' height (LHD)
 //   manifest.json      scenario, seed, simulator version, markers, headings, blasts,
-//                      sensor setup (topics, frames, rates, mounts), timings
+//                      sensor setup (topics, frames, rates, mounts), modes, occluded
+//                      sectors of the front 2D LiDAR, events (teleports), timings
 // Everything is validated before anything is written; the output folder appears
 // complete or not at all.
 
@@ -20,7 +21,7 @@
 namespace adit::sim {
 
 /// Changes whenever the simulator's output for a given scenario changes (cache key).
-constexpr const char* kSimulatorVersion = "2";
+constexpr const char* kSimulatorVersion = "3";
 
 struct SimulationSummary {
   std::string out_dir;

@@ -18,7 +18,8 @@ std::vector<core::OdometrySample> simulateWheelOdometry(const WheelOdometrySpec&
   double lastYaw = core::yawOf(rear.samples().front());
   for (std::size_t i = 0; i < rear.size(); ++i) {
     const double trueYaw = core::yawOf(rear.samples()[i]);
-    const double yawRate = i == 0 ? 0.0 : core::wrapAngle(trueYaw - lastYaw) / dt;
+    // A teleport is no rotation of the vehicle: the odometry keeps integrating through it.
+    const double yawRate = i == 0 || rear.jumpsAt(i) ? 0.0 : core::wrapAngle(trueYaw - lastYaw) / dt;
     lastYaw = trueYaw;
     if (i % every == 0) {
       speedNoise = spec.speed_noise * rng.gaussian();

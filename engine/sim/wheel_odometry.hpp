@@ -3,7 +3,8 @@
 // the rear body's planar motion integrated from the measured wheel speed (with a scale
 // error and noise; wheel slip makes it overshoot while the bucket pushes into a pile)
 // and the measured yaw rate (with a scale error and noise). Published in the "odom"
-// frame, which starts at the rear body's first pose.
+// frame, which starts at the rear body's first pose. A kidnapped vehicle's jump (a
+// teleport) is not seen: the odometry pose stays continuous while the truth jumps.
 
 #include <string>
 #include <vector>

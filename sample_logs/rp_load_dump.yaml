@@ -25,7 +25,7 @@ vehicle:
       - mode: loading
         reverse: true
         speed_kmh: 2
-        waypoints: [[49.5, 76]]
+        waypoints: [[49.5, 72.2]]  # the rear axle leads: the front axle pulls back 3 m to 76
       - mode: navigating
         reverse: true
         waypoints: [[49.5, 12], [52, 7.5], [60, 5.5]]

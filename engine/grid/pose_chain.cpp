@@ -39,6 +39,11 @@ std::string defaultBaseFrame(const io::LogReader& log, const std::vector<std::st
     const std::string& f = log.topic(t)->frame_id;
     if (tree.hasFrame(f)) return tree.rootOf(f);
   }
+  // A log without a 3D LiDAR (2D localization logs): the IMU sits on the same body.
+  for (const auto& t : log.topicsOfKind(io::MessageKind::Imu)) {
+    const std::string& f = log.topic(t)->frame_id;
+    if (tree.hasFrame(f)) return tree.rootOf(f);
+  }
   const std::string& f = log.topic(laserTopics.front())->frame_id;
   if (!tree.hasFrame(f))
     throw core::Error(log.path(), "/tf_static",

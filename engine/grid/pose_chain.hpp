@@ -28,7 +28,8 @@ namespace adit::grid {
 std::vector<std::string> laserTopicsOf(const io::LogReader& log, const std::string& laserTopics);
 
 /// The frame a trajectory from `adit slam` refers to: the root of the 3D LiDAR's /tf_static
-/// tree, or if the log has no PointCloud2 topic the root of the first laser's tree.
+/// tree, or if the log has no PointCloud2 topic the root of the IMU's tree, or if it has
+/// no Imu topic either the root of the first laser's tree.
 std::string defaultBaseFrame(const io::LogReader& log, const std::vector<std::string>& laserTopics);
 
 class PoseChain {

@@ -271,9 +271,8 @@ class Driver {
                                       R_ - g_.rear_overhang * unit(thetaR_)};
     for (const auto& p : points)
       if (!world_.isFree(p.x(), p.y(), 0.5 * g_.width))
-        throw core::Error(
-            source_, legName_.empty() ? "key 'vehicle.mission.start'" : legName_,
-            what + ": the vehicle (" + num(g_.width) + " m wide) touches rock near " + where(p));
+        throw core::Error(source_, legName_.empty() ? "key 'vehicle.mission.start'" : legName_,
+                          what + ": the vehicle (" + num(g_.width) + " m wide) touches rock near " + where(p));
   }
 
   const LhdGeometry& g_;

@@ -51,7 +51,7 @@ struct LegSpec {
   double speed_kmh = 0;  ///< 0: 8.5 km/h on straights, 4 km/h in turns
   double dwell = 0;      ///< [s] standing at the end of the leg
   double slip = 0;       ///< share of wheel travel lost (pushing into a muck pile)
-  bool teleport = false;  ///< kidnapping: put down at the first waypoint when the leg starts
+  bool teleport = false;              ///< kidnapping: put down at the first waypoint when the leg starts
   std::vector<double> occlude_front;  ///< [from_deg, to_deg] of the front 2D LiDAR hidden by the full bucket
   double occluder_range = 2.0;        ///< [m] what the hidden beams measure
 
@@ -64,11 +64,13 @@ struct LegSpec {
     v.field("dwell", dwell, {"s", "standing time at the end", 0, 3600});
     v.field("slip", slip, {"", "share of wheel travel lost", 0, 0.95});
     v.field("teleport", teleport,
-            {"", "kidnapping: at the leg's start the front axle is put down at the first waypoint, heading to the "
-                 "second (articulation 0); the odometry does not see it"});
+            {"",
+             "kidnapping: at the leg's start the front axle is put down at the first waypoint, heading to the "
+             "second (articulation 0); the odometry does not see it"});
     v.field("occlude_front", occlude_front,
-            {"deg", "sector [from, to] of the front 2D LiDAR (its own frame) that the bucket hides during the leg "
-                    "and its dwell"});
+            {"deg",
+             "sector [from, to] of the front 2D LiDAR (its own frame) that the bucket hides during the leg "
+             "and its dwell"});
     v.field("occluder_range", occluder_range, {"m", "range the hidden beams of occlude_front measure", 0.1, 50});
   }
 };

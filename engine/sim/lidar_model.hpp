@@ -104,7 +104,7 @@ class LidarSimulator {
 /// in front of the front laser while loading): beams inside the sector measure its range
 /// (with the sensor's noise) instead of the world.
 struct SectorOccluder {
-  core::Stamp from, to;        ///< while a beam's time is in [from, to)
+  core::Stamp from, to;         ///< while a beam's time is in [from, to)
   double angle_min, angle_max;  ///< [rad] in the sensor frame
   double range;                 ///< [m]
 };

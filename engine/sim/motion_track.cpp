@@ -6,8 +6,7 @@
 
 namespace adit::sim {
 
-MotionTrack::MotionTrack(core::Stamp start, double dt_s, std::vector<core::Pose3> poses,
-                         std::vector<std::size_t> jumps)
+MotionTrack::MotionTrack(core::Stamp start, double dt_s, std::vector<core::Pose3> poses, std::vector<std::size_t> jumps)
     : start_(start), dt_(dt_s), poses_(std::move(poses)), jumps_(std::move(jumps)) {
   if (poses_.size() < 3) throw std::invalid_argument("a motion track needs at least 3 samples");
   if (!(dt_ > 0)) throw std::invalid_argument("a motion track needs a positive sample period");

@@ -1,9 +1,10 @@
 #pragma once
 // Simulated logs cached by content: a scenario's results live in
 // <cacheDir>/<name>-<key>, where the key hashes the scenario's text, its effective seed
-// (which `adit simulate --seed` may override) and the simulator version, so a changed scenario or simulator never reuses stale logs. Safe to call from
-// several processes at once (ctest runs tests in parallel): one simulates, the others
-// wait on a file lock and reuse its result.
+// (which `adit simulate --seed` may override) and the simulator version, so a changed
+// scenario or simulator never reuses stale logs. Safe to call from several processes at
+// once (ctest runs tests in parallel): one simulates, the others wait on a file lock and
+// reuse its result.
 
 #include <string>
 

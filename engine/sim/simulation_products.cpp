@@ -116,9 +116,9 @@ void writeManifest(const TruthInputs& in, const SimulationSummary& summary, cons
   nlohmann::json sensors;
   if (sn.lidar_3d)
     sensors["lidar"] = {{"topic", sn.lidar.topic},     {"frame", sn.lidar.frame_id},
-                      {"pattern", sn.lidar.pattern}, {"rings", sn.lidar.rings},
-                      {"columns", sn.lidar.columns}, {"rate_hz", sn.lidar.rate_hz},
-                      {"layout", sn.lidar.layout},   {"mount", poseJson(mountPose(sn.lidar.mount))}};
+                        {"pattern", sn.lidar.pattern}, {"rings", sn.lidar.rings},
+                        {"columns", sn.lidar.columns}, {"rate_hz", sn.lidar.rate_hz},
+                        {"layout", sn.lidar.layout},   {"mount", poseJson(mountPose(sn.lidar.mount))}};
   sensors["imu"] = {{"topic", sn.imu.topic},           {"frame", sn.imu.frame_id},
                     {"rate_hz", sn.imu.rate_hz},       {"gyro_bias", sn.imu.gyro_bias},
                     {"accel_bias", sn.imu.accel_bias}, {"mount", poseJson(mountPose(sn.imu.mount))}};

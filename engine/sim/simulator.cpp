@@ -155,9 +155,9 @@ class JointStream : public Periodic {
     js.stamp = stamp;
     js.names = {"articulation_joint"};
     js.positions = {m_.articulation[i]};
-    js.velocities = {j > h && !jump ? (m_.articulation[j] - m_.articulation[h]) /
-                                          (static_cast<double>(j - h) * m_.front.dt())
-                                    : 0.0};
+    js.velocities = {j > h && !jump
+                         ? (m_.articulation[j] - m_.articulation[h]) / (static_cast<double>(j - h) * m_.front.dt())
+                         : 0.0};
     w.write("/joint_states", receive, js);
   }
   const LhdMotion& m_;
@@ -277,7 +277,7 @@ SimulationSummary simulate(const Scenario& scenario, const std::string& outDir, 
     }
 
     // Progress counts the scans of the first range sensor: the 3D LiDAR, else the front 2D LiDAR.
-    const Stream* pace = lidarRaw ? static_cast<const Stream*>(lidarRaw)
+    const Stream* pace = lidarRaw           ? static_cast<const Stream*>(lidarRaw)
                          : laserRaw.empty() ? nullptr
                                             : laserRaw.front();
     const double paceRate = lidarRaw ? sn.lidar.rate_hz : sn.laser_front.rate_hz;

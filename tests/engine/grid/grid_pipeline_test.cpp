@@ -31,6 +31,12 @@ grid::MapMetrics check(const std::string& mapYaml) {
 
 }  // namespace
 
+TEST(PoseChain, WithoutA3DLidarTheDefaultFrameIsStillTheFrontBodyOfTheImu) {
+  const io::LogReader log(test::sampleLog("rp_kidnap") + "/log.bag");
+  ASSERT_TRUE(log.topicsOfKind(io::MessageKind::PointCloud2).empty());
+  EXPECT_EQ(grid::defaultBaseFrame(log, grid::laserTopicsOf(log, "")), "front_body");
+}
+
 TEST(PoseChain, RearLaserPoseFromTheFrontBodyTrajectoryMatchesTheRearBodyTruth) {
   const io::LogReader log(flatLog() + "/log.bag");
   const auto topics = grid::laserTopicsOf(log, "");

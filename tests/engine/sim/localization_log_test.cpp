@@ -130,7 +130,7 @@ TEST(SimulatorForLocalization, TheBucketHidesTheFrontSectorWithTheOccluderRangeO
     for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
       const double a = (scan.angle_min + static_cast<float>(i) * scan.angle_increment) * 180 / M_PI;
       const float range = scan.ranges[i];
-      if (!std::isfinite(range)) continue;  // dropouts
+      if (!std::isfinite(range)) continue;             // dropouts
       const bool near = std::abs(range - 2.0) < 0.06;  // 5 sigma of the laser's 0.012 m noise
       if (during && a > -44.9 && a < 44.9) {
         ++inside;
@@ -168,8 +168,7 @@ TEST(SimulatorForLocalization, ATeleportJumpsTheTruthButNotTheOdometry) {
   const auto truth = io::readTum(r.file("truth_front_body.tum"));
   double biggest = 0, biggestAt = 0, second = 0;
   for (std::size_t i = 1; i < truth.size(); ++i) {
-    const double d =
-        (truth.poses()[i].pose.translation() - truth.poses()[i - 1].pose.translation()).head<2>().norm();
+    const double d = (truth.poses()[i].pose.translation() - truth.poses()[i - 1].pose.translation()).head<2>().norm();
     if (d > biggest) {
       second = biggest;
       biggest = d;

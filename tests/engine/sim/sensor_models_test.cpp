@@ -144,3 +144,23 @@ TEST(ImuModel, MovingIntegratesBackToTheTrueYawRate) {
   const auto samples = simulateImu(spec, track, track.startTime(), track.endTime(), 3);
   for (std::size_t i = 10; i + 10 < samples.size(); i += 50) EXPECT_NEAR(samples[i].angular_velocity.z(), 0.5, 1e-6);
 }
+
+TEST(MotionTrack, AJumpIsNeitherInterpolatedNorDifferenced) {
+  // At rest at x = 0 for 1 s, then at rest 30 m away, turned by 90 degrees.
+  std::vector<Pose3> poses(1001, adit::core::makePose3(0, 0, 1, 0, 0, 0));
+  poses.resize(2001, adit::core::makePose3(30, 0, 1.5, 0, 0, M_PI / 2));
+  const MotionTrack t(Stamp::fromSeconds(0), 1e-3, poses, {1001});
+  EXPECT_TRUE(t.jumpsAt(1001));
+  EXPECT_FALSE(t.jumpsAt(1000));
+  for (double s : {0.9995, 1.0000, 1.0004, 1.0007, 1.0010, 1.0013}) {
+    const Stamp at = Stamp::fromSeconds(s);
+    const double x = t.poseAt(at).translation().x();
+    EXPECT_TRUE(x == 0.0 || x == 30.0) << s << ": " << x;
+    EXPECT_LT(t.velocityAt(at).norm(), 1e-9) << s;
+    EXPECT_LT(t.accelerationAt(at).norm(), 1e-9) << s;
+    EXPECT_LT(t.angularVelocityAt(at).norm(), 1e-9) << s;
+  }
+  EXPECT_EQ(t.poseAt(Stamp::fromSeconds(1.0005)).translation().x(), 0.0);  // until the first sample after it
+  EXPECT_EQ(t.poseAt(Stamp::fromSeconds(1.0010)).translation().x(), 30.0);
+  EXPECT_EQ(t.attached(adit::core::makePose3(1, 0, 0, 0, 0, 0)).jumps(), t.jumps());
+}

@@ -77,10 +77,12 @@ std::string localizeMarkdown(const LocalizeReport& r) {
   if (r.accuracy.available) {
     const AccuracyReport& a = r.accuracy;
     m << "\n## Accuracy against `" << a.truth << "`\n\n| poses | position RMSE | p95 | max | heading RMSE | "
-      << "longest error > " << num(a.lost_threshold, 1) << " m |\n|---|---|---|---|---|---|\n";
+      << "while localized: position / heading RMSE | longest error > " << num(a.lost_threshold, 1)
+      << " m |\n|---|---|---|---|---|---|---|\n";
     m << "| " << a.poses << " | " << num(a.position_rmse, 4) << " m | " << num(a.position_p95, 4) << " m | "
-      << num(a.position_max, 3) << " m | " << num(a.heading_rmse_deg, 3) << " deg | " << num(a.longest_episode, 2)
-      << " s |\n";
+      << num(a.position_max, 3) << " m | " << num(a.heading_rmse_deg, 3) << " deg | "
+      << num(a.tracking_position_rmse, 4) << " m / " << num(a.tracking_heading_rmse_deg, 3) << " deg | "
+      << num(a.longest_episode, 2) << " s |\n";
   }
   m << "\n## Events\n\n";
   if (r.events.empty()) m << "none\n";

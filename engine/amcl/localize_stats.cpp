@@ -50,6 +50,7 @@ nlohmann::json AccuracyReport::toJson() const {
   j["truth"] = truth, j["poses"] = poses;
   j["position_rmse_m"] = position_rmse, j["position_p95_m"] = position_p95, j["position_max_m"] = position_max;
   j["heading_rmse_deg"] = heading_rmse_deg;
+  j["tracking_position_rmse_m"] = tracking_position_rmse, j["tracking_heading_rmse_deg"] = tracking_heading_rmse_deg;
   j["lost_threshold_m"] = lost_threshold, j["longest_episode_s"] = longest_episode;
   j["episodes"] = nlohmann::json::array();
   for (const auto& e : episodes) j["episodes"].push_back({{"start_s", e.start}, {"end_s", e.end}, {"peak_m", e.peak}});
@@ -62,7 +63,8 @@ AccuracyReport measureAccuracy(const std::vector<core::StampedPose>& poses, cons
   r.available = true;
   r.lost_threshold = lostThreshold;
   std::vector<double> errs;
-  double se = 0, sh = 0;
+  double se = 0, sh = 0, seIn = 0, shIn = 0;
+  std::size_t nIn = 0;
   bool inEpisode = false;
   for (const auto& sp : poses) {
     const auto t = truth.at(sp.stamp);
@@ -79,12 +81,17 @@ AccuracyReport measureAccuracy(const std::vector<core::StampedPose>& poses, cons
       r.episodes.back().peak = std::max(r.episodes.back().peak, e);
     } else {
       inEpisode = false;
+      seIn += e * e, shIn += h * h, ++nIn;
     }
   }
   r.poses = errs.size();
   if (errs.empty()) return r;
   const double n = static_cast<double>(errs.size());
   r.position_rmse = std::sqrt(se / n), r.heading_rmse_deg = std::sqrt(sh / n) * 180 / M_PI;
+  if (nIn > 0) {
+    r.tracking_position_rmse = std::sqrt(seIn / static_cast<double>(nIn));
+    r.tracking_heading_rmse_deg = std::sqrt(shIn / static_cast<double>(nIn)) * 180 / M_PI;
+  }
   std::sort(errs.begin(), errs.end());
   r.position_max = errs.back();
   r.position_p95 = errs[std::min(errs.size() - 1, static_cast<std::size_t>(0.95 * n))];

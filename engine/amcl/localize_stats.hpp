@@ -39,6 +39,8 @@ struct AccuracyReport {
   std::string truth;
   std::size_t poses = 0;
   double position_rmse = 0, heading_rmse_deg = 0, position_max = 0, position_p95 = 0;
+  /// The same outside the episodes (while localized: what a kidnapping does not spoil).
+  double tracking_position_rmse = 0, tracking_heading_rmse_deg = 0;
   double lost_threshold = 0.5;         ///< [m] error that counts as delocalized
   std::vector<ErrorEpisode> episodes;  ///< intervals with error above lost_threshold
   double longest_episode = 0;          ///< [s]

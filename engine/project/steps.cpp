@@ -2,14 +2,15 @@
 
 #include "engine/core/error.hpp"
 #include "engine/project/grid_step.hpp"
+#include "engine/project/localize_step.hpp"
 #include "engine/project/simulate_step.hpp"
 #include "engine/project/slam_step.hpp"
 
 namespace adit::project {
 
 const std::vector<Step>& steps() {
-  // grid, localize, correct and merge join here as their engine modules land.
-  static const std::vector<Step> registry = {makeSimulateStep(), makeSlamStep(), makeGridStep()};
+  // correct and merge join here as their engine modules land.
+  static const std::vector<Step> registry = {makeSimulateStep(), makeSlamStep(), makeGridStep(), makeLocalizeStep()};
   return registry;
 }
 

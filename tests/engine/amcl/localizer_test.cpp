@@ -170,4 +170,24 @@ TEST(Localizer, LoadingEndReinitialisesWithTheLargeSpread) {
   EXPECT_EQ(loc.events()[2].kind, "loading_end");
 }
 
+TEST(Localizer, AnOdometryGapWidensTheMotionNoise) {
+  const core::GridMap map = test::pillarMap();
+  AmclParams p = testParams();
+  p.filter.min_particles = p.filter.max_particles = 3000;
+  double spread[2];
+  for (int gap = 0; gap < 2; ++gap) {
+    Localizer loc(map, p);
+    loc.initialize(core::Pose2(18, 3, 0), 0.0, 0.0, core::Stamp{}, "test");
+    BeamSet none;  // no beams: the update is the motion step alone
+    loc.step(core::Stamp{}, core::Pose2(), none, false);
+    BeamSet one;
+    one.ends = {{100, 100}}, one.origins = {{0, 0}}, one.angles = {0}, one.ranges = {1}, one.max_reading = {true};
+    loc.step(core::Stamp::fromSeconds(1), core::Pose2(1, 0, 0), one, gap == 1);
+    spread[gap] = std::sqrt(loc.particles().estimate(p.filter).cov(0, 0));
+  }
+  // alphas x gap_noise_gain (4): twice the standard deviation.
+  EXPECT_NEAR(spread[1] / spread[0], 2.0, 0.2);
+  EXPECT_NEAR(spread[0], std::sqrt(p.motion.alpha3), 0.03);
+}
+
 }  // namespace adit::amcl

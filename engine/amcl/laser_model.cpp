@@ -40,8 +40,7 @@ double weighLikelihoodField(const LikelihoodField& field, const BeamSet& beams, 
   const std::uint8_t* cells = logProduct ? field.logPzCodes() : field.pzCubedCodes();
   const float* table = logProduct ? field.logPzTable() : field.pzCubedTable();
   const std::uint8_t off = 255;
-  const int w = field.width(), h = field.height();
-  const auto fw = static_cast<float>(w), fh = static_cast<float>(h);
+  const auto w = static_cast<unsigned>(field.width()), h = static_cast<unsigned>(field.height());
   const Eigen::Vector2d origin = field.origin();
   std::vector<double> score(particles.size());
   for (std::size_t k = 0; k < particles.size(); ++k) {
@@ -50,11 +49,11 @@ double weighLikelihoodField(const LikelihoodField& field, const BeamSet& beams, 
     const float px = static_cast<float>((q.x - origin.x()) * inv), py = static_cast<float>((q.y - origin.y()) * inv);
     float sum = logProduct ? 0.f : 1.f;
     for (std::size_t i = 0; i < bx.size(); ++i) {
-      const float fx = px + c * bx[i] - s * by[i], fy = py + s * bx[i] + c * by[i];
-      sum += table[(fx >= 0.f && fy >= 0.f && fx < fw && fy < fh)
-                       ? cells[static_cast<std::size_t>(static_cast<int>(fy)) * static_cast<std::size_t>(w) +
-                               static_cast<std::size_t>(static_cast<int>(fx))]
-                       : off];
+      // Truncation toward zero, then one unsigned compare per axis: negative cells wrap to huge
+      // values and fail it (a point less than one cell below the map's edge counts as cell 0).
+      const auto ix = static_cast<unsigned>(static_cast<int>(px + c * bx[i] - s * by[i]));
+      const auto iy = static_cast<unsigned>(static_cast<int>(py + s * bx[i] + c * by[i]));
+      sum += table[(ix < w && iy < h) ? cells[static_cast<std::size_t>(iy) * w + ix] : off];
     }
     score[k] = sum;
   }

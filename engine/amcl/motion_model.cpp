@@ -8,9 +8,13 @@
 namespace adit::amcl {
 namespace {
 
-double gauss(std::mt19937_64& rng, double sigma) {
-  return sigma > 0 ? std::normal_distribution<double>(0.0, sigma)(rng) : 0.0;
-}
+// One standard normal source per motion step: a distribution object makes its samples in
+// pairs, so a fresh one per draw would waste half of them.
+struct Gauss {
+  std::mt19937_64& rng;
+  std::normal_distribution<double> n01{0.0, 1.0};
+  double operator()(double sigma) { return sigma > 0 ? sigma * n01(rng) : 0.0; }
+};
 
 void diffMotion(const Alphas& a, const core::Pose2& before, const core::Pose2& after, std::vector<Particle>& ps,
                 std::mt19937_64& rng) {
@@ -25,10 +29,11 @@ void diffMotion(const Alphas& a, const core::Pose2& before, const core::Pose2& a
   const double sRot1 = std::sqrt(a.a1 * rot1Noise * rot1Noise + a.a2 * trans * trans);
   const double sTrans = std::sqrt(a.a3 * trans * trans + a.a4 * (rot1Noise * rot1Noise + rot2Noise * rot2Noise));
   const double sRot2 = std::sqrt(a.a1 * rot2Noise * rot2Noise + a.a2 * trans * trans);
+  Gauss gauss{rng};
   for (Particle& q : ps) {
-    const double r1 = rot1 - gauss(rng, sRot1);
-    const double t = trans - gauss(rng, sTrans);
-    const double r2 = rot2 - gauss(rng, sRot2);
+    const double r1 = rot1 - gauss(sRot1);
+    const double t = trans - gauss(sTrans);
+    const double r2 = rot2 - gauss(sRot2);
     q.x += t * std::cos(q.yaw + r1);
     q.y += t * std::sin(q.yaw + r1);
     q.yaw = core::wrapAngle(q.yaw + r1 + r2);
@@ -43,12 +48,13 @@ void omniMotion(const Alphas& a, const core::Pose2& before, const core::Pose2& a
   const double sRot = std::sqrt(a.a4 * rot * rot + a.a2 * trans * trans);
   const double sStrafe = std::sqrt(a.a1 * rot * rot + a.a5 * trans * trans);
   const double bearing = core::wrapAngle(std::atan2(dy, dx) - before.yaw);
+  Gauss gauss{rng};
   for (Particle& q : ps) {
     const double b = bearing + q.yaw, c = std::cos(b), s = std::sin(b);
-    const double t = trans + gauss(rng, sTrans), st = gauss(rng, sStrafe);
+    const double t = trans + gauss(sTrans), st = gauss(sStrafe);
     q.x += t * c + st * s;
     q.y += t * s - st * c;
-    q.yaw = core::wrapAngle(q.yaw + rot + gauss(rng, sRot));
+    q.yaw = core::wrapAngle(q.yaw + rot + gauss(sRot));
   }
 }
 

@@ -1,5 +1,5 @@
 # The LHD paper's evaluation drive: 26 production missions chained over three draw points
-# (muck piles at headings N1, N2 and N3 of the default 120 m x 90 m zone; missions 1, 4,
+# (headings N1, N2 and N3 of the default 120 m x 90 m zone; missions 1, 4,
 # 7, .. go to N3, 2, 5, .. to N1, 3, 6, .. to N2). Each mission starts at the dump at the main
 # tunnel's west end, facing west: navigate forward round through the west drift (and for
 # N2 / N3 a cross-cut at y = 26.5, 45.5 or 64.5 in turn) up the draw point's room; load
@@ -7,17 +7,19 @@
 # out into the main tunnel, drive to the dump point, dump. Legs carry their
 # /vehicle_mode. For AMCL over long runs (loading mode, re-initialisation after loading,
 # delocalization checks); no 3D LiDAR. About 69 min of log, 1.3 GB.
+# The mine is the one rp_mapping_12min maps (same seed, same muck piles at N3 and N5), so
+# that the missions can be localized on the grid map made from that drive, as the paper
+# does; N1 and N2 are loaded at their faces without a pile.
 name: rp_missions_26
 description: 26 chained load-haul-dump missions over draw points N1, N2, N3; 2D LiDARs only
-seed: 26
+seed: 11
 world:
   type: room_and_pillar
   room_and_pillar:
     dump_point: [16, 5.5]
     muck_piles:
-      - heading: N1
-      - heading: N2
       - heading: N3
+      - heading: N5
 vehicle:
   type: lhd
   mission:

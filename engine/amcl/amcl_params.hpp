@@ -133,6 +133,9 @@ struct LoadingParams {
   std::string mode_topic = "/vehicle_mode";  ///< std_msgs/String; absent topic: never loading
   std::string loading_mode = "loading";      ///< the mode's value while the bucket loads
   double loading_alpha3 = 0.09;              ///< alpha3 while loading (wheel slip)
+  /// Beyond the paper: while loading, the travel the wheels report may be up to this share too
+  /// much (slip only ever adds wheel travel); 0 keeps the paper's alpha3-only model.
+  double max_slip = 0.8;
   double reinit_std_xy = 1.0;                ///< [m] spread of the re-initialisation after loading
   double reinit_std_yaw_deg = 10;            ///< [deg]
 
@@ -141,6 +144,7 @@ struct LoadingParams {
     v.field("mode_topic", mode_topic, {"", "vehicle mode topic (std_msgs/String)"});
     v.field("loading_mode", loading_mode, {"", "mode value while loading"});
     v.field("loading_alpha3", loading_alpha3, {"", "alpha3 while loading", 0, 10});
+    v.field("max_slip", max_slip, {"", "largest share of wheel travel lost to slip while loading", 0, 1});
     v.field("reinit_std_xy", reinit_std_xy, {"m", "re-initialisation spread after loading", 0, 100});
     v.field("reinit_std_yaw_deg", reinit_std_yaw_deg, {"deg", "re-initialisation heading spread", 0, 180});
   }

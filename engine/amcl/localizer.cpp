@@ -153,7 +153,9 @@ void Localizer::filterUpdate(core::Stamp, const core::Pose2& odom, const BeamSet
   const double alpha3 = loading_ ? p_.loading.loading_alpha3 : p_.motion.alpha3;
   const double gain = acrossGap ? p_.motion.gap_noise_gain : 1.0;
   if (acrossGap) ++counts_.gap_updates;
-  applyMotion(p_.motion.model, alphasOf(p_.motion, alpha3, gain), last_update_odom_, odom, ps, rng_);
+  Alphas alphas = alphasOf(p_.motion, alpha3, gain);
+  if (loading_) alphas.slip = p_.loading.max_slip;
+  applyMotion(p_.motion.model, alphas, last_update_odom_, odom, ps, rng_);
   last_update_odom_ = odom;
   force_update_ = false;
   ++counts_.updates;

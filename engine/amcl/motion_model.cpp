@@ -30,9 +30,10 @@ void diffMotion(const Alphas& a, const core::Pose2& before, const core::Pose2& a
   const double sTrans = std::sqrt(a.a3 * trans * trans + a.a4 * (rot1Noise * rot1Noise + rot2Noise * rot2Noise));
   const double sRot2 = std::sqrt(a.a1 * rot2Noise * rot2Noise + a.a2 * trans * trans);
   Gauss gauss{rng};
+  std::uniform_real_distribution<double> slip(1.0 - a.slip, 1.0);
   for (Particle& q : ps) {
     const double r1 = rot1 - gauss(sRot1);
-    const double t = trans - gauss(sTrans);
+    const double t = (a.slip > 0 ? trans * slip(rng) : trans) - gauss(sTrans);
     const double r2 = rot2 - gauss(sRot2);
     q.x += t * std::cos(q.yaw + r1);
     q.y += t * std::sin(q.yaw + r1);
@@ -49,9 +50,10 @@ void omniMotion(const Alphas& a, const core::Pose2& before, const core::Pose2& a
   const double sStrafe = std::sqrt(a.a1 * rot * rot + a.a5 * trans * trans);
   const double bearing = core::wrapAngle(std::atan2(dy, dx) - before.yaw);
   Gauss gauss{rng};
+  std::uniform_real_distribution<double> slip(1.0 - a.slip, 1.0);
   for (Particle& q : ps) {
     const double b = bearing + q.yaw, c = std::cos(b), s = std::sin(b);
-    const double t = trans + gauss(sTrans), st = gauss(sStrafe);
+    const double t = (a.slip > 0 ? trans * slip(rng) : trans) + gauss(sTrans), st = gauss(sStrafe);
     q.x += t * c + st * s;
     q.y += t * s - st * c;
     q.yaw = core::wrapAngle(q.yaw + rot + gauss(sRot));

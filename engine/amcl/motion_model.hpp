@@ -23,6 +23,10 @@ struct Particle;
 
 struct Alphas {
   double a1 = 0, a2 = 0, a3 = 0, a4 = 0, a5 = 0;
+  /// Largest share of the wheel travel that slip may have lost: each particle's travel is
+  /// scaled by 1 - slip * u, u uniform in [0, 1] (0: none). While the bucket pushes into a
+  /// pile the wheels only ever report too much travel, never too little.
+  double slip = 0;
 };
 
 /// The alphas of the parameters, with alpha3 replaced while loading, all scaled by `gain`.

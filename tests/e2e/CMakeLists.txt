@@ -11,7 +11,10 @@ gtest_discover_tests(adit_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e)
 add_test(NAME MainJob.RunsOnTheSampleLogsAndRoundTripsEveryFormat
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/main_job_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/main-job)
+add_test(NAME Localize.RecoversFromKidnappingAndGlobalStartAndStaysLocalizedWhileLoading
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/localize_recovery_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/localize-recovery)
 add_test(NAME Readme.TestCommandIsWhatCiRuns
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_ci_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(MainJob.RunsOnTheSampleLogsAndRoundTripsEveryFormat Readme.TestCommandIsWhatCiRuns
-                     PROPERTIES LABELS e2e)
+                     Localize.RecoversFromKidnappingAndGlobalStartAndStaysLocalizedWhileLoading PROPERTIES LABELS e2e)

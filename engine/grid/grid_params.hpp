@@ -36,7 +36,11 @@ struct MappingParams {
   double p_miss = 0.4;       ///< occupancy probability a beam passing through adds
   double p_min = 0.12;       ///< clamping of the cell probability
   double p_max = 0.97;
-  double max_range = 40;            ///< [m] returns farther than this (and max-range beams) only clear, up to here
+  /// [m] returns farther than this (and max-range beams) only clear, up to here. 12 m, not the
+  /// laser's 80: on a sloping floor the 2D LiDAR's plane tilts with the vehicle, so a far return
+  /// hits a leaning wall metres above or below the laser's height, centimetres away from where
+  /// the near returns put it (doubled walls when two passes pitch differently).
+  double max_range = 12;
   double min_range = 0;             ///< [m] closer returns are skipped (0: the scan's range_min)
   int beam_stride = 1;              ///< use every n-th beam
   double occupied_thresh = 0.65;    ///< written map: p above -> occupied

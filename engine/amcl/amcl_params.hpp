@@ -161,6 +161,11 @@ struct MonitorParams {
   double lost_after = 1.0;        ///< [s] of disagreement (or uncertainty) before "lost" is checked
   double better_by = 0.25;        ///< a relocalized pose must agree this much better to count as "lost"
   double relocalize_every = 2.0;  ///< [s] between global searches while lost
+  /// [s] after a global seed (start-up or relocalization) a disagreeing scan always triggers a
+  /// new search (twice as often, and a candidate needs only 40 % of better_by): in look-alike
+  /// corridors the first seed may have picked the wrong twin.
+  double verify_window = 15.0;
+  double verify_agreement = 0.8;  ///< share of agreeing beams expected inside the verify window
 
   template <class V>
   void visit(V& v) {
@@ -173,6 +178,9 @@ struct MonitorParams {
     v.field("max_through", max_through, {"", "share of beams crossing mapped walls of a lost pose", 0, 1});
     v.field("lost_after", lost_after, {"s", "disagreement time before checking for lost", 0, 60});
     v.field("better_by", better_by, {"", "agreement gain of a relocalized pose", 0, 1});
+    v.field("verify_window", verify_window, {"s", "time after a global seed in which any disagreement re-searches", 0,
+                                             3600});
+    v.field("verify_agreement", verify_agreement, {"", "agreeing share expected after a global seed", 0, 1});
     v.field("relocalize_every", relocalize_every, {"s", "time between global searches while lost", 0.1, 600});
   }
 };

@@ -201,7 +201,10 @@ void Localizer::monitor(core::Stamp t, const BeamSet& beams) {
                              " % of the beams land off the map or in unknown space: are the map and the log in "
                              "the same frame?");
   }
-  const bool disagree = a.share < p_.monitor.min_agreement;
+  // Shortly after a global seed the estimate is a guess among look-alike places: it must agree
+  // better than a tracked pose has to.
+  const bool verifying = seeded_at_ && (t - *seeded_at_).seconds() < p_.monitor.verify_window;
+  const bool disagree = a.share < (verifying ? p_.monitor.verify_agreement : p_.monitor.min_agreement);
   const bool uncertain =
       estimate_.stdXy() > p_.monitor.max_std_xy || estimate_.stdYaw() > p_.monitor.max_std_yaw_deg * kDeg;
   if (!disagree && !uncertain) {
@@ -220,9 +223,9 @@ void Localizer::monitor(core::Stamp t, const BeamSet& beams) {
   // Lost or the map changed? Beams that are only short of mapped walls say "something new is in
   // front of them"; beams that pass through mapped walls say "this is not where we are".
   const double through = disagree ? throughWallShare(field_, beams, estimate_.pose, p_.monitor.near_wall) : 1.0;
-  suspect_lost_ = through > p_.monitor.max_through;
-  if (p_.relocalizer.enabled && through > p_.monitor.max_through &&
-      (!last_search_ || (t - *last_search_).seconds() >= p_.monitor.relocalize_every)) {
+  suspect_lost_ = through > p_.monitor.max_through || (disagree && verifying);
+  if (p_.relocalizer.enabled && suspect_lost_ &&
+      (!last_search_ || (t - *last_search_).seconds() >= (verifying ? 0.5 : 1.0) * p_.monitor.relocalize_every)) {
     last_search_ = t;
     const std::string why = disagree ? "only " + fmt(100 * a.share, 0) + " % of the beams end on walls and " +
                                            fmt(100 * through, 0) + " % pass through mapped walls"
@@ -266,7 +269,10 @@ bool Localizer::tryRelocalize(core::Stamp t, const BeamSet& beams, const std::st
     best = std::max(best, share);
   }
   const double now = global ? 0.0 : scanAgreement(field_, beams, estimate_.pose, strict).share;
-  const double need = global ? p_.monitor.min_agreement : std::max(p_.monitor.min_agreement, now + p_.monitor.better_by);
+  // Inside the verify window the estimate is itself a guess: a candidate need only be a little better.
+  const bool verifying = seeded_at_ && (t - *seeded_at_).seconds() < p_.monitor.verify_window;
+  const double margin = verifying ? 0.4 * p_.monitor.better_by : p_.monitor.better_by;
+  const double need = global ? p_.monitor.min_agreement : std::max(p_.monitor.min_agreement, now + margin);
   if (best < need) return false;
   std::vector<core::Pose2> seeds;
   for (const auto& [share, pose] : scored)
@@ -286,8 +292,13 @@ bool Localizer::tryRelocalize(core::Stamp t, const BeamSet& beams, const std::st
   carried_pose_ = seeds.front();
   const std::string what = std::to_string(seeds.size()) + " candidate pose(s), best agreement " +
                            fmt(100 * best, 0) + " %";
-  if (global) {
-    emit(t, "global_localization", why + ": seeded on " + what);
+  // A better seed shortly after a global start still belongs to the global localization.
+  const bool refining = !global && verifying && seed_was_global_;
+  seeded_at_ = t;
+  seed_was_global_ = global || refining;
+  if (global || refining) {
+    emit(t, "global_localization", why + (refining ? ": the start-up guess was a look-alike place; re-seeded on "
+                                                    : ": seeded on ") + what);
   } else {
     emit(t, "delocalized", why + "; relocalized: seeded on " + what);
     state_ = "lost";

@@ -109,6 +109,8 @@ class Localizer {
   std::optional<core::Stamp> bad_since_, lost_since_;
   bool suspect_lost_ = false;  ///< bad long enough and beams cross mapped walls: augmented MCL may inject
   std::optional<core::Stamp> last_search_;
+  std::optional<core::Stamp> seeded_at_;  ///< last global seed (start-up or relocalization)
+  bool seed_was_global_ = false;           ///< that seed came from global localization at start-up
   bool map_event_sent_ = false, uncertain_event_sent_ = false;
   int off_map_checks_ = 0;
   double off_map_sum_ = 0;

@@ -74,13 +74,17 @@ assert mc["wall_distance"]["p95"] < 0.3, mc["wall_distance"]
 assert mc["omega"]["value"] > 0.98, mc["omega"]
 assert mc["recall"] > 0.65 and mc["precision"] > 0.55, (mc["precision"], mc["recall"])
 # AMCL on the grid map: the target is 0.05 m / 0.5 deg; the grid map itself is about 0.05 m
-# off the true walls here, so the bound keeps a margin.
+# off the true walls here, so the bound keeps a margin. Without an initial pose the start
+# (in the look-alike main tunnel) must be found within 5 s, and tracked as well after that.
 for run in ("localize", "localize-global"):
     loc = json.load(open(f"{out}/{run}/localize.json"))
     acc = loc["accuracy"]
-    assert acc["position_rmse_m"] < 0.07, (run, acc)
-    assert acc["heading_rmse_deg"] < 0.5, (run, acc)
-    assert acc["longest_episode_s"] < 1.0, (run, acc)
+    assert acc["tracking_position_rmse_m"] < 0.07, (run, acc)
+    assert acc["tracking_heading_rmse_deg"] < 0.5, (run, acc)
     assert loc["events"]["delocalized"] == 0, (run, loc["events"])
+    if run == "localize":
+        assert acc["episodes"] == [], (run, acc)
+    else:
+        assert all(e["start_s"] < 0.5 and e["end_s"] < 5.0 for e in acc["episodes"]), (run, acc)
 print("main job round trips: OK", len(a), "poses,", n1, "points,", size0[0].decode(), "x", size0[1].decode(), "map")
 PY

@@ -59,6 +59,15 @@ AmclParams testParams() {
   return p;
 }
 
+// The beams of a scan rendered in `world` from the body at `truth` (the laser at the body's origin).
+BeamSet scanBeams(const LikelihoodField& world, const core::Pose2& truth, std::size_t k, const AmclParams& p) {
+  BeamSet b;
+  BeamCounts c;
+  addScanBeams(test::renderScan(world, truth, 0.01, static_cast<unsigned>(k)), core::Pose2(), core::Pose2(),
+               core::Pose2(), p.laser, false, b, c);
+  return b;
+}
+
 double errorOf(const LocalizerStep& s, const core::Pose2& t) { return std::hypot(s.pose.x - t.x, s.pose.y - t.y); }
 
 }  // namespace
@@ -72,10 +81,7 @@ TEST(Localizer, TracksADriveAroundAPillarWithinFiveCentimetres) {
   double sq = 0, worst = 0;
   int n = 0;
   for (std::size_t k = 0; k < d.truth.size(); ++k) {
-    const core::LaserScan2D scan = test::renderScan(loc.field(), d.truth[k], 0.01, static_cast<unsigned>(k));
-    BeamSet b;
-    BeamCounts c;
-    addScanBeams(scan, core::Pose2(), core::Pose2(), core::Pose2(), p.laser, false, b, c);
+    const BeamSet b = scanBeams(loc.field(), d.truth[k], k, p);
     const auto st = loc.step(core::Stamp::fromSeconds(0.05 * k), d.odom[k], b, false);
     if (k < 40) continue;  // the first 2 s converge from the 0.2 m initial spread
     const double e = errorOf(st, d.truth[k]);
@@ -97,10 +103,7 @@ TEST(Localizer, RecoversFromAKidnapWithinFiveSeconds) {
   bool delocalized = false;
   for (std::size_t k = 0; k < d.truth.size(); ++k) {
     const core::Pose2 truth = k >= 200 ? core::Pose2(-14, 0, 0) * d.truth[k] : d.truth[k];
-    const core::LaserScan2D scan = test::renderScan(loc.field(), truth, 0.01, static_cast<unsigned>(k));
-    BeamSet b;
-    BeamCounts c;
-    addScanBeams(scan, core::Pose2(), core::Pose2(), core::Pose2(), p.laser, false, b, c);
+    const BeamSet b = scanBeams(loc.field(), truth, k, p);
     const auto st = loc.step(core::Stamp::fromSeconds(0.05 * k), d.odom[k], b, false);
     for (const auto& e : loc.events()) delocalized |= e.kind == "delocalized";
     if (k > 200 && recoveredAt < 0 && errorOf(st, truth) < 0.1) recoveredAt = 0.05 * (k - 200);
@@ -132,10 +135,7 @@ TEST(Localizer, TellsAChangedMapApartFromBeingLost) {
   loc.initialize(d.truth[0], 0.05, 0.01, core::Stamp{}, "test");
   for (std::size_t k = 0; k < d.truth.size(); ++k) {
     // The vehicle waits (odometry and truth fixed at the start) while the scans disagree.
-    const core::LaserScan2D scan = test::renderScan(worldField, d.truth[0], 0.01, static_cast<unsigned>(k));
-    BeamSet b;
-    BeamCounts c;
-    addScanBeams(scan, core::Pose2(), core::Pose2(), core::Pose2(), p.laser, false, b, c);
+    const BeamSet b = scanBeams(worldField, d.truth[0], k, p);
     const core::Pose2 wiggle(0.12 * (k % 2), 0, 0);  // enough travel for filter updates
     const auto st = loc.step(core::Stamp::fromSeconds(0.05 * k), d.odom[0] * wiggle, b, false);
     EXPECT_LT(errorOf(st, d.truth[0]), 0.5);

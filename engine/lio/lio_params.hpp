@@ -1,7 +1,8 @@
 #pragma once
 // Parameters of the LiDAR-inertial odometry and of loop closure, with FAST-LIO2's
 // defaults where it has them (5 points per plane, plane threshold 0.1 m, up to 4
-// iterations, 0.5 m scan and map voxels).
+// iterations, 0.5 m scan and map voxels). Planes come from map voxels by default (as in
+// VoxelMap) rather than from each point's nearest neighbours: see plane_map.hpp.
 
 #include <string>
 #include <vector>
@@ -17,9 +18,13 @@ struct OdometryParams {
   double initial_attitude_sigma_deg = 0.006;  ///< attitude uncertainty when the first scan starts the map
   double map_voxel = 0.25;  ///< [m] spacing of points kept in the local map (finer than FAST-LIO2: steel sets are thin)
   double min_range = 1.0;   ///< [m] closer returns (the vehicle itself) are dropped
-  double max_range = 100.0;  ///< [m]
-  int point_stride = 1;      ///< keep every n-th return before voxelising
-  int min_points = 100;      ///< fewer valid points: the scan is skipped and counted
+  double max_range = 100.0;      ///< [m]
+  int point_stride = 1;          ///< keep every n-th return before voxelising
+  int min_points = 100;          ///< fewer valid points: the scan is skipped and counted
+  std::string planes = "voxel";  ///< voxel: the plane of the point's map cell | knn: fitted to its nearest points
+  double plane_voxel = 0.5;      ///< [m] cell of a voxel plane
+  int plane_max_points = 1000;   ///< a voxel plane stops accumulating after this many points (bounds a revisit's smear)
+  double plane_max_thickness = 0.05;  ///< [m] thicker cells (corners, steel sets on the wall) have no plane
   int plane_neighbours = 5;
   double plane_threshold = 0.1;         ///< [m] largest neighbour distance from a fitted plane
   double max_neighbour_distance = 2.0;  ///< [m] farthest neighbour accepted for a plane
@@ -53,6 +58,10 @@ struct OdometryParams {
     v.field("max_range", max_range, {"m", "farthest return used", 1, 1000});
     v.field("point_stride", point_stride, {"", "keep every n-th return", 1, 100});
     v.field("min_points", min_points, {"", "fewest valid points in a scan", 10, 100000});
+    v.field("planes", planes, {"", "where a point's plane comes from", -1e300, 1e300, "voxel|knn"});
+    v.field("plane_voxel", plane_voxel, {"m", "cell of a voxel plane", 0.1, 5});
+    v.field("plane_max_points", plane_max_points, {"", "points a voxel plane accumulates", 8, 100000});
+    v.field("plane_max_thickness", plane_max_thickness, {"m", "thickest cell that has a plane", 0.001, 1});
     v.field("plane_neighbours", plane_neighbours, {"", "map points per plane", 3, 20});
     v.field("plane_threshold", plane_threshold, {"m", "plane fit tolerance", 0.01, 1});
     v.field("max_neighbour_distance", max_neighbour_distance, {"m", "farthest plane neighbour", 0.2, 10});

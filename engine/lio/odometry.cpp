@@ -33,7 +33,8 @@ Odometry::Odometry(const OdometryParams& params, const core::Pose3& T_imu_lidar,
     : params_(params),
       T_imu_lidar_(T_imu_lidar),
       T_imu_base_(T_imu_base),
-      map_(params.map_voxel, params.map_point == "first") {}
+      map_(params.map_voxel, params.map_point == "first"),
+      planes_(params.plane_voxel, params.plane_max_points, params.plane_max_thickness) {}
 
 void Odometry::addImu(const core::ImuSample& sample) {
   if (!imu_.empty() && !(imu_.back().stamp < sample.stamp)) {
@@ -195,11 +196,12 @@ std::optional<ScanResult> Odometry::addScan(const core::LidarScan& scan) {
   result.stamp = end;
   result.raw_points = scan.points.size();
   result.used_points = points.size();
+  const bool voxelPlanes = params_.planes == "voxel";
   if (!have_map_) {
     state_ = prior;
     result.first = true;
   } else {
-    state_ = planeUpdate(prior, points, map_, params_, result.update);
+    state_ = planeUpdate(prior, points, map_, voxelPlanes ? &planes_ : nullptr, params_, result.update);
   }
   if (!params_.use_imu && hadMap) {
     prev_pose_ = before;
@@ -210,8 +212,12 @@ std::optional<ScanResult> Odometry::addScan(const core::LidarScan& scan) {
   std::vector<Eigen::Vector3d> world(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) world[i] = state_.R * points[i] + state_.p;
   map_.insert(world);
+  if (voxelPlanes) planes_.insert(world);
   have_map_ = true;
-  if (++scans_ % 20 == 0) map_.removeFarFrom(state_.p, params_.local_map_radius);
+  if (++scans_ % 20 == 0) {
+    map_.removeFarFrom(state_.p, params_.local_map_radius);
+    planes_.removeFarFrom(state_.p, params_.local_map_radius);
+  }
   last_points_ = std::move(points);
   trimImu();
 

@@ -13,6 +13,7 @@
 #include "engine/core/sensor_data.hpp"
 #include "engine/lio/lio_params.hpp"
 #include "engine/lio/lio_state.hpp"
+#include "engine/lio/plane_map.hpp"
 #include "engine/lio/plane_update.hpp"
 #include "engine/lio/voxel_map.hpp"
 
@@ -53,6 +54,7 @@ class Odometry {
   bool initialised() const { return initialised_; }
   const LioState& state() const { return state_; }
   const VoxelMap& map() const { return map_; }
+  const PlaneMap& planes() const { return planes_; }
   const SkipCounts& skipped() const { return skipped_; }
   /// The last scan's deskewed, downsampled points in the IMU frame at its end time.
   const std::vector<Eigen::Vector3d>& lastScan() const { return last_points_; }
@@ -71,6 +73,7 @@ class Odometry {
   bool initialised_ = false;
   bool have_map_ = false;
   VoxelMap map_;
+  PlaneMap planes_;  ///< used when params.planes == "voxel"
   SkipCounts skipped_;
   std::vector<Eigen::Vector3d> last_points_;
   std::size_t scans_ = 0;

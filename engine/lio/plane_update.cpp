@@ -65,7 +65,7 @@ Eigen::Matrix3d weakDirections(const Eigen::Matrix3d& info, double sigma, double
 }  // namespace
 
 LioState planeUpdate(const LioState& prior, const std::vector<Eigen::Vector3d>& points, const VoxelMap& map,
-                     const OdometryParams& params, UpdateReport& report) {
+                     const PlaneMap* planes, const OdometryParams& params, UpdateReport& report) {
   const double w = 1.0 / (params.measurement_sigma * params.measurement_sigma);
   const Matrix18 priorInfo = prior.P.inverse();
   LioState x = prior;
@@ -80,10 +80,16 @@ LioState planeUpdate(const LioState& prior, const std::vector<Eigen::Vector3d>& 
     int matched = 0;
     for (const auto& pi : points) {
       const Eigen::Vector3d pw = x.R * pi + x.p;
-      const int n = map.nearest(pw, params.plane_neighbours, params.max_neighbour_distance, nb);
-      if (n < params.plane_neighbours) continue;
       Eigen::Vector4d plane;
-      if (!fitPlane(nb, n, params.plane_threshold, plane)) continue;
+      if (planes) {
+        const VoxelPlane* vp = planes->planeAt(pw);
+        if (!vp) continue;
+        plane << vp->normal, vp->offset;
+      } else {
+        const int n = map.nearest(pw, params.plane_neighbours, params.max_neighbour_distance, nb);
+        if (n < params.plane_neighbours) continue;
+        if (!fitPlane(nb, n, params.plane_threshold, plane)) continue;
+      }
       const Eigen::Vector3d normal = plane.head<3>();
       const double r = normal.dot(pw) + plane[3];
       // Reject points far off their plane relative to their range (FAST-LIO's score test).

@@ -10,6 +10,7 @@
 
 #include "engine/lio/lio_params.hpp"
 #include "engine/lio/lio_state.hpp"
+#include "engine/lio/plane_map.hpp"
 #include "engine/lio/voxel_map.hpp"
 
 namespace adit::lio {
@@ -27,8 +28,10 @@ struct UpdateReport {
 };
 
 /// `points` are deskewed points in the IMU frame at the state's time. `prior` is the
-/// propagated state (with its covariance); returns the updated state.
+/// propagated state (with its covariance); returns the updated state. With `planes` each
+/// point is compared with the plane of its voxel, otherwise with a plane fitted to its
+/// nearest points in `map` (FAST-LIO2).
 LioState planeUpdate(const LioState& prior, const std::vector<Eigen::Vector3d>& points, const VoxelMap& map,
-                     const OdometryParams& params, UpdateReport& report);
+                     const PlaneMap* planes, const OdometryParams& params, UpdateReport& report);
 
 }  // namespace adit::lio

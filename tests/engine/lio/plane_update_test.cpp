@@ -41,7 +41,7 @@ TEST(PlaneUpdate, RecoversAKnownOffsetInAFullyObservedRoom) {
   prior.P = Matrix18::Identity() * 1.0;
   OdometryParams params;
   UpdateReport report;
-  const LioState post = planeUpdate(prior, scan, map, params, report);
+  const LioState post = planeUpdate(prior, scan, map, nullptr, params, report);
   EXPECT_LT((post.p - Eigen::Vector3d(0, 0, 1.5)).norm(), 0.01);
   EXPECT_LT(logSO3(post.R).norm(), 0.1 * M_PI / 180);
   EXPECT_FALSE(report.degenerate);
@@ -74,7 +74,7 @@ TEST(PlaneUpdate, AFeaturelessCorridorIsDegenerateAlongItsAxisAndKeepsThePredict
   OdometryParams params;
   params.plane_threshold = 0.02;  // exact planes: no neighbour set may straddle a corner
   UpdateReport report;
-  const LioState post = planeUpdate(prior, scan, map, params, report);
+  const LioState post = planeUpdate(prior, scan, map, nullptr, params, report);
   EXPECT_TRUE(report.degenerate) << report.translation_std << " along " << report.weakest_translation.transpose();
   EXPECT_EQ(report.degenerate_translation, 1);
   EXPECT_GT(std::abs(report.weakest_translation.x()), 0.99);

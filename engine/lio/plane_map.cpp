@@ -1,0 +1,71 @@
+#include "engine/lio/plane_map.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+namespace adit::lio {
+namespace {
+constexpr int kMinPoints = 8;
+}  // namespace
+
+PlaneMap::PlaneMap(double voxel, int maxPoints, double maxThickness)
+    : inv_(1.0 / voxel), max_points_(maxPoints), max_thickness_(maxThickness) {
+  cells_.reserve(1 << 15);
+}
+
+PlaneMap::Key PlaneMap::keyOf(const Eigen::Vector3d& p) const {
+  return {static_cast<std::int32_t>(std::floor(p.x() * inv_)), static_cast<std::int32_t>(std::floor(p.y() * inv_)),
+          static_cast<std::int32_t>(std::floor(p.z() * inv_))};
+}
+
+void PlaneMap::insert(const std::vector<Eigen::Vector3d>& points) {
+  for (const auto& p : points) {
+    Cell& c = cells_[keyOf(p)];
+    if (c.n >= max_points_) continue;
+    ++c.n;
+    c.sum += p;
+    c.outer.noalias() += p * p.transpose();
+    c.fitted = false;
+  }
+}
+
+void PlaneMap::fit(const Cell& c) const {
+  c.fitted = true;
+  c.valid = false;
+  if (c.n < kMinPoints) return;
+  const Eigen::Vector3d mean = c.sum / c.n;
+  const Eigen::Matrix3d cov = c.outer / c.n - mean * mean.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+  const Eigen::Vector3d ev = es.eigenvalues();  // ascending
+  const double thickness = std::sqrt(std::max(ev[0], 0.0));
+  // Too thick (a corner, a steel set against the wall) or a line (one scan ring): no plane.
+  if (thickness > max_thickness_ || ev[1] < 0.05 * ev[2]) return;
+  c.plane.normal = es.eigenvectors().col(0);
+  c.plane.offset = -c.plane.normal.dot(mean);
+  c.plane.thickness = thickness;
+  c.plane.points = c.n;
+  c.valid = true;
+}
+
+const VoxelPlane* PlaneMap::planeAt(const Eigen::Vector3d& q) const {
+  const auto it = cells_.find(keyOf(q));
+  if (it == cells_.end()) return nullptr;
+  if (!it->second.fitted) fit(it->second);
+  return it->second.valid ? &it->second.plane : nullptr;
+}
+
+std::size_t PlaneMap::removeFarFrom(const Eigen::Vector3d& centre, double radius) {
+  const double r2 = radius * radius;
+  std::size_t removed = 0;
+  for (auto it = cells_.begin(); it != cells_.end();) {
+    if ((it->second.sum / std::max(it->second.n, 1) - centre).squaredNorm() > r2) {
+      it = cells_.erase(it);
+      ++removed;
+    } else {
+      ++it;
+    }
+  }
+  return removed;
+}
+
+}  // namespace adit::lio

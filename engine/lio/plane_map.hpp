@@ -1,0 +1,63 @@
+#pragma once
+// Planes of the local map, one per voxel: each cell accumulates the moments (count, sum,
+// sum of outer products) of the points that fall into it and fits its plane from all of
+// them. A scan point is compared with the plane of the cell it lies in, so the plane does
+// not depend on where the point happens to be (a k-nearest-neighbour plane is re-fitted
+// around the point itself and follows it along a rough wall: that gave the filter
+// along-roadway information that was not there and made it keep the prediction).
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace adit::lio {
+
+struct VoxelPlane {
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  double offset = 0;     ///< normal . x + offset = 0 on the plane
+  double thickness = 0;  ///< [m] standard deviation of the cell's points from the plane
+  int points = 0;
+};
+
+class PlaneMap {
+ public:
+  /// maxPoints: a cell stops accumulating after this many points (its plane is settled).
+  PlaneMap(double voxel, int maxPoints, double maxThickness);
+
+  void insert(const std::vector<Eigen::Vector3d>& points);
+  /// The plane of the cell containing q, or null when the cell has too few points or is
+  /// not planar (thicker than maxThickness, or its points lie along a line).
+  const VoxelPlane* planeAt(const Eigen::Vector3d& q) const;
+  /// Drops every cell whose points' mean is farther than radius from centre.
+  std::size_t removeFarFrom(const Eigen::Vector3d& centre, double radius);
+  std::size_t size() const { return cells_.size(); }
+
+ private:
+  struct Key {
+    std::int32_t x, y, z;
+    bool operator==(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const {
+      return (static_cast<std::size_t>(k.x) * 73856093u) ^ (static_cast<std::size_t>(k.y) * 19349669u) ^
+             (static_cast<std::size_t>(k.z) * 83492791u);
+    }
+  };
+  struct Cell {
+    int n = 0;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+    mutable bool fitted = false, valid = false;
+    mutable VoxelPlane plane;
+  };
+  Key keyOf(const Eigen::Vector3d& p) const;
+  void fit(const Cell& c) const;
+
+  double inv_;
+  int max_points_;
+  double max_thickness_;
+  std::unordered_map<Key, Cell, KeyHash> cells_;
+};
+
+}  // namespace adit::lio

@@ -18,12 +18,13 @@ struct OdometryParams {
   double initial_attitude_sigma_deg = 0.006;  ///< attitude uncertainty when the first scan starts the map
   double map_voxel = 0.25;  ///< [m] spacing of points kept in the local map (finer than FAST-LIO2: steel sets are thin)
   double min_range = 1.0;   ///< [m] closer returns (the vehicle itself) are dropped
-  double max_range = 100.0;      ///< [m]
-  int point_stride = 1;          ///< keep every n-th return before voxelising
-  int min_points = 100;          ///< fewer valid points: the scan is skipped and counted
-  std::string planes = "voxel";  ///< voxel: the plane of the point's map cell | knn: fitted to its nearest points
-  double plane_voxel = 0.5;      ///< [m] cell of a voxel plane
-  int plane_max_points = 1000;   ///< a voxel plane stops accumulating after this many points (bounds a revisit's smear)
+  double max_range = 100.0;         ///< [m]
+  int point_stride = 1;             ///< keep every n-th return before voxelising
+  int min_points = 100;             ///< fewer valid points: the scan is skipped and counted
+  std::string planes = "voxel";     ///< voxel: the plane of the point's map cell | knn: fitted to its nearest points
+  double plane_voxel = 0.5;         ///< [m] cell of a voxel plane
+  double plane_insert_voxel = 0.1;  ///< [m] downsampling (sensor frame) of the points that build the voxel planes
+  int plane_max_points = 1000;  ///< a voxel plane stops accumulating after this many points (bounds a revisit's smear)
   double plane_max_thickness = 0.05;  ///< [m] thicker cells (corners, steel sets on the wall) have no plane
   int plane_neighbours = 5;
   double plane_threshold = 0.1;         ///< [m] largest neighbour distance from a fitted plane
@@ -60,6 +61,8 @@ struct OdometryParams {
     v.field("min_points", min_points, {"", "fewest valid points in a scan", 10, 100000});
     v.field("planes", planes, {"", "where a point's plane comes from", -1e300, 1e300, "voxel|knn"});
     v.field("plane_voxel", plane_voxel, {"m", "cell of a voxel plane", 0.1, 5});
+    v.field("plane_insert_voxel", plane_insert_voxel,
+            {"m", "downsampling of the points that build the planes", 0.01, 5});
     v.field("plane_max_points", plane_max_points, {"", "points a voxel plane accumulates", 8, 100000});
     v.field("plane_max_thickness", plane_max_thickness, {"m", "thickest cell that has a plane", 0.001, 1});
     v.field("plane_neighbours", plane_neighbours, {"", "map points per plane", 3, 20});

@@ -101,9 +101,13 @@ bool Odometry::initialise(core::Stamp scanEnd) {
   return true;
 }
 
-std::vector<Eigen::Vector3d> Odometry::preprocess(const core::LidarScan& scan, std::vector<double>& times) const {
+std::vector<Eigen::Vector3d> Odometry::preprocess(const core::LidarScan& scan, std::vector<double>& times,
+                                                  std::vector<Eigen::Vector3d>& mapPoints,
+                                                  std::vector<double>& mapTimes) const {
   // Range filter and stride, then a voxel filter in the sensor frame (distortion within
-  // a voxel is negligible), keeping each kept point's own time.
+  // a voxel is negligible), keeping each kept point's own time. The voxel planes get a
+  // denser selection: their cells must hold enough distinct points to be planes from
+  // the first scan on.
   std::vector<Eigen::Vector3d> pts;
   std::vector<double> t;
   pts.reserve(scan.points.size() / static_cast<std::size_t>(params_.point_stride) + 1);
@@ -115,12 +119,19 @@ std::vector<Eigen::Vector3d> Odometry::preprocess(const core::LidarScan& scan, s
     pts.push_back(p);
     t.push_back(scan.points[i].time_offset);
   }
+  const auto select = [&](double voxel, std::vector<Eigen::Vector3d>& kept, std::vector<double>& keptTimes) {
+    kept.clear();
+    keptTimes.clear();
+    for (std::size_t i : voxelDownsampleIndices(pts, voxel)) {
+      kept.push_back(pts[i]);
+      keptTimes.push_back(t[i]);
+    }
+  };
   std::vector<Eigen::Vector3d> kept;
-  times.clear();
-  for (std::size_t i : voxelDownsampleIndices(pts, params_.scan_voxel)) {
-    kept.push_back(pts[i]);
-    times.push_back(t[i]);
-  }
+  select(params_.scan_voxel, kept, times);
+  mapPoints.clear();
+  mapTimes.clear();
+  if (params_.planes == "voxel") select(params_.plane_insert_voxel, mapPoints, mapTimes);
   return kept;
 }
 
@@ -136,38 +147,28 @@ std::optional<ScanResult> Odometry::addScan(const core::LidarScan& scan) {
     ++skipped_.time_backwards;
     return std::nullopt;
   }
-  std::vector<double> offsets;
-  std::vector<Eigen::Vector3d> raw = preprocess(scan, offsets);
+  std::vector<double> offsets, mapOffsets;
+  std::vector<Eigen::Vector3d> mapRaw;
+  std::vector<Eigen::Vector3d> raw = preprocess(scan, offsets, mapRaw, mapOffsets);
   if (static_cast<int>(raw.size()) < params_.min_points) {
     ++skipped_.too_few_points;
     return std::nullopt;
   }
 
-  // Prediction and deskewing to the scan's end.
+  // Prediction, and deskewing of a LiDAR point to the IMU frame at the scan's end.
   LioState prior = state_;
-  std::vector<Eigen::Vector3d> points(raw.size());
   const double startRel = (scan.stamp - end).seconds();  // <= 0
+  std::vector<MotionSample> motion;
+  core::Pose3 delta = core::Pose3::Identity();  // LiDAR only: the predicted motion over the scan
+  double dt = 0;
   if (params_.use_imu) {
     if (!imu_.empty() && (end - imu_.back().stamp).seconds() > 0.1) ++skipped_.imu_gaps;
-    std::vector<MotionSample> motion;
     if (have_map_) propagate(prior, imu_, end, params_, end, motion);
     prior.stamp = end;
-    for (std::size_t i = 0; i < raw.size(); ++i) {
-      const Eigen::Vector3d pI = T_imu_lidar_ * raw[i];
-      if (motion.empty()) {
-        points[i] = pI;
-        continue;
-      }
-      Eigen::Matrix3d Ri;
-      Eigen::Vector3d ti;
-      poseAt(motion, startRel + offsets[i], Ri, ti);
-      points[i] = prior.R.transpose() * (Ri * pI + ti - prior.p);
-    }
   } else {
     // Constant velocity: the last inter-scan motion, scaled to this scan's interval.
     const core::Pose3 last = poseOf(state_.R, state_.p);
-    core::Pose3 delta = core::Pose3::Identity();
-    const double dt = (end - state_.stamp).seconds();
+    dt = (end - state_.stamp).seconds();
     if (have_prev_) {
       const double prevDt = std::max((state_.stamp - prev_stamp_).seconds(), 1e-3);
       const core::Pose3 rel = prev_pose_.inverse() * last;
@@ -180,14 +181,22 @@ std::optional<ScanResult> Odometry::addScan(const core::LidarScan& scan) {
     prior.P = Matrix18::Identity() * 1e-8;
     prior.P.block<3, 3>(0, 0).diagonal().setConstant(0.02 * 0.02);
     prior.P.block<3, 3>(3, 3).diagonal().setConstant(0.3 * 0.3);
-    for (std::size_t i = 0; i < raw.size(); ++i) {
-      const Eigen::Vector3d pI = T_imu_lidar_ * raw[i];
-      // Pose at the point's time relative to the end, along the same constant velocity.
-      const double f = dt > 0 ? (startRel + offsets[i]) / dt : 0.0;  // in [-1, 0]
-      const core::Pose3 back = core::interpolate(core::Pose3::Identity(), delta.inverse(), -f);
-      points[i] = back * pI;
-    }
   }
+  const auto deskew = [&](const Eigen::Vector3d& raw, double offset) -> Eigen::Vector3d {
+    const Eigen::Vector3d pI = T_imu_lidar_ * raw;
+    if (params_.use_imu) {
+      if (motion.empty()) return pI;
+      Eigen::Matrix3d Ri;
+      Eigen::Vector3d ti;
+      poseAt(motion, startRel + offset, Ri, ti);
+      return prior.R.transpose() * (Ri * pI + ti - prior.p);
+    }
+    // Pose at the point's time relative to the end, along the same constant velocity.
+    const double f = dt > 0 ? (startRel + offset) / dt : 0.0;  // in [-1, 0]
+    return core::interpolate(core::Pose3::Identity(), delta.inverse(), -f) * pI;
+  };
+  std::vector<Eigen::Vector3d> points(raw.size());
+  for (std::size_t i = 0; i < raw.size(); ++i) points[i] = deskew(raw[i], offsets[i]);
 
   const core::Pose3 before = poseOf(state_.R, state_.p);
   const core::Stamp beforeStamp = state_.stamp;
@@ -212,7 +221,10 @@ std::optional<ScanResult> Odometry::addScan(const core::LidarScan& scan) {
   std::vector<Eigen::Vector3d> world(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) world[i] = state_.R * points[i] + state_.p;
   map_.insert(world);
-  if (voxelPlanes) planes_.insert(world);
+  if (voxelPlanes) {
+    for (std::size_t i = 0; i < mapRaw.size(); ++i) mapRaw[i] = state_.R * deskew(mapRaw[i], mapOffsets[i]) + state_.p;
+    planes_.insert(mapRaw);
+  }
   have_map_ = true;
   if (++scans_ % 20 == 0) {
     map_.removeFarFrom(state_.p, params_.local_map_radius);

@@ -63,7 +63,8 @@ class Odometry {
 
  private:
   bool initialise(core::Stamp scanEnd);
-  std::vector<Eigen::Vector3d> preprocess(const core::LidarScan& scan, std::vector<double>& times) const;
+  std::vector<Eigen::Vector3d> preprocess(const core::LidarScan& scan, std::vector<double>& times,
+                                          std::vector<Eigen::Vector3d>& mapPoints, std::vector<double>& mapTimes) const;
   void trimImu();
 
   OdometryParams params_;

@@ -22,7 +22,7 @@ struct OdometryParams {
   int point_stride = 1;             ///< keep every n-th return before voxelising
   int min_points = 100;             ///< fewer valid points: the scan is skipped and counted
   std::string planes = "voxel";     ///< voxel: the plane of the point's map cell | knn: fitted to its nearest points
-  double plane_voxel = 0.5;         ///< [m] cell of a voxel plane
+  double plane_voxel = 0.35;        ///< [m] cell of a voxel plane (0.5 m mixes steel sets, cables and wall)
   double plane_insert_voxel = 0.1;  ///< [m] downsampling (sensor frame) of the points that build the voxel planes
   int plane_max_points = 1000;  ///< a voxel plane stops accumulating after this many points (bounds a revisit's smear)
   double plane_max_thickness = 0.05;  ///< [m] thicker cells (corners, steel sets on the wall) have no plane
@@ -30,20 +30,20 @@ struct OdometryParams {
   double plane_threshold = 0.1;         ///< [m] largest neighbour distance from a fitted plane
   double max_neighbour_distance = 2.0;  ///< [m] farthest neighbour accepted for a plane
   int max_iterations = 4;
-  double convergence = 1e-3;        ///< [rad or m] update norm that ends the iterations
-  double measurement_sigma = 0.05;  ///< [m] point-to-plane residual noise
-  double local_map_radius = 120.0;  ///< [m] map points farther than this from the vehicle are removed
-  double degenerate_translation_std =
-      0.05;  ///< [m] a scan that locates the vehicle worse than this along a direction is degenerate there
-  double degenerate_rotation_std = 0.5;  ///< [deg] the same for rotations
-  double gyro_noise = 0.01;              ///< [rad/s] per-sample gyro noise used in propagation
-  double accel_noise = 0.1;              ///< [m/s^2] per-sample accelerometer noise
-  double gyro_bias_noise = 1e-4;         ///< [rad/s^2]
-  double accel_bias_noise = 1e-3;        ///< [m/s^3]
-  double init_time = 1.0;                ///< [s] static period averaged for gravity and gyro bias
-  std::string lidar_topic;               ///< empty: the log's first PointCloud2 topic
-  std::string imu_topic;                 ///< empty: the log's first Imu topic
-  std::string base_frame;                ///< empty: the root of the LiDAR's /tf_static tree
+  double convergence = 1e-3;                ///< [rad or m] update norm that ends the iterations
+  double measurement_sigma = 0.05;          ///< [m] point-to-plane residual noise
+  double local_map_radius = 120.0;          ///< [m] map points farther than this from the vehicle are removed
+  double degenerate_translation_std = 0.2;  ///< [m] a scan that locates the vehicle worse than this along a direction
+                                            ///< is degenerate there (voxel planes: weak but honest information is kept)
+  double degenerate_rotation_std = 0.5;     ///< [deg] the same for rotations
+  double gyro_noise = 0.01;                 ///< [rad/s] per-sample gyro noise used in propagation
+  double accel_noise = 0.1;                 ///< [m/s^2] per-sample accelerometer noise
+  double gyro_bias_noise = 1e-4;            ///< [rad/s^2]
+  double accel_bias_noise = 1e-3;           ///< [m/s^3]
+  double init_time = 1.0;                   ///< [s] static period averaged for gravity and gyro bias
+  std::string lidar_topic;                  ///< empty: the log's first PointCloud2 topic
+  std::string imu_topic;                    ///< empty: the log's first Imu topic
+  std::string base_frame;                   ///< empty: the root of the LiDAR's /tf_static tree
   std::vector<double>
       extrinsic;  ///< empty: from /tf_static; else x y z roll pitch yaw [m, deg] of the LiDAR in the IMU frame
 

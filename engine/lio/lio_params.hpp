@@ -25,7 +25,7 @@ struct OdometryParams {
   double plane_voxel = 0.35;        ///< [m] cell of a voxel plane (0.5 m mixes steel sets, cables and wall)
   double plane_insert_voxel = 0.1;  ///< [m] downsampling (sensor frame) of the points that build the voxel planes
   int plane_max_points = 1000;  ///< a voxel plane stops accumulating after this many points (bounds a revisit's smear)
-  double plane_max_thickness = 0.05;  ///< [m] thicker cells (corners, steel sets on the wall) have no plane
+  double plane_max_thickness = 0.03;  ///< [m] thicker cells (corners, steel sets, cables on the wall) have no plane
   int plane_neighbours = 5;
   double plane_threshold = 0.1;         ///< [m] largest neighbour distance from a fitted plane
   double max_neighbour_distance = 2.0;  ///< [m] farthest neighbour accepted for a plane

@@ -12,9 +12,10 @@
 namespace adit::lio {
 
 struct OdometryParams {
-  bool use_imu = true;               ///< false: LiDAR-only with a constant-velocity prediction
-  double scan_voxel = 0.5;           ///< [m] downsampling of each scan
-  std::string map_point = "centre";  ///< which point a map cell keeps: centre (nearest its centre, as ikd-tree) | first
+  bool use_imu = true;      ///< false: LiDAR-only with a constant-velocity prediction
+  double scan_voxel = 0.5;  ///< [m] downsampling of each scan
+  std::string map_point =
+      "centre";  ///< knn planes: which point a map cell keeps: centre (nearest its centre, as ikd-tree) | first
   double initial_attitude_sigma_deg = 0.006;  ///< attitude uncertainty when the first scan starts the map
   double map_voxel = 0.25;  ///< [m] spacing of points kept in the local map (finer than FAST-LIO2: steel sets are thin)
   double min_range = 1.0;   ///< [m] closer returns (the vehicle itself) are dropped
@@ -25,10 +26,10 @@ struct OdometryParams {
   double plane_voxel = 0.35;        ///< [m] cell of a voxel plane (0.5 m mixes steel sets, cables and wall)
   double plane_insert_voxel = 0.1;  ///< [m] downsampling (sensor frame) of the points that build the voxel planes
   int plane_max_points = 1000;  ///< a voxel plane stops accumulating after this many points (bounds a revisit's smear)
-  double plane_max_thickness = 0.03;  ///< [m] thicker cells (corners, steel sets, cables on the wall) have no plane
-  int plane_neighbours = 5;
-  double plane_threshold = 0.1;         ///< [m] largest neighbour distance from a fitted plane
-  double max_neighbour_distance = 2.0;  ///< [m] farthest neighbour accepted for a plane
+  double plane_max_thickness = 0.03;    ///< [m] thicker cells (corners, steel sets, cables on the wall) have no plane
+  int plane_neighbours = 5;             ///< knn planes: map points per plane
+  double plane_threshold = 0.1;         ///< [m] knn planes: largest neighbour distance from a fitted plane
+  double max_neighbour_distance = 2.0;  ///< [m] knn planes: farthest neighbour accepted for a plane
   int max_iterations = 4;
   double convergence = 1e-3;                ///< [rad or m] update norm that ends the iterations
   double measurement_sigma = 0.05;          ///< [m] point-to-plane residual noise
@@ -52,7 +53,7 @@ struct OdometryParams {
     v.field("use_imu", use_imu, {"", "tightly coupled IMU (false: LiDAR only)"});
     v.field("scan_voxel", scan_voxel, {"m", "scan downsampling voxel", 0.05, 5});
     v.field("map_voxel", map_voxel, {"m", "local map point spacing", 0.05, 5});
-    v.field("map_point", map_point, {"", "point a map cell keeps", -1e300, 1e300, "first|centre"});
+    v.field("map_point", map_point, {"", "knn planes: point a map cell keeps", -1e300, 1e300, "first|centre"});
     v.field("initial_attitude_sigma_deg", initial_attitude_sigma_deg,
             {"deg", "attitude uncertainty when the map starts", 1e-4, 10});
     v.field("min_range", min_range, {"m", "closest return used", 0, 50});
@@ -65,9 +66,9 @@ struct OdometryParams {
             {"m", "downsampling of the points that build the planes", 0.01, 5});
     v.field("plane_max_points", plane_max_points, {"", "points a voxel plane accumulates", 8, 100000});
     v.field("plane_max_thickness", plane_max_thickness, {"m", "thickest cell that has a plane", 0.001, 1});
-    v.field("plane_neighbours", plane_neighbours, {"", "map points per plane", 3, 20});
-    v.field("plane_threshold", plane_threshold, {"m", "plane fit tolerance", 0.01, 1});
-    v.field("max_neighbour_distance", max_neighbour_distance, {"m", "farthest plane neighbour", 0.2, 10});
+    v.field("plane_neighbours", plane_neighbours, {"", "knn planes: map points per plane", 3, 20});
+    v.field("plane_threshold", plane_threshold, {"m", "knn planes: plane fit tolerance", 0.01, 1});
+    v.field("max_neighbour_distance", max_neighbour_distance, {"m", "knn planes: farthest plane neighbour", 0.2, 10});
     v.field("max_iterations", max_iterations, {"", "IEKF iterations per scan", 1, 20});
     v.field("convergence", convergence, {"", "update norm that stops iterating", 1e-6, 1});
     v.field("measurement_sigma", measurement_sigma, {"m", "point-to-plane noise", 0.001, 1});

@@ -1,7 +1,8 @@
 #pragma once
 // Parameters of the LiDAR-inertial odometry and of loop closure, with FAST-LIO2's
 // defaults where it has them (5 points per plane, plane threshold 0.1 m, up to 4
-// iterations, 0.5 m scan and map voxels).
+// iterations, 0.5 m scan and map voxels). Planes come from map voxels by default (as in
+// VoxelMap) rather than from each point's nearest neighbours: see plane_map.hpp.
 
 #include <string>
 #include <vector>
@@ -11,33 +12,39 @@
 namespace adit::lio {
 
 struct OdometryParams {
-  bool use_imu = true;               ///< false: LiDAR-only with a constant-velocity prediction
-  double scan_voxel = 0.5;           ///< [m] downsampling of each scan
-  std::string map_point = "centre";  ///< which point a map cell keeps: centre (nearest its centre, as ikd-tree) | first
+  bool use_imu = true;      ///< false: LiDAR-only with a constant-velocity prediction
+  double scan_voxel = 0.5;  ///< [m] downsampling of each scan
+  std::string map_point =
+      "centre";  ///< knn planes: which point a map cell keeps: centre (nearest its centre, as ikd-tree) | first
   double initial_attitude_sigma_deg = 0.006;  ///< attitude uncertainty when the first scan starts the map
   double map_voxel = 0.25;  ///< [m] spacing of points kept in the local map (finer than FAST-LIO2: steel sets are thin)
   double min_range = 1.0;   ///< [m] closer returns (the vehicle itself) are dropped
-  double max_range = 100.0;  ///< [m]
-  int point_stride = 1;      ///< keep every n-th return before voxelising
-  int min_points = 100;      ///< fewer valid points: the scan is skipped and counted
-  int plane_neighbours = 5;
-  double plane_threshold = 0.1;         ///< [m] largest neighbour distance from a fitted plane
-  double max_neighbour_distance = 2.0;  ///< [m] farthest neighbour accepted for a plane
+  double max_range = 100.0;         ///< [m]
+  int point_stride = 1;             ///< keep every n-th return before voxelising
+  int min_points = 100;             ///< fewer valid points: the scan is skipped and counted
+  std::string planes = "voxel";     ///< voxel: the plane of the point's map cell | knn: fitted to its nearest points
+  double plane_voxel = 0.35;        ///< [m] cell of a voxel plane (0.5 m mixes steel sets, cables and wall)
+  double plane_insert_voxel = 0.1;  ///< [m] downsampling (sensor frame) of the points that build the voxel planes
+  int plane_max_points = 1000;  ///< a voxel plane stops accumulating after this many points (bounds a revisit's smear)
+  double plane_max_thickness = 0.03;    ///< [m] thicker cells (corners, steel sets, cables on the wall) have no plane
+  int plane_neighbours = 5;             ///< knn planes: map points per plane
+  double plane_threshold = 0.1;         ///< [m] knn planes: largest neighbour distance from a fitted plane
+  double max_neighbour_distance = 2.0;  ///< [m] knn planes: farthest neighbour accepted for a plane
   int max_iterations = 4;
-  double convergence = 1e-3;        ///< [rad or m] update norm that ends the iterations
-  double measurement_sigma = 0.05;  ///< [m] point-to-plane residual noise
-  double local_map_radius = 120.0;  ///< [m] map points farther than this from the vehicle are removed
-  double degenerate_translation_std =
-      0.05;  ///< [m] a scan that locates the vehicle worse than this along a direction is degenerate there
-  double degenerate_rotation_std = 0.5;  ///< [deg] the same for rotations
-  double gyro_noise = 0.01;              ///< [rad/s] per-sample gyro noise used in propagation
-  double accel_noise = 0.1;              ///< [m/s^2] per-sample accelerometer noise
-  double gyro_bias_noise = 1e-4;         ///< [rad/s^2]
-  double accel_bias_noise = 1e-3;        ///< [m/s^3]
-  double init_time = 1.0;                ///< [s] static period averaged for gravity and gyro bias
-  std::string lidar_topic;               ///< empty: the log's first PointCloud2 topic
-  std::string imu_topic;                 ///< empty: the log's first Imu topic
-  std::string base_frame;                ///< empty: the root of the LiDAR's /tf_static tree
+  double convergence = 1e-3;                ///< [rad or m] update norm that ends the iterations
+  double measurement_sigma = 0.05;          ///< [m] point-to-plane residual noise
+  double local_map_radius = 120.0;          ///< [m] map points farther than this from the vehicle are removed
+  double degenerate_translation_std = 0.2;  ///< [m] a scan that locates the vehicle worse than this along a direction
+                                            ///< is degenerate there (voxel planes: weak but honest information is kept)
+  double degenerate_rotation_std = 0.5;     ///< [deg] the same for rotations
+  double gyro_noise = 0.01;                 ///< [rad/s] per-sample gyro noise used in propagation
+  double accel_noise = 0.1;                 ///< [m/s^2] per-sample accelerometer noise
+  double gyro_bias_noise = 1e-4;            ///< [rad/s^2]
+  double accel_bias_noise = 1e-3;           ///< [m/s^3]
+  double init_time = 1.0;                   ///< [s] static period averaged for gravity and gyro bias
+  std::string lidar_topic;                  ///< empty: the log's first PointCloud2 topic
+  std::string imu_topic;                    ///< empty: the log's first Imu topic
+  std::string base_frame;                   ///< empty: the root of the LiDAR's /tf_static tree
   std::vector<double>
       extrinsic;  ///< empty: from /tf_static; else x y z roll pitch yaw [m, deg] of the LiDAR in the IMU frame
 
@@ -46,16 +53,22 @@ struct OdometryParams {
     v.field("use_imu", use_imu, {"", "tightly coupled IMU (false: LiDAR only)"});
     v.field("scan_voxel", scan_voxel, {"m", "scan downsampling voxel", 0.05, 5});
     v.field("map_voxel", map_voxel, {"m", "local map point spacing", 0.05, 5});
-    v.field("map_point", map_point, {"", "point a map cell keeps", -1e300, 1e300, "first|centre"});
+    v.field("map_point", map_point, {"", "knn planes: point a map cell keeps", -1e300, 1e300, "first|centre"});
     v.field("initial_attitude_sigma_deg", initial_attitude_sigma_deg,
             {"deg", "attitude uncertainty when the map starts", 1e-4, 10});
     v.field("min_range", min_range, {"m", "closest return used", 0, 50});
     v.field("max_range", max_range, {"m", "farthest return used", 1, 1000});
     v.field("point_stride", point_stride, {"", "keep every n-th return", 1, 100});
     v.field("min_points", min_points, {"", "fewest valid points in a scan", 10, 100000});
-    v.field("plane_neighbours", plane_neighbours, {"", "map points per plane", 3, 20});
-    v.field("plane_threshold", plane_threshold, {"m", "plane fit tolerance", 0.01, 1});
-    v.field("max_neighbour_distance", max_neighbour_distance, {"m", "farthest plane neighbour", 0.2, 10});
+    v.field("planes", planes, {"", "where a point's plane comes from", -1e300, 1e300, "voxel|knn"});
+    v.field("plane_voxel", plane_voxel, {"m", "cell of a voxel plane", 0.1, 5});
+    v.field("plane_insert_voxel", plane_insert_voxel,
+            {"m", "downsampling of the points that build the planes", 0.01, 5});
+    v.field("plane_max_points", plane_max_points, {"", "points a voxel plane accumulates", 8, 100000});
+    v.field("plane_max_thickness", plane_max_thickness, {"m", "thickest cell that has a plane", 0.001, 1});
+    v.field("plane_neighbours", plane_neighbours, {"", "knn planes: map points per plane", 3, 20});
+    v.field("plane_threshold", plane_threshold, {"m", "knn planes: plane fit tolerance", 0.01, 1});
+    v.field("max_neighbour_distance", max_neighbour_distance, {"m", "knn planes: farthest plane neighbour", 0.2, 10});
     v.field("max_iterations", max_iterations, {"", "IEKF iterations per scan", 1, 20});
     v.field("convergence", convergence, {"", "update norm that stops iterating", 1e-6, 1});
     v.field("measurement_sigma", measurement_sigma, {"m", "point-to-plane noise", 0.001, 1});

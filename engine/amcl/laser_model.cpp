@@ -37,7 +37,7 @@ double weighLikelihoodField(const LikelihoodField& field, const BeamSet& beams, 
     if (!beams.max_reading[i])
       bx.push_back(static_cast<float>(beams.ends[i].x()) * inv), by.push_back(static_cast<float>(beams.ends[i].y()) * inv);
   const bool logProduct = p.combination == "log_product";
-  const std::uint8_t* cells = logProduct ? field.logPzCodes() : field.pzCubedCodes();
+  const std::uint8_t* cells = field.codes();
   const float* table = logProduct ? field.logPzTable() : field.pzCubedTable();
   const std::uint8_t off = 255;
   const auto w = static_cast<unsigned>(field.width()), h = static_cast<unsigned>(field.height());

@@ -30,32 +30,21 @@ LikelihoodField::LikelihoodField(const core::GridMap& map, const LaserParams& p)
   cv::Mat dist;
   cv::distanceTransform(notOccupied, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
   dist_.resize(n);
-  pz3_.resize(n);
-  log_pz_.resize(n);
-  const double denom = 2.0 * p.sigma_hit * p.sigma_hit, zRand = p.z_rand / p.max_range;
-  auto pzOf = [&](double d) { return p.z_hit * std::exp(-d * d / denom) + zRand; };
+  code_.resize(n);
   for (int y = 0; y < h_; ++y)
     for (int x = 0; x < w_; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * w_ + x;
       const double d = std::min(static_cast<double>(dist.at<float>(y, x)) * res_, max_dist_);
       dist_[i] = static_cast<float>(d);
-      const double pz = pzOf(d);
-      pz3_[i] = static_cast<float>(pz * pz * pz);
-      log_pz_[i] = static_cast<float>(std::log(pz));
+      code_[i] = static_cast<std::uint8_t>(std::lround(d / max_dist_ * 255.0));
     }
-  // One-byte codes by distance: code k <-> d = k / 255 * max_dist (255 = max_dist and off
-  // the map); the tables hold each code's value.
-  pz3_code_.resize(n), log_pz_code_.resize(n);
+  // Code k stands for the distance k / 255 * max_occ_dist (2 m: 7.8 mm steps).
+  const double denom = 2.0 * p.sigma_hit * p.sigma_hit, zRand = p.z_rand / p.max_range;
   for (int k = 0; k < 256; ++k) {
-    const double pz = pzOf(k / 255.0 * max_dist_);
+    const double d = k / 255.0 * max_dist_, pz = p.z_hit * std::exp(-d * d / denom) + zRand;
     pz3_table_[k] = static_cast<float>(pz * pz * pz);
     log_pz_table_[k] = static_cast<float>(std::log(pz));
   }
-  for (std::size_t i = 0; i < n; ++i)
-    pz3_code_[i] = log_pz_code_[i] = static_cast<std::uint8_t>(std::lround(dist_[i] / max_dist_ * 255.0));
-  const double pzOff = pzOf(max_dist_);
-  pz3_off_ = static_cast<float>(pzOff * pzOff * pzOff);
-  log_pz_off_ = static_cast<float>(std::log(pzOff));
 }
 
 double LikelihoodField::castRay(double x, double y, double a, double maxRange) const {

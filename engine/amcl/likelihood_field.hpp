@@ -3,8 +3,10 @@
 // (Euclidean distance transform, cut off at max_occ_dist) and, precomputed from it, the
 // likelihood-field probability of a beam ending there,
 //   pz = z_hit * exp(-d^2 / (2 sigma_hit^2)) + z_rand / max_range   (Thrun et al., nav2),
-// stored cubed (nav2 combines the beams of a scan as p = 1 + sum(pz^3)) and as log(pz)
-// (for the product of independent beams): weighing a beam is one lookup. Points off the map count as max_occ_dist away.
+// as pz^3 (nav2 combines the beams of a scan as p = 1 + sum(pz^3)) and as log(pz) (for the
+// product of independent beams). Each cell holds its distance as a one-byte code (4 MB for a
+// 2400 x 1800 map, so that it stays in cache) and two 256-entry tables decode it: weighing a
+// beam is two lookups. Points off the map count as max_occ_dist away.
 // Also the free cells (for random particles) and ray casting for the beam model.
 
 #include <Eigen/Core>
@@ -39,15 +41,9 @@ class LikelihoodField {
     return cx < w_ && cy < h_;
   }
   /// pz^3 of a beam ending at (x, y).
-  float pzCubed(double x, double y) const {
-    int cx, cy;
-    return cellOf(x, y, cx, cy) ? pz3_[static_cast<std::size_t>(cy) * w_ + cx] : pz3_off_;
-  }
+  float pzCubed(double x, double y) const { return pz3_table_[codeAt(x, y)]; }
   /// log(pz) of a beam ending at (x, y).
-  float logPz(double x, double y) const {
-    int cx, cy;
-    return cellOf(x, y, cx, cy) ? log_pz_[static_cast<std::size_t>(cy) * w_ + cx] : log_pz_off_;
-  }
+  float logPz(double x, double y) const { return log_pz_table_[codeAt(x, y)]; }
   /// Distance to the nearest occupied cell [m] (max_occ_dist off the map or farther).
   float distance(double x, double y) const {
     int cx, cy;
@@ -60,11 +56,9 @@ class LikelihoodField {
   CellState stateAt(int cx, int cy) const { return state_[static_cast<std::size_t>(cy) * w_ + cx]; }
   /// Centre of cell (cx, cy) in the map frame.
   Eigen::Vector2d cellCentre(int cx, int cy) const { return {ox_ + (cx + 0.5) * res_, oy_ + (cy + 0.5) * res_}; }
-  /// The layers for the measurement loop, quantised to one byte per cell so that a
-  /// 2400 x 1800 map stays in cache (4 MB instead of 17): row-major, width() x height(),
-  /// decoded through a 256-entry table; the code 255 is also the value off the map.
-  const std::uint8_t* pzCubedCodes() const { return pz3_code_.data(); }
-  const std::uint8_t* logPzCodes() const { return log_pz_code_.data(); }
+  /// For the measurement loop: the distance codes (row-major, width() x height(); code 255 is
+  /// also the value off the map) and their tables.
+  const std::uint8_t* codes() const { return code_.data(); }
   const float* pzCubedTable() const { return pz3_table_; }
   const float* logPzTable() const { return log_pz_table_; }
   /// Indices (cy * width + cx) of the free cells.
@@ -76,9 +70,13 @@ class LikelihoodField {
  private:
   int w_ = 0, h_ = 0;
   double res_ = 0.05, inv_res_ = 20, ox_ = 0, oy_ = 0, max_dist_ = 2;
-  std::vector<float> dist_, pz3_, log_pz_;
-  float pz3_off_ = 0, log_pz_off_ = 0;
-  std::vector<std::uint8_t> pz3_code_, log_pz_code_;
+  std::uint8_t codeAt(double x, double y) const {
+    int cx, cy;
+    return cellOf(x, y, cx, cy) ? code_[static_cast<std::size_t>(cy) * w_ + cx] : std::uint8_t{255};
+  }
+
+  std::vector<float> dist_;
+  std::vector<std::uint8_t> code_;
   float pz3_table_[256] = {}, log_pz_table_[256] = {};
   std::vector<CellState> state_;
   std::vector<std::uint32_t> free_;

@@ -21,7 +21,8 @@ TEST(LikelihoodField, DistanceAndProbabilityFollowTheNearestWall) {
   const double atWall = p.z_hit + p.z_rand / p.max_range;
   EXPECT_NEAR(f.pzCubed(0.05, 0.0), std::pow(atWall, 3), 1e-6);
   const double at20cm = p.z_hit * std::exp(-0.04 / (2 * p.sigma_hit * p.sigma_hit)) + p.z_rand / p.max_range;
-  EXPECT_NEAR(f.logPz(-0.15, 0.0), std::log(at20cm), 1e-3);
+  // Distances are stored in 2 m / 255 steps: log(pz) at 0.2 m is good to about 0.08.
+  EXPECT_NEAR(f.logPz(-0.15, 0.0), std::log(at20cm), 0.08);
   EXPECT_EQ(f.state(-3.95, -3.95), CellState::Unknown);
   EXPECT_EQ(f.state(0.05, 1), CellState::Occupied);
   EXPECT_EQ(f.state(2, 1), CellState::Free);

@@ -174,7 +174,9 @@ LocalizeSummary runLocalize(const LocalizeInputs& in, const AmclParams& p, const
     std::size_t valid = 0;
     for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
       const float rr = scan.ranges[i];
-      if (!std::isfinite(rr) || rr < scan.range_min || rr >= scan.range_max) continue;
+      // Valid as the measurement model counts it (so that a skipped scan is the only count).
+      if (!std::isfinite(rr) || rr < scan.range_min || rr >= std::min<double>(scan.range_max, p.laser.max_range))
+        continue;
       ++valid;
       const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
       pts.push_back(mount * Eigen::Vector2d(rr * std::cos(a), rr * std::sin(a)));
@@ -240,7 +242,6 @@ LocalizeSummary runLocalize(const LocalizeInputs& in, const AmclParams& p, const
   rep.inputs = in;
   rep.params = p;
   sum.updates = loc.counts().updates;
-  sum.empty_scans += counts.empty_scans;
   sum.update_ms_median = median(updateMs, 0.5), sum.update_ms_p95 = median(updateMs, 0.95);
   sum.log_s = (log.endTime() - log.startTime()).seconds();
   sum.events = loc.events().size();

@@ -47,8 +47,8 @@ struct FilterParams {
     v.field("max_particles", max_particles, {"", "most particles", 10, 1000000});
     v.field("kld_err", kld_err, {"", "KLD-sampling error bound", 0.001, 1});
     v.field("kld_z", kld_z, {"", "KLD-sampling confidence (1 - delta)", 0.5, 0.99999});
-    v.field("kld_z_mode", kld_z_mode, {"", "kld_z as probability (quantile) or as ROS uses it", -1e300, 1e300,
-                                       "quantile|ros"});
+    v.field("kld_z_mode", kld_z_mode,
+            {"", "kld_z as probability (quantile) or as ROS uses it", -1e300, 1e300, "quantile|ros"});
     v.field("bin_xy", bin_xy, {"m", "KLD / cluster bin size", 0.01, 10});
     v.field("bin_yaw_deg", bin_yaw_deg, {"deg", "KLD / cluster bin angle", 0.1, 180});
     v.field("update_min_d", update_min_d, {"m", "travel between filter updates", 0, 10});
@@ -108,7 +108,7 @@ struct LaserParams {
   /// more peaked and so more precise.
   std::string combination = "log_product";
   double beam_weight = 0.05;
-  double sync_window = 0.1;   ///< [s] scans of other lasers this close to the update join it
+  double sync_window = 0.1;  ///< [s] scans of other lasers this close to the update join it
 
   template <class V>
   void visit(V& v) {
@@ -136,8 +136,8 @@ struct LoadingParams {
   /// Beyond the paper: while loading, the travel the wheels report may be up to this share too
   /// much (slip only ever adds wheel travel); 0 keeps the paper's alpha3-only model.
   double max_slip = 0.8;
-  double reinit_std_xy = 1.0;                ///< [m] spread of the re-initialisation after loading
-  double reinit_std_yaw_deg = 10;            ///< [deg]
+  double reinit_std_xy = 1.0;      ///< [m] spread of the re-initialisation after loading
+  double reinit_std_yaw_deg = 10;  ///< [deg]
 
   template <class V>
   void visit(V& v) {
@@ -178,8 +178,8 @@ struct MonitorParams {
     v.field("max_through", max_through, {"", "share of beams crossing mapped walls of a lost pose", 0, 1});
     v.field("lost_after", lost_after, {"s", "disagreement time before checking for lost", 0, 60});
     v.field("better_by", better_by, {"", "agreement gain of a relocalized pose", 0, 1});
-    v.field("verify_window", verify_window, {"s", "time after a global seed in which any disagreement re-searches", 0,
-                                             3600});
+    v.field("verify_window", verify_window,
+            {"s", "time after a global seed in which any disagreement re-searches", 0, 3600});
     v.field("verify_agreement", verify_agreement, {"", "agreeing share expected after a global seed", 0, 1});
     v.field("relocalize_every", relocalize_every, {"s", "time between global searches while lost", 0.1, 600});
   }
@@ -187,14 +187,14 @@ struct MonitorParams {
 
 struct RelocalizerParams {
   bool enabled = true;
-  double resolution = 0.1;       ///< [m] of the search grid (the map is pooled to it)
-  double angular_step_deg = 1;   ///< [deg]
-  int levels = 7;                ///< branch-and-bound levels (2^(levels-1) cells at the root)
-  int max_points = 120;          ///< scan points used in the global search
-  double max_point_range = 25;   ///< [m]
-  int candidates = 8;            ///< distinct candidate poses kept
-  double min_score = 0.45;       ///< a candidate's mean likelihood must reach this
-  double candidate_std_xy = 0.2; ///< [m] particles around each candidate
+  double resolution = 0.1;        ///< [m] of the search grid (the map is pooled to it)
+  double angular_step_deg = 1;    ///< [deg]
+  int levels = 7;                 ///< branch-and-bound levels (2^(levels-1) cells at the root)
+  int max_points = 120;           ///< scan points used in the global search
+  double max_point_range = 25;    ///< [m]
+  int candidates = 8;             ///< distinct candidate poses kept
+  double min_score = 0.45;        ///< a candidate's mean likelihood must reach this
+  double candidate_std_xy = 0.2;  ///< [m] particles around each candidate
   double candidate_std_yaw_deg = 2;
 
   template <class V>
@@ -219,8 +219,7 @@ struct StatsParams {
   template <class V>
   void visit(V& v) {
     v.field("footprint", footprint, {"m", "x_min, x_max, half width of the body (wall clearance)"});
-    v.field("clearance_threshold", clearance_threshold, {"m", "wall clearance whose share of time is reported", 0,
-                                                         10});
+    v.field("clearance_threshold", clearance_threshold, {"m", "wall clearance whose share of time is reported", 0, 10});
   }
 };
 

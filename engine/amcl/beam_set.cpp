@@ -7,9 +7,7 @@
 
 namespace adit::amcl {
 
-void BeamSet::clear() {
-  ends.clear(), origins.clear(), angles.clear(), ranges.clear(), max_reading.clear();
-}
+void BeamSet::clear() { ends.clear(), origins.clear(), angles.clear(), ranges.clear(), max_reading.clear(); }
 
 void addScanBeams(const core::LaserScan2D& scan, const core::Pose2& mount, const core::Pose2& first,
                   const core::Pose2& last, const LaserParams& p, bool withMaxReadings, BeamSet& out,
@@ -41,8 +39,7 @@ void addScanBeams(const core::LaserScan2D& scan, const core::Pose2& mount, const
     const std::size_t i = valid[static_cast<std::size_t>(std::lround(static_cast<double>(k) * step))];
     // The body's pose when this beam fired, interpolated over the sweep.
     const double f = static_cast<double>(i) / span;
-    const core::Pose2 body(first.x + f * (last.x - first.x), first.y + f * (last.y - first.y),
-                           first.yaw + f * dyaw);
+    const core::Pose2 body(first.x + f * (last.x - first.x), first.y + f * (last.y - first.y), first.yaw + f * dyaw);
     const core::Pose2 laser = body * mount;
     const double a = laser.yaw + scan.angle_min + static_cast<double>(i) * scan.angle_increment;
     const float r = scan.ranges[i];

@@ -135,9 +135,9 @@ std::vector<Candidate> GlobalRelocalizer::search(const std::vector<Eigen::Vector
     if (n.score < threshold()) continue;
     if (n.level == 0) {
       if (n.x < x0 || n.y < y0 || n.x >= x1 || n.y >= y1 || !free_[static_cast<std::size_t>(n.y) * w_ + n.x]) continue;
-      const Candidate c{core::Pose2(origin_.x() + (n.x + 0.5) * res_, origin_.y() + (n.y + 0.5) * res_,
-                                    2 * M_PI * n.angle / nAngles),
-                        n.score};
+      const Candidate c{
+          core::Pose2(origin_.x() + (n.x + 0.5) * res_, origin_.y() + (n.y + 0.5) * res_, 2 * M_PI * n.angle / nAngles),
+          n.score};
       // Non-maximum suppression: a near twin of a kept candidate replaces it only if better.
       auto twin = std::find_if(out.begin(), out.end(), [&](const Candidate& k) {
         return (k.pose.translation() - c.pose.translation()).norm() < minSep &&

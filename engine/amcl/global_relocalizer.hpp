@@ -37,8 +37,8 @@ class GlobalRelocalizer {
 
  private:
   struct Level {
-    int offset = 0;                    ///< cells of margin on the low side (2^h - 1)
-    int w = 0, h = 0;                  ///< including the margin
+    int offset = 0;                   ///< cells of margin on the low side (2^h - 1)
+    int w = 0, h = 0;                 ///< including the margin
     std::vector<std::uint8_t> score;  ///< max over the window [x, x + 2^h) x [y, y + 2^h)
   };
   std::uint8_t at(const Level& l, int x, int y) const;

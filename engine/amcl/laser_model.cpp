@@ -35,7 +35,8 @@ double weighLikelihoodField(const LikelihoodField& field, const BeamSet& beams, 
   bx.reserve(beams.size()), by.reserve(beams.size());
   for (std::size_t i = 0; i < beams.size(); ++i)
     if (!beams.max_reading[i])
-      bx.push_back(static_cast<float>(beams.ends[i].x()) * inv), by.push_back(static_cast<float>(beams.ends[i].y()) * inv);
+      bx.push_back(static_cast<float>(beams.ends[i].x()) * inv),
+          by.push_back(static_cast<float>(beams.ends[i].y()) * inv);
   const bool logProduct = p.combination == "log_product";
   const std::uint8_t* cells = field.codes();
   const float* table = logProduct ? field.logPzTable() : field.pzCubedTable();
@@ -84,8 +85,7 @@ double weighBeamModel(const LikelihoodField& field, const BeamSet& beams, const 
   return applyScores(score, logProduct, p.beam_weight, beams.size(), particles);
 }
 
-Agreement scanAgreement(const LikelihoodField& field, const BeamSet& beams, const core::Pose2& pose,
-                        double nearWall) {
+Agreement scanAgreement(const LikelihoodField& field, const BeamSet& beams, const core::Pose2& pose, double nearWall) {
   Agreement a;
   std::size_t n = 0, near = 0, off = 0;
   for (std::size_t i = 0; i < beams.size(); ++i) {

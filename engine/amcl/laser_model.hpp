@@ -25,12 +25,11 @@ double weighBeamModel(const LikelihoodField& field, const BeamSet& beams, const 
                       std::vector<Particle>& particles);
 
 struct Agreement {
-  double share = 0;   ///< of the returns that end within near_wall of an occupied cell
-  double off_map = 0; ///< share of returns that end off the map or in unknown cells
+  double share = 0;    ///< of the returns that end within near_wall of an occupied cell
+  double off_map = 0;  ///< share of returns that end off the map or in unknown cells
 };
 /// At one pose of the body; max readings are left out.
-Agreement scanAgreement(const LikelihoodField& field, const BeamSet& beams, const core::Pose2& pose,
-                        double nearWall);
+Agreement scanAgreement(const LikelihoodField& field, const BeamSet& beams, const core::Pose2& pose, double nearWall);
 
 /// Share of the returns that pass through a mapped wall (measured range longer than the ray
 /// cast in the map by more than `margin`), at one pose. Things the map lacks (a parked

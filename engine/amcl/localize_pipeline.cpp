@@ -224,9 +224,10 @@ LocalizeSummary runLocalize(const LocalizeInputs& in, const AmclParams& p, const
     if (minClear >= 0) clearance.add(minClear, dt);
     char line[320];
     std::snprintf(line, sizeof line, "%s,%.4f,%.4f,%.3f,%.4f,%.4f,%.3f,%.6f,%zu,%d,%.3f,%s\n",
-                  core::formatSeconds(t, 6).c_str(), st.pose.x, st.pose.y, st.pose.yaw / kDeg, std::sqrt(std::max(0.0, st.cov(0, 0))),
-                  std::sqrt(std::max(0.0, st.cov(1, 1))), std::sqrt(std::max(0.0, st.cov(2, 2))) / kDeg, st.cov(0, 1),
-                  st.particles, st.updated ? 1 : 0, st.agreement, st.state.c_str());
+                  core::formatSeconds(t, 6).c_str(), st.pose.x, st.pose.y, st.pose.yaw / kDeg,
+                  std::sqrt(std::max(0.0, st.cov(0, 0))), std::sqrt(std::max(0.0, st.cov(1, 1))),
+                  std::sqrt(std::max(0.0, st.cov(2, 2))) / kDeg, st.cov(0, 1), st.particles, st.updated ? 1 : 0,
+                  st.agreement, st.state.c_str());
     csv << line;
   }
   progress.finish();
@@ -252,8 +253,8 @@ LocalizeSummary runLocalize(const LocalizeInputs& in, const AmclParams& p, const
   }
   sum.clearance_share_above = clearance.shareAbove(p.stats.clearance_threshold);
   if (!in.truth.empty()) {
-    rep.accuracy = measureAccuracy(poses, io::readTrajectory(truthFile(in.truth, sum.body_frame)), log.startTime(),
-                                   0.5);
+    rep.accuracy =
+        measureAccuracy(poses, io::readTrajectory(truthFile(in.truth, sum.body_frame)), log.startTime(), 0.5);
     rep.accuracy.truth = in.truth;
     sum.position_rmse = rep.accuracy.position_rmse, sum.heading_rmse_deg = rep.accuracy.heading_rmse_deg;
     sum.longest_error_episode = rep.accuracy.longest_episode;

@@ -17,18 +17,18 @@
 namespace adit::amcl {
 
 struct LocalizeInputs {
-  std::string log;               ///< ROS1 bag
-  std::string map;               ///< map_server YAML
-  std::string initial_pose_from; ///< TUM file or simulator run folder: the start pose at the first scan
-  std::string truth;             ///< TUM file or simulator run folder: ground truth for the accuracy section
+  std::string log;                ///< ROS1 bag
+  std::string map;                ///< map_server YAML
+  std::string initial_pose_from;  ///< TUM file or simulator run folder: the start pose at the first scan
+  std::string truth;              ///< TUM file or simulator run folder: ground truth for the accuracy section
 };
 
 struct LocalizeSummary {
   std::string body_frame, odom_topic;
   std::size_t scans = 0, steps = 0, updates = 0, empty_scans = 0, scans_outside_odometry = 0, odometry_gaps = 0;
   double update_ms_median = 0, update_ms_p95 = 0;  ///< filter update wall time
-  double replay_s = 0;                              ///< wall time of the replay (log reading included)
-  double log_s = 0;                                 ///< log duration
+  double replay_s = 0;                             ///< wall time of the replay (log reading included)
+  double log_s = 0;                                ///< log duration
   std::size_t events = 0, delocalizations = 0, recoveries = 0;
   double clearance_share_above = 0;  ///< share of time the wall clearance is above the threshold
   double position_rmse = -1, heading_rmse_deg = -1, longest_error_episode = -1;  ///< -1 without truth

@@ -33,8 +33,11 @@ nlohmann::json eventsJson(const LocalizeReport& r) {
 nlohmann::json localizeJson(const LocalizeReport& r) {
   const LocalizeSummary& s = r.summary;
   nlohmann::json j;
-  j["inputs"] = {{"log", r.inputs.log}, {"map", r.inputs.map}, {"initial_pose", r.params.filter.initial_pose},
-                 {"initial_pose_from", r.inputs.initial_pose_from}, {"truth", r.inputs.truth}};
+  j["inputs"] = {{"log", r.inputs.log},
+                 {"map", r.inputs.map},
+                 {"initial_pose", r.params.filter.initial_pose},
+                 {"initial_pose_from", r.inputs.initial_pose_from},
+                 {"truth", r.inputs.truth}};
   j["frames"] = {{"body", s.body_frame}, {"odometry_topic", s.odom_topic}};
   j["counts"] = {{"scans", s.scans},
                  {"steps", s.steps},
@@ -67,12 +70,12 @@ std::string localizeMarkdown(const LocalizeReport& r) {
   m << "- log: `" << r.inputs.log << "`\n- map: `" << r.inputs.map << "`\n";
   m << "- body: `" << s.body_frame << "` (odometry `" << s.odom_topic << "`)\n";
   m << "- " << s.scans << " scans, " << r.counts.updates << " filter updates, median " << num(s.update_ms_median, 3)
-    << " ms (p95 " << num(s.update_ms_p95, 3) << " ms); replay " << num(s.replay_s, 1) << " s for "
-    << num(s.log_s, 1) << " s of log\n";
+    << " ms (p95 " << num(s.update_ms_p95, 3) << " ms); replay " << num(s.replay_s, 1) << " s for " << num(s.log_s, 1)
+    << " s of log\n";
   m << "- skipped: " << s.empty_scans << " scans without valid beams, " << s.scans_outside_odometry
     << " outside the odometry; " << s.odometry_gaps << " odometry gaps\n";
-  m << "- wall clearance above " << num(r.params.stats.clearance_threshold, 2) << " m: "
-    << num(100 * s.clearance_share_above, 1) << " % of the time\n";
+  m << "- wall clearance above " << num(r.params.stats.clearance_threshold, 2)
+    << " m: " << num(100 * s.clearance_share_above, 1) << " % of the time\n";
   if (!s.warning.empty()) m << "\n**Warning:** " << s.warning << "\n";
   if (r.accuracy.available) {
     const AccuracyReport& a = r.accuracy;
@@ -85,7 +88,8 @@ std::string localizeMarkdown(const LocalizeReport& r) {
       << num(a.longest_episode, 2) << " s |\n";
   }
   m << "\n## Events\n\n";
-  if (r.events.empty()) m << "none\n";
+  if (r.events.empty())
+    m << "none\n";
   else {
     m << "| t [s] | event | reason |\n|---|---|---|\n";
     for (const auto& e : r.events)

@@ -37,10 +37,10 @@ const GlobalRelocalizer& Localizer::relocalizer() {
 void Localizer::initialize(const core::Pose2& pose, double stdXy, double stdYaw, core::Stamp t,
                            const std::string& source) {
   if (field_.state(pose.x, pose.y) != CellState::Free)
-    throw core::Error(source, "initial pose",
-                      "(" + fmt(pose.x) + ", " + fmt(pose.y) + ") is not in free space of the map (" +
-                          (field_.state(pose.x, pose.y) == CellState::Occupied ? "occupied" : "unknown or off the map") +
-                          ")");
+    throw core::Error(
+        source, "initial pose",
+        "(" + fmt(pose.x) + ", " + fmt(pose.y) + ") is not in free space of the map (" +
+            (field_.state(pose.x, pose.y) == CellState::Occupied ? "occupied" : "unknown or off the map") + ")");
   seedAround({pose}, stdXy, stdYaw, static_cast<std::size_t>(p_.filter.max_particles));
   estimate_ = set_.estimate(p_.filter);
   estimate_.pose = pose;
@@ -93,8 +93,9 @@ void Localizer::setMode(core::Stamp t, const std::string& mode) {
   if (loading) {
     emit(t, "loading_start", "odometry alpha3 " + fmt(p_.motion.alpha3) + " -> " + fmt(p_.loading.loading_alpha3));
   } else {
-    emit(t, "loading_end", "re-initialising around the estimate (" + fmt(p_.loading.reinit_std_xy) + " m, " +
-                               fmt(p_.loading.reinit_std_yaw_deg, 0) + " deg)");
+    emit(t, "loading_end",
+         "re-initialising around the estimate (" + fmt(p_.loading.reinit_std_xy) + " m, " +
+             fmt(p_.loading.reinit_std_yaw_deg, 0) + " deg)");
     reinit_pending_ = initialized_;
   }
 }
@@ -177,9 +178,8 @@ void Localizer::filterUpdate(core::Stamp, const core::Pose2& odom, const BeamSet
   updates_since_resample_ = 0;
   ++counts_.resamples;
   set_.resample(set_.kldCount(p_.filter, z_), rng_);
-  const double injectShare = w_slow_ > 0 && suspect_lost_
-                                 ? std::clamp(1.0 - w_fast_ / w_slow_, 0.0, p_.filter.max_random_share)
-                                 : 0.0;
+  const double injectShare =
+      w_slow_ > 0 && suspect_lost_ ? std::clamp(1.0 - w_fast_ / w_slow_, 0.0, p_.filter.max_random_share) : 0.0;
   if (injectShare > 0 && !field_.freeCells().empty()) {
     std::uniform_real_distribution<double> u(0.0, 1.0);
     for (auto& q : ps)
@@ -197,9 +197,10 @@ void Localizer::monitor(core::Stamp t, const BeamSet& beams) {
   if (off_map_checks_ < 20) {
     off_map_sum_ += a.off_map;
     if (++off_map_checks_ == 20 && off_map_sum_ / 20 > 0.5)
-      emit(t, "off_map", fmt(100 * off_map_sum_ / 20, 0) +
-                             " % of the beams land off the map or in unknown space: are the map and the log in "
-                             "the same frame?");
+      emit(t, "off_map",
+           fmt(100 * off_map_sum_ / 20, 0) +
+               " % of the beams land off the map or in unknown space: are the map and the log in "
+               "the same frame?");
   }
   // Shortly after a global seed the estimate is a guess among look-alike places: it must agree
   // better than a tracked pose has to.
@@ -245,8 +246,9 @@ void Localizer::monitor(core::Stamp t, const BeamSet& beams) {
   } else {
     state_ = "uncertain";
     if (!uncertain_event_sent_)
-      emit(t, "uncertain", "covariance above the thresholds (std " + fmt(estimate_.stdXy()) + " m, " +
-                               fmt(estimate_.stdYaw() / kDeg, 1) + " deg)");
+      emit(t, "uncertain",
+           "covariance above the thresholds (std " + fmt(estimate_.stdXy()) + " m, " +
+               fmt(estimate_.stdYaw() / kDeg, 1) + " deg)");
     uncertain_event_sent_ = true;
   }
 }
@@ -290,15 +292,15 @@ bool Localizer::tryRelocalize(core::Stamp t, const BeamSet& beams, const std::st
   }
   estimate_ = set_.estimate(p_.filter);
   carried_pose_ = seeds.front();
-  const std::string what = std::to_string(seeds.size()) + " candidate pose(s), best agreement " +
-                           fmt(100 * best, 0) + " %";
+  const std::string what =
+      std::to_string(seeds.size()) + " candidate pose(s), best agreement " + fmt(100 * best, 0) + " %";
   // A better seed shortly after a global start still belongs to the global localization.
   const bool refining = !global && verifying && seed_was_global_;
   seeded_at_ = t;
   seed_was_global_ = global || refining;
   if (global || refining) {
-    emit(t, "global_localization", why + (refining ? ": the start-up guess was a look-alike place; re-seeded on "
-                                                    : ": seeded on ") + what);
+    emit(t, "global_localization",
+         why + (refining ? ": the start-up guess was a look-alike place; re-seeded on " : ": seeded on ") + what);
   } else {
     emit(t, "delocalized", why + "; relocalized: seeded on " + what);
     state_ = "lost";

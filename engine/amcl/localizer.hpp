@@ -49,9 +49,9 @@ struct LocalizerStep {
   core::Pose2 pose;  ///< the body in the map frame
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
   std::size_t particles = 0;
-  bool updated = false;    ///< a filter update ran (else the pose was carried by odometry)
-  double agreement = 0;    ///< share of beams on walls at the last update
-  std::string state;       ///< localized | uncertain | lost | map_disagreement
+  bool updated = false;  ///< a filter update ran (else the pose was carried by odometry)
+  double agreement = 0;  ///< share of beams on walls at the last update
+  std::string state;     ///< localized | uncertain | lost | map_disagreement
 };
 
 struct LocalizerCounts {
@@ -110,7 +110,7 @@ class Localizer {
   bool suspect_lost_ = false;  ///< bad long enough and beams cross mapped walls: augmented MCL may inject
   std::optional<core::Stamp> last_search_;
   std::optional<core::Stamp> seeded_at_;  ///< last global seed (start-up or relocalization)
-  bool seed_was_global_ = false;           ///< that seed came from global localization at start-up
+  bool seed_was_global_ = false;          ///< that seed came from global localization at start-up
   bool map_event_sent_ = false, uncertain_event_sent_ = false;
   int off_map_checks_ = 0;
   double off_map_sum_ = 0;

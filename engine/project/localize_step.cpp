@@ -8,8 +8,9 @@ Step makeLocalizeStep() {
   Step s;
   s.name = "localize";
   s.title = "Localization replay";
-  s.description = "AMCL on a grid map with the log's 2D LiDARs and wheel odometry (initial pose: filter.initial_pose, "
-                  "empty for global localization)";
+  s.description =
+      "AMCL on a grid map with the log's 2D LiDARs and wheel odometry (initial pose: filter.initial_pose, "
+      "empty for global localization)";
   s.inputs = {{"log", ArtifactKind::Log, "ROS1 bag with LaserScan topics and wheel odometry"},
               {"map", ArtifactKind::GridMap, "map_server map, e.g. a grid run's map.yaml"}};
   s.makeParams = [] { return std::make_unique<ParamsOf<amcl::AmclParams>>(); };

@@ -48,9 +48,9 @@ struct LegSpec {
   std::string mode = "navigating";             ///< navigating | loading | dumping
   std::vector<std::vector<double>> waypoints;  ///< [[x, y], ...] for the leading axle; none = stand still
   bool reverse = false;
-  double speed_kmh = 0;  ///< 0: 8.5 km/h on straights, 4 km/h in turns
-  double dwell = 0;      ///< [s] standing at the end of the leg
-  double slip = 0;       ///< share of wheel travel lost (pushing into a muck pile)
+  double speed_kmh = 0;               ///< 0: 8.5 km/h on straights, 4 km/h in turns
+  double dwell = 0;                   ///< [s] standing at the end of the leg
+  double slip = 0;                    ///< share of wheel travel lost (pushing into a muck pile)
   bool teleport = false;              ///< kidnapping: put down at the first waypoint when the leg starts
   std::vector<double> occlude_front;  ///< [from_deg, to_deg] of the front 2D LiDAR hidden by the full bucket
   double occluder_range = 2.0;        ///< [m] what the hidden beams measure

@@ -8,8 +8,8 @@
 #include "engine/amcl/global_relocalizer.hpp"
 #include "engine/amcl/kld_sampling.hpp"
 #include "engine/amcl/laser_model.hpp"
-#include "engine/amcl/motion_model.hpp"
 #include "engine/amcl/localizer.hpp"
+#include "engine/amcl/motion_model.hpp"
 #include "engine/grid/pose_chain.hpp"
 #include "engine/grid/scan_rays.hpp"
 #include "engine/io/bag_reader.hpp"
@@ -67,9 +67,9 @@ void BM_FilterUpdate(benchmark::State& state) {
     benchmark::DoNotOptimize(loc.step(core::Stamp::fromSeconds(0.1 * static_cast<double>(k)), odom, f.beams, false));
   }
   state.counters["beams"] = static_cast<double>(f.beams.size());
-  state.counters["particle_beams_per_s"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * static_cast<double>(state.range(0) * f.beams.size()),
-      benchmark::Counter::kIsRate);
+  state.counters["particle_beams_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(state.range(0) * f.beams.size()),
+                         benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_FilterUpdate)->Arg(10000)->Arg(300)->Unit(benchmark::kMillisecond);
 
@@ -81,12 +81,19 @@ void BM_UpdateParts(benchmark::State& state) {
   amcl::ParticleSet set;
   std::mt19937_64 rng(1);
   std::normal_distribution<double> g(0, 1);
-  for (int i = 0; i < 10000; ++i) set.particles().push_back({f.truth.x + 0.1 * g(rng), f.truth.y + 0.1 * g(rng), f.truth.yaw + 0.02 * g(rng), 1e-4});
+  for (int i = 0; i < 10000; ++i)
+    set.particles().push_back({f.truth.x + 0.1 * g(rng), f.truth.y + 0.1 * g(rng), f.truth.yaw + 0.02 * g(rng), 1e-4});
   const double z = amcl::kldZ(p.filter.kld_z, p.filter.kld_z_mode);
   for (auto _ : state) {
     switch (state.range(0)) {
-      case 0: amcl::applyMotion("diff", amcl::alphasOf(p.motion, p.motion.alpha3, 1), core::Pose2(), core::Pose2(0.2, 0, 0.01), set.particles(), rng); break;
-      case 1: benchmark::DoNotOptimize(amcl::weighLikelihoodField(field, f.beams, p.laser, set.particles())); set.setUniform(); break;
+      case 0:
+        amcl::applyMotion("diff", amcl::alphasOf(p.motion, p.motion.alpha3, 1), core::Pose2(),
+                          core::Pose2(0.2, 0, 0.01), set.particles(), rng);
+        break;
+      case 1:
+        benchmark::DoNotOptimize(amcl::weighLikelihoodField(field, f.beams, p.laser, set.particles()));
+        set.setUniform();
+        break;
       case 2: benchmark::DoNotOptimize(set.estimate(p.filter)); break;
       case 3: benchmark::DoNotOptimize(set.kldCount(p.filter, z)); break;
       default: set.resample(10000, rng); break;

@@ -29,8 +29,10 @@ class LocalizeCli : public ::testing::Test {
     for (int y = 0; y < m.height; ++y)
       for (int x = 0; x < m.width; ++x) {
         const double wy = -4 + (y + 0.5) * 0.05;
-        if (std::abs(wy) < sb::kHalfWidth) m.at(x, y) = 0;
-        else if (std::abs(wy) < sb::kHalfWidth + 0.1) m.at(x, y) = 100;
+        if (std::abs(wy) < sb::kHalfWidth)
+          m.at(x, y) = 0;
+        else if (std::abs(wy) < sb::kHalfWidth + 0.1)
+          m.at(x, y) = 100;
       }
     map_ = dir_->file("corridor.yaml");
     adit::io::writeGridMap(map_, m);
@@ -52,7 +54,8 @@ std::string LocalizeCli::bag_, LocalizeCli::map_;
 
 TEST_F(LocalizeCli, TracksTheCorridorAndReportsTheLoadingMode) {
   const std::string out = dir_->file("loc");
-  const auto r = runAdit("localize " + quote(bag_) + " --map " + quote(map_) + " --initial-pose 0,0,0 --out " + quote(out));
+  const auto r =
+      runAdit("localize " + quote(bag_) + " --map " + quote(map_) + " --initial-pose 0,0,0 --out " + quote(out));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto poses = adit::io::readTum(out + "/poses.tum");
   ASSERT_GT(poses.size(), 100u);
@@ -63,7 +66,8 @@ TEST_F(LocalizeCli, TracksTheCorridorAndReportsTheLoadingMode) {
   EXPECT_NEAR(poses.poses().back().pose.translation().x(), sb::kSpeed * sb::kDuration, 0.75);
   const std::string events = read(out + "/events.json");
   EXPECT_NE(events.find("\"loading_start\""), std::string::npos) << events;
-  for (const char* f : {"covariance.csv", "localize.json", "localize.md"}) EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+  for (const char* f : {"covariance.csv", "localize.json", "localize.md"})
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
 }
 
 TEST_F(LocalizeCli, AnInitialPoseInRockIsBadInput) {

@@ -43,9 +43,10 @@ std::vector<double> weights(const std::string& model, const std::string& combina
 }  // namespace
 
 TEST(LaserModels, EveryModelAndCombinationPrefersTheTruePose) {
-  for (const auto& [model, comb] : std::vector<std::pair<std::string, std::string>>{
-           {"likelihood_field", "log_product"}, {"likelihood_field", "cubic_sum"}, {"beam", "log_product"},
-           {"beam", "cubic_sum"}}) {
+  for (const auto& [model, comb] : std::vector<std::pair<std::string, std::string>>{{"likelihood_field", "log_product"},
+                                                                                    {"likelihood_field", "cubic_sum"},
+                                                                                    {"beam", "log_product"},
+                                                                                    {"beam", "cubic_sum"}}) {
     const auto w = weights(model, comb);
     EXPECT_GT(w[0], w[1]) << model << " " << comb;
     EXPECT_GT(w[1], w[2]) << model << " " << comb;

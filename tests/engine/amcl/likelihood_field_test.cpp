@@ -35,7 +35,7 @@ TEST(LikelihoodField, RayCastStopsAtTheFirstOccupiedCell) {
   const LikelihoodField f(m, LaserParams{});
   EXPECT_NEAR(f.castRay(0, 0, 0, 30), 3.0, 0.05);
   EXPECT_NEAR(f.castRay(0, 0, M_PI / 4, 30), 4.243, 0.05);  // 3 / cos(45 deg)
-  EXPECT_EQ(f.castRay(0, 0, M_PI, 30), 30);              // leaves the map: max range
+  EXPECT_EQ(f.castRay(0, 0, M_PI, 30), 30);                 // leaves the map: max range
 }
 
 }  // namespace adit::amcl

@@ -27,7 +27,8 @@ Eigen::Vector2d alongRectangle(double s) {
   double u = std::fmod(s + 50.0, 50.0);
   int leg = 0;
   while (u > len[leg]) u -= len[leg], ++leg;
-  const Eigen::Vector2d a = corners[static_cast<std::size_t>(leg)], b = corners[static_cast<std::size_t>((leg + 1) % 4)];
+  const Eigen::Vector2d a = corners[static_cast<std::size_t>(leg)],
+                        b = corners[static_cast<std::size_t>((leg + 1) % 4)];
   return a + (b - a) * (u / len[leg]);
 }
 
@@ -148,7 +149,8 @@ TEST(Localizer, TellsAChangedMapApartFromBeingLost) {
 TEST(Localizer, RefusesAnInitialPoseOutsideFreeSpace) {
   const core::GridMap map = test::pillarMap();
   Localizer loc(map, testParams());
-  const std::string e = adit::test::errorOf([&] { loc.initialize(core::Pose2(6.05, 8, 0), 0.1, 0.1, core::Stamp{}, "m.yaml"); });
+  const std::string e =
+      adit::test::errorOf([&] { loc.initialize(core::Pose2(6.05, 8, 0), 0.1, 0.1, core::Stamp{}, "m.yaml"); });
   EXPECT_NE(e.find("m.yaml: initial pose: (6.05, 8.00) is not in free space of the map (occupied)"), std::string::npos)
       << e;
 }

@@ -26,8 +26,8 @@ core::GridMap pillarMap(double res) {
   for (int x = 0; x < w; ++x)
     for (int y = 0; y < h; ++y) {
       const double wx = (x + 0.5) * res, wy = (y + 0.5) * res;
-      const bool inRing = (wx >= 0.4 && wx < 0.5) || (wx >= 39.5 && wx < 39.6) || (wy >= 0.4 && wy < 0.5) ||
-                          (wy >= 29.5 && wy < 29.6);
+      const bool inRing =
+          (wx >= 0.4 && wx < 0.5) || (wx >= 39.5 && wx < 39.6) || (wy >= 0.4 && wy < 0.5) || (wy >= 29.5 && wy < 29.6);
       if (inRing && wx >= 0.4 && wx < 39.6 && wy >= 0.4 && wy < 29.6) m.at(x, y) = 100;
     }
   // Pillars of different sizes, so that the zone has no symmetry.

@@ -1,0 +1,35 @@
+#include "engine/correct/map_index.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "engine/core/error.hpp"
+
+namespace adit::correct {
+
+MapIndex::MapIndex(const core::PointCloud& map, const RegistrationParams& p, const std::string& source) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (map.empty()) throw core::Error(source, "", "the global map has no points");
+  std::vector<Eigen::Vector3d> pts;
+  pts.reserve(map.size());
+  for (const auto& q : map.points) {
+    if (!q.allFinite()) {
+      ++stats_.non_finite;
+      continue;
+    }
+    pts.push_back(q.cast<double>());
+  }
+  if (pts.empty()) throw core::Error(source, "", "the global map has no finite point (all NaN or Inf)");
+  stats_.points = pts.size();
+  // Every point counts (no cap): the map is built once and its planes should settle.
+  const int all = std::numeric_limits<int>::max();
+  coarse_ = std::make_unique<lio::PlaneMap>(p.coarse.voxel, all, p.coarse.max_thickness);
+  fine_ = std::make_unique<lio::PlaneMap>(p.fine.voxel, all, p.fine.max_thickness);
+  coarse_->insert(pts);
+  fine_->insert(pts);
+  stats_.coarse_cells = coarse_->size(), stats_.fine_cells = fine_->size();
+  stats_.build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace adit::correct

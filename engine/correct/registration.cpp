@@ -1,0 +1,181 @@
+#include "engine/correct/registration.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <cstdio>
+#include <unordered_map>
+
+#include "engine/lio/so3.hpp"
+
+namespace adit::correct {
+namespace {
+
+constexpr double kLever = 10.0;  // [m] a rotation of 1 rad counts as kLever metres of motion
+
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+
+// Centroid per cell of size `voxel`.
+std::vector<Eigen::Vector3d> downsample(const std::vector<Eigen::Vector3d>& pts, double voxel) {
+  struct Acc {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int n = 0;
+  };
+  std::unordered_map<std::uint64_t, Acc> cells;
+  const double inv = 1.0 / voxel;
+  for (const auto& q : pts) {
+    const auto ix = static_cast<std::int64_t>(std::floor(q.x() * inv)) & 0x1FFFFF;
+    const auto iy = static_cast<std::int64_t>(std::floor(q.y() * inv)) & 0x1FFFFF;
+    const auto iz = static_cast<std::int64_t>(std::floor(q.z() * inv)) & 0x1FFFFF;
+    Acc& a = cells[(static_cast<std::uint64_t>(ix) << 42) | (static_cast<std::uint64_t>(iy) << 21) |
+                   static_cast<std::uint64_t>(iz)];
+    a.sum += q, ++a.n;
+  }
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(cells.size());
+  for (const auto& [k, a] : cells) out.push_back(a.sum / a.n);
+  return out;
+}
+
+struct Normal {
+  Mat6 H = Mat6::Zero();
+  Vec6 b = Vec6::Zero();
+  std::size_t inliers = 0;
+  double sq = 0;  // sum of squared inlier residuals
+};
+
+Normal linearise(const lio::PlaneMap& planes, const std::vector<Eigen::Vector3d>& pts, const core::Pose3& T,
+                 const StepParams& s) {
+  Normal n;
+  for (const auto& p : pts) {
+    const Eigen::Vector3d q = T * p;
+    const lio::VoxelPlane* pl = planes.planeAt(q);
+    if (!pl) continue;
+    const double r = pl->normal.dot(q) + pl->offset;
+    if (std::abs(r) > s.max_distance) continue;
+    // Left perturbation T' = Exp(dtheta) T + dt: dr/dt = n, dr/dtheta = q x n.
+    Vec6 J;
+    J.head<3>() = pl->normal;
+    J.tail<3>() = q.cross(pl->normal);
+    const double w = std::abs(r) <= s.huber ? 1.0 : s.huber / std::abs(r);
+    n.H += w * J * J.transpose();
+    n.b += w * J * r;
+    ++n.inliers;
+    n.sq += r * r;
+  }
+  return n;
+}
+
+// The directions a fine step may move: eigenvectors of the translation information (rotation
+// marginalised, Schur complement) and of the rotation information (translation marginalised)
+// that the scan determines to accept.min_information (rotations: over kLever metres) and that
+// carry at least accept.min_conditioning of their block's largest information.
+Eigen::Matrix<double, 6, Eigen::Dynamic> observedDirections(const Normal& n, const AcceptParams& a,
+                                                            RegistrationResult& res) {
+  const Eigen::Matrix3d Htt = n.H.topLeftCorner<3, 3>(), Hrr = n.H.bottomRightCorner<3, 3>();
+  const Eigen::Matrix3d Htr = n.H.topRightCorner<3, 3>();
+  const double sigma = std::max(std::sqrt(n.sq / static_cast<double>(n.inliers)), 0.005);
+  std::vector<Vec6> dirs;
+  res.weakest_std = 0;
+  res.unobserved = 0;
+  for (int block = 0; block < 2; ++block) {
+    const Eigen::Matrix3d S = block == 0 ? Eigen::Matrix3d(Htt - Htr * Hrr.ldlt().solve(Htr.transpose()))
+                                         : Eigen::Matrix3d(Hrr - Htr.transpose() * Htt.ldlt().solve(Htr));
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(S);
+    const double lambdaMax = std::max(es.eigenvalues()(2), 1e-12);
+    for (int k = 0; k < 3; ++k) {
+      const double lambda = std::max(es.eigenvalues()(k), 1e-12);
+      const double std = sigma / std::sqrt(lambda) * (block == 0 ? 1.0 : kLever);  // [m]
+      if (std <= a.min_information && lambda >= a.min_conditioning * lambdaMax) {
+        Vec6 d = Vec6::Zero();
+        d.segment<3>(3 * block) = es.eigenvectors().col(k);
+        dirs.push_back(d);
+      } else {
+        ++res.unobserved;
+      }
+      if (block == 0 && std > res.weakest_std) res.weakest_std = std, res.weakest_direction = es.eigenvectors().col(k);
+    }
+  }
+  Eigen::Matrix<double, 6, Eigen::Dynamic> V(6, static_cast<Eigen::Index>(dirs.size()));
+  for (std::size_t i = 0; i < dirs.size(); ++i) V.col(static_cast<Eigen::Index>(i)) = dirs[i];
+  return V;
+}
+
+core::Pose3 applyIncrement(const core::Pose3& T, const Vec6& d) {
+  core::Pose3 out = T;
+  out.linear() = lio::expSO3(d.tail<3>()) * T.linear();
+  out.translation() = lio::expSO3(d.tail<3>()) * T.translation() + d.head<3>();
+  return out;
+}
+
+std::string fmt(const char* f, double a, double b) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, f, a, b);
+  return buf;
+}
+
+}  // namespace
+
+RegistrationResult registerScan(const MapIndex& map, const std::vector<Eigen::Vector3d>& scan,
+                                const core::Pose3& initial, const RegistrationParams& p) {
+  RegistrationResult res;
+  res.pose = initial;
+  core::Pose3 T = initial;
+  // Coarse: every direction may move (the prediction can be off by more than a fine cell).
+  const std::vector<Eigen::Vector3d> coarsePts = downsample(scan, 0.5 * p.coarse.voxel);
+  for (int it = 0; it < p.coarse.iterations; ++it) {
+    const Normal n = linearise(map.coarse(), coarsePts, T, p.coarse);
+    if (n.inliers < 12) break;
+    const Vec6 d = n.H.ldlt().solve(-n.b);
+    if (!d.allFinite()) break;
+    T = applyIncrement(T, d);
+    if (d.head<3>().norm() < 1e-4 && d.tail<3>().norm() < 1e-5) break;
+  }
+  // Fine, in the observed subspace only, measured from the initial pose: a direction the
+  // scan cannot see keeps the prediction even if the coarse step slid along it.
+  const std::vector<Eigen::Vector3d> finePts = downsample(scan, 0.5 * p.fine.voxel);
+  res.points = finePts.size();
+  Normal n;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> observed;
+  for (int it = 0; it < p.fine.iterations; ++it) {
+    n = linearise(map.fine(), finePts, T, p.fine);
+    if (n.inliers < 12) break;
+    observed = observedDirections(n, p.accept, res);
+    if (observed.cols() == 0) break;
+    const Eigen::VectorXd y = -(observed.transpose() * n.H * observed).ldlt().solve(observed.transpose() * n.b);
+    const Vec6 d = observed * y;
+    if (!d.allFinite()) break;
+    T = applyIncrement(T, d);
+    if (d.head<3>().norm() < 1e-4 && d.tail<3>().norm() < 1e-5) break;
+  }
+  // Whatever the coarse step did along unobserved directions is undone: take the refined pose
+  // only along the observed ones, relative to the prediction.
+  if (observed.cols() > 0 && observed.cols() < 6) {
+    const Eigen::Matrix3d dR = T.linear() * initial.linear().transpose();  // T = Exp(dtheta) initial + dt
+    Vec6 delta;
+    delta.head<3>() = T.translation() - dR * initial.translation();
+    delta.tail<3>() = lio::logSO3(dR);
+    // The observed directions are unit vectors of the translation or of the rotation part.
+    const Vec6 kept = observed * (observed.transpose() * delta);
+    T = applyIncrement(initial, kept);
+  }
+  res.inlier_share = finePts.empty() ? 0 : static_cast<double>(n.inliers) / static_cast<double>(finePts.size());
+  res.rms_residual = n.inliers ? std::sqrt(n.sq / static_cast<double>(n.inliers)) : 0;
+  res.jump = (T.translation() - initial.translation()).norm();
+  if (res.unobserved == 6 || n.inliers < 12)
+    res.reason = fmt("no direction is observed (%.0f %% of the points matched a map plane, weakest std %.2f m)",
+                     100 * res.inlier_share, res.weakest_std);
+  else if (res.inlier_share < p.accept.min_inliers)
+    res.reason = fmt("only %.0f %% of the points matched a map plane (need %.0f %%)", 100 * res.inlier_share,
+                     100 * p.accept.min_inliers);
+  else if (res.rms_residual > p.accept.max_residual)
+    res.reason = fmt("RMS residual %.3f m is above %.3f m", res.rms_residual, p.accept.max_residual);
+  else if (res.jump > p.accept.max_jump)
+    res.reason = fmt("the correction would move the pose %.2f m (more than %.2f m)", res.jump, p.accept.max_jump);
+  res.accepted = res.reason.empty();
+  if (res.accepted) res.pose = T;
+  return res;
+}
+
+}  // namespace adit::correct

@@ -8,7 +8,7 @@
 namespace adit::correct {
 
 struct StepParams {
-  double voxel = 1.0;           ///< [m] map cell of this step's planes (and scan downsampling)
+  double voxel = 2.0;           ///< [m] map cell of this step's planes (and scan downsampling)
   double max_thickness = 0.15;  ///< [m] thicker cells have no plane
   double max_distance = 1.0;    ///< [m] correspondence distance (point to plane)
   int iterations = 8;
@@ -47,7 +47,8 @@ struct AcceptParams {
 
 struct RegistrationParams {
   StepParams coarse;  ///< heavy downsampling, wide correspondences
-  StepParams fine{0.35, 0.05, 0.3, 10, 0.1};
+  /// 1 m cells: a survey cloud of 15 points/m^2 gives a cell face about 15 points (8 make a plane).
+  StepParams fine{1.0, 0.08, 0.3, 10, 0.1};
   AcceptParams accept;
 
   template <class V>

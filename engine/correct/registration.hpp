@@ -1,6 +1,6 @@
 #pragma once
 // One correction of Algorithm 1 (drone paper): a scan registered to the global map in two
-// steps, coarse (1 m planes, wide correspondences) then fine (0.35 m planes, narrow), each
+// steps, coarse (2 m planes, wide correspondences) then fine (1 m planes, narrow), each
 // Gauss-Newton point-to-plane with a Huber kernel, starting from the predicted global pose.
 // Degeneracy-aware: the fine step's information is eigen-analysed per block (translation
 // with rotation marginalised, and the reverse; rotations over a 10 m lever); directions the

@@ -61,8 +61,8 @@ TEST(Registration, PullsAPredictionOffByDecimetresAndDegreesOntoTheMap) {
   ASSERT_TRUE(r.accepted) << r.reason;
   EXPECT_LT((r.pose.translation() - truth.translation()).norm(), 0.02);
   EXPECT_LT(Eigen::AngleAxisd(r.pose.linear() * truth.linear().transpose()).angle() * 180 / M_PI, 0.1);
-  EXPECT_EQ(r.unobserved, 0);
-  EXPECT_GT(r.inlier_share, 0.6);  // corner cells have no plane
+  EXPECT_LE(r.weakest_std, p.accept.min_information);  // every translation direction observed
+  EXPECT_GT(r.inlier_share, 0.6);                      // corner cells have no plane
 }
 
 TEST(Registration, KeepsThePredictionAlongAFeaturelessRoadwayAndCorrectsTheRest) {

@@ -13,11 +13,6 @@ PlaneMap::PlaneMap(double voxel, int maxPoints, double maxThickness)
   cells_.reserve(1 << 15);
 }
 
-PlaneMap::Key PlaneMap::keyOf(const Eigen::Vector3d& p) const {
-  return {static_cast<std::int32_t>(std::floor(p.x() * inv_)), static_cast<std::int32_t>(std::floor(p.y() * inv_)),
-          static_cast<std::int32_t>(std::floor(p.z() * inv_))};
-}
-
 void PlaneMap::insert(const std::vector<Eigen::Vector3d>& points) {
   for (const auto& p : points) {
     Cell& c = cells_[keyOf(p)];

@@ -11,6 +11,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "engine/lio/voxel_key.hpp"
+
 namespace adit::lio {
 
 struct VoxelPlane {
@@ -34,16 +36,7 @@ class PlaneMap {
   std::size_t size() const { return cells_.size(); }
 
  private:
-  struct Key {
-    std::int32_t x, y, z;
-    bool operator==(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
-  };
-  struct KeyHash {
-    std::size_t operator()(const Key& k) const {
-      return (static_cast<std::size_t>(k.x) * 73856093u) ^ (static_cast<std::size_t>(k.y) * 19349669u) ^
-             (static_cast<std::size_t>(k.z) * 83492791u);
-    }
-  };
+  using Key = VoxelKey;
   struct Cell {
     int n = 0;
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -51,13 +44,13 @@ class PlaneMap {
     mutable bool fitted = false, valid = false;
     mutable VoxelPlane plane;
   };
-  Key keyOf(const Eigen::Vector3d& p) const;
+  Key keyOf(const Eigen::Vector3d& p) const { return voxelKeyOf(p, inv_); }
   void fit(const Cell& c) const;
 
   double inv_;
   int max_points_;
   double max_thickness_;
-  std::unordered_map<Key, Cell, KeyHash> cells_;
+  std::unordered_map<Key, Cell, VoxelKeyHash> cells_;
 };
 
 }  // namespace adit::lio

@@ -10,11 +10,6 @@ VoxelMap::VoxelMap(double spacing, bool keepFirst) : spacing_(spacing), inv_(1.0
   cells_.reserve(1 << 16);
 }
 
-VoxelMap::Key VoxelMap::keyOf(const Eigen::Vector3d& p) const {
-  return {static_cast<std::int32_t>(std::floor(p.x() * inv_)), static_cast<std::int32_t>(std::floor(p.y() * inv_)),
-          static_cast<std::int32_t>(std::floor(p.z() * inv_))};
-}
-
 void VoxelMap::insert(const std::vector<Eigen::Vector3d>& points) {
   // Keeping the point nearest the cell's centre (as ikd-tree's downsampling does) pulls
   // surfaces slightly towards the grid; keeping the first point avoids that bias but lets

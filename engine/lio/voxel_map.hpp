@@ -11,6 +11,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "engine/lio/voxel_key.hpp"
+
 namespace adit::lio {
 
 class VoxelMap {
@@ -36,22 +38,13 @@ class VoxelMap {
   std::size_t memoryBytes() const;
 
  private:
-  struct Key {
-    std::int32_t x, y, z;
-    bool operator==(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
-  };
-  struct KeyHash {
-    std::size_t operator()(const Key& k) const {
-      return (static_cast<std::size_t>(k.x) * 73856093u) ^ (static_cast<std::size_t>(k.y) * 19349669u) ^
-             (static_cast<std::size_t>(k.z) * 83492791u);
-    }
-  };
-  Key keyOf(const Eigen::Vector3d& p) const;
+  using Key = VoxelKey;
+  Key keyOf(const Eigen::Vector3d& p) const { return voxelKeyOf(p, inv_); }
 
   double spacing_;
   double inv_;
   bool keep_first_;
-  std::unordered_map<Key, Eigen::Vector3d, KeyHash> cells_;
+  std::unordered_map<Key, Eigen::Vector3d, VoxelKeyHash> cells_;
 };
 
 /// Voxel-grid downsampling: one point per cell (the first seen), order kept.

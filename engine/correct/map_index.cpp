@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "engine/core/error.hpp"
@@ -29,6 +30,17 @@ MapIndex::MapIndex(const core::PointCloud& map, const RegistrationParams& p, con
   coarse_->insert(pts);
   fine_->insert(pts);
   stats_.coarse_cells = coarse_->size(), stats_.fine_cells = fine_->size();
+  const lio::PlaneMap::Census fine = fine_->census();
+  stats_.fine_planes = fine.planes;
+  if (fine.sparse > fine_->size() / 2) {
+    char b[320];
+    std::snprintf(b, sizeof b,
+                  "the map is too sparse for %.2f m cells: %zu of %zu cells hold fewer than %d points (a plane needs "
+                  "them; %.1f points per cell on average); use larger fine.voxel",
+                  p.fine.voxel, fine.sparse, fine_->size(), lio::PlaneMap::kMinPoints,
+                  static_cast<double>(pts.size()) / static_cast<double>(fine_->size()));
+    stats_.warning = b;
+  }
   stats_.build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 

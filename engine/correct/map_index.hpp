@@ -16,7 +16,11 @@ namespace adit::correct {
 struct MapIndexStats {
   std::size_t points = 0, non_finite = 0;
   std::size_t coarse_cells = 0, fine_cells = 0;
+  std::size_t fine_planes = 0;  ///< fine cells with a plane
   double build_s = 0;
+  /// Not empty when most fine cells are too sparse for a plane: the map's density does not
+  /// suit the chosen voxel sizes (says the numbers).
+  std::string warning;
 };
 
 class MapIndex {

@@ -4,9 +4,7 @@
 #include <cmath>
 
 namespace adit::lio {
-namespace {
-constexpr int kMinPoints = 8;
-}  // namespace
+namespace {}  // namespace
 
 PlaneMap::PlaneMap(double voxel, int maxPoints, double maxThickness)
     : inv_(1.0 / voxel), max_points_(maxPoints), max_thickness_(maxThickness) {
@@ -47,6 +45,16 @@ const VoxelPlane* PlaneMap::planeAt(const Eigen::Vector3d& q) const {
   if (it == cells_.end()) return nullptr;
   if (!it->second.fitted) fit(it->second);
   return it->second.valid ? &it->second.plane : nullptr;
+}
+
+PlaneMap::Census PlaneMap::census() const {
+  Census c;
+  for (const auto& [key, cell] : cells_) {
+    if (!cell.fitted) fit(cell);
+    c.planes += cell.valid;
+    c.sparse += cell.n < kMinPoints;
+  }
+  return c;
 }
 
 std::size_t PlaneMap::removeFarFrom(const Eigen::Vector3d& centre, double radius) {

@@ -34,6 +34,12 @@ class PlaneMap {
   /// Drops every cell whose points' mean is farther than radius from centre.
   std::size_t removeFarFrom(const Eigen::Vector3d& centre, double radius);
   std::size_t size() const { return cells_.size(); }
+  /// How many cells have a plane, and how many hold fewer points than a plane needs.
+  struct Census {
+    std::size_t planes = 0, sparse = 0;
+  };
+  Census census() const;
+  static constexpr int kMinPoints = 8;  ///< fewest points a cell fits a plane from
 
  private:
   using Key = VoxelKey;

@@ -101,4 +101,13 @@ TEST(MapIndex, RefusesAnEmptyOrAllNaNMap) {
             "m.pcd: the global map has no finite point (all NaN or Inf)");
 }
 
+TEST(MapIndex, WarnsWithTheNumbersWhenTheMapIsTooSparseForItsCells) {
+  RegistrationParams p;
+  EXPECT_EQ(MapIndex(roadway(true, 1), p, "map.pcd").stats().warning, "");  // 0.1 m sampling suits 1 m cells
+  p.fine.voxel = 0.1;
+  const MapIndex sparse(roadway(true, 1), p, "map.pcd");
+  EXPECT_NE(sparse.stats().warning.find("the map is too sparse for 0.10 m cells"), std::string::npos)
+      << sparse.stats().warning;
+}
+
 }  // namespace adit::correct

@@ -27,36 +27,31 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-// Wheel odometry of the body, planar, with linear interpolation.
-class Odometry {
- public:
-  std::vector<core::Stamp> t;
-  std::vector<core::Pose2> pose;
+// Wheel odometry of the body (flattened, as core::Trajectory interpolates it) and its gaps.
+struct Odometry {
+  core::Trajectory track;
   std::vector<std::pair<core::Stamp, core::Stamp>> gaps;  ///< (before, after) longer than max_gap
 
   std::optional<core::Pose2> at(core::Stamp s) const {
-    if (t.empty() || s < t.front() || s > t.back()) return std::nullopt;
-    const auto it = std::lower_bound(t.begin(), t.end(), s);
-    const std::size_t j = static_cast<std::size_t>(it - t.begin());
-    if (j == 0) return pose[0];
-    const double f = (s - t[j - 1]).seconds() / (t[j] - t[j - 1]).seconds();
-    const core::Pose2 &a = pose[j - 1], &b = pose[j];
-    return core::Pose2(a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.yaw + f * core::wrapAngle(b.yaw - a.yaw));
+    const auto p = track.at(s);
+    return p ? std::optional<core::Pose2>(core::toPose2(*p)) : std::nullopt;
   }
 };
 
 Odometry readOdometry(const io::LogReader& log, const std::string& topic, double maxGap, std::string& bodyFrame) {
   Odometry o;
+  std::vector<core::StampedPose> poses;
   io::LogStream s = log.stream({topic});
   while (auto r = s.next()) {
     const auto& m = std::get<core::OdometrySample>(r->message);
     bodyFrame = m.child_frame_id;
-    if (!o.t.empty() && m.stamp <= o.t.back()) continue;  // out of order: dropped
-    if (!o.t.empty() && (m.stamp - o.t.back()).seconds() > maxGap) o.gaps.emplace_back(o.t.back(), m.stamp);
-    o.t.push_back(m.stamp);
-    o.pose.push_back(core::toPose2(m.pose));
+    if (!poses.empty() && m.stamp <= poses.back().stamp) continue;  // out of order: dropped
+    if (!poses.empty() && (m.stamp - poses.back().stamp).seconds() > maxGap)
+      o.gaps.emplace_back(poses.back().stamp, m.stamp);
+    poses.push_back({m.stamp, core::toPose3(core::toPose2(m.pose))});
   }
-  if (o.t.size() < 2) throw core::Error(log.path(), "topic '" + topic + "'", "fewer than two odometry messages");
+  if (poses.size() < 2) throw core::Error(log.path(), "topic '" + topic + "'", "fewer than two odometry messages");
+  o.track = core::Trajectory(std::move(poses));
   return o;
 }
 
@@ -232,11 +227,11 @@ LocalizeSummary runLocalize(const LocalizeInputs& in, const AmclParams& p, const
   }
   progress.finish();
   if (poses.empty()) throw core::Error(log.path(), "", "no 2D scan with valid beams inside the odometry's time span");
-  for (std::size_t i = 1; i < odom.t.size(); ++i) {
-    const double dt = (odom.t[i] - odom.t[i - 1]).seconds();
+  for (std::size_t i = 1; i < odom.track.size(); ++i) {
+    const core::StampedPose &a = odom.track[i - 1], &b = odom.track[i];
+    const double dt = (b.stamp - a.stamp).seconds();
     if (dt > p.motion.max_gap) continue;
-    const double d = std::hypot(odom.pose[i].x - odom.pose[i - 1].x, odom.pose[i].y - odom.pose[i - 1].y);
-    speed.add(d / dt * 3.6, dt);
+    speed.add((b.pose.translation() - a.pose.translation()).head<2>().norm() / dt * 3.6, dt);
   }
 
   LocalizeReport rep;

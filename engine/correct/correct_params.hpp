@@ -4,6 +4,7 @@
 // correction. Plain aggregates whose visit() lists every field once.
 
 #include "engine/core/params.hpp"
+#include "engine/lio/lio_params.hpp"
 
 namespace adit::correct {
 
@@ -56,6 +57,64 @@ struct RegistrationParams {
     visitGroup(v, "coarse", coarse, "coarse step");
     visitGroup(v, "fine", fine, "fine step");
     visitGroup(v, "accept", accept, "acceptance test");
+  }
+};
+
+/// The automatic initial alignment: candidate poses along the map, scored coarse to fine.
+struct SearchParams {
+  double spacing = 2.0;                      ///< [m] between candidate positions (columns of the map)
+  int yaw_steps = 36;                        ///< candidate headings over 360 deg
+  std::vector<double> heights = {0.3, 1.5};  ///< [m] candidate heights above the column's floor
+  int sample_points = 300;                   ///< scan points that score a candidate
+  int refine = 64;                           ///< best candidates (a few per place) refined by registration
+  double marker_radius = 3.0;                ///< [m] search radius around a marker given as the start
+  double distinct = 3.0;                     ///< [m] candidates closer than this are the same place
+  /// The best candidate must beat every distinct other by this share of its score, or the
+  /// start is ambiguous (a repetitive roadway) and the search refuses.
+  double min_margin = 0.05;
+  double min_score = 0.6;  ///< share of the scan matching the map at the best candidate
+  /// [m] the search waits until the odometry has flown this far and matches the odometry's
+  /// map of it (one scan of a roadway fits almost anywhere along it; a stretch with its bends
+  /// and cross-cuts does not). 0: the first scan.
+  double submap_distance = 30.0;
+  double submap_voxel = 0.5;  ///< [m] downsampling of that submap
+
+  template <class V>
+  void visit(V& v) {
+    v.field("spacing", spacing, {"m", "spacing of candidate positions", 0.25, 50});
+    v.field("yaw_steps", yaw_steps, {"", "candidate headings over 360 deg", 1, 360});
+    v.field("heights", heights, {"m", "candidate heights above the floor"});
+    v.field("sample_points", sample_points, {"", "scan points scoring a candidate", 20, 100000});
+    v.field("refine", refine, {"", "best candidates refined by registration", 1, 1000});
+    v.field("marker_radius", marker_radius, {"m", "search radius around a start marker", 0.1, 100});
+    v.field("distinct", distinct, {"m", "distance at which candidates are different places", 0.1, 100});
+    v.field("min_margin", min_margin, {"", "score share the best must lead the next distinct place by", 0, 1});
+    v.field("min_score", min_score, {"", "share of the scan the best candidate must match", 0, 1});
+    v.field("submap_distance", submap_distance,
+            {"m", "odometry travel matched by the search (0: first scan)", 0, 1000});
+    v.field("submap_voxel", submap_voxel, {"m", "downsampling of the searched submap", 0.05, 5});
+  }
+};
+
+/// `adit correct`: the odometry, the registration, how often it runs and the start search.
+struct CorrectParams {
+  lio::OdometryParams odometry;
+  RegistrationParams registration;
+  SearchParams search;
+  /// [Hz] corrections per second of log time (the paper: 0.05); 0 = every scan,
+  /// synchronously (offline runs).
+  double rate_hz = 1.0;
+  /// replay: a correction lands at the first scan after its computation time has passed in
+  /// log time (what a vehicle would have seen); immediate: at the next scan whatever it took.
+  std::string clock = "replay";
+
+  template <class V>
+  void visit(V& v) {
+    visitGroup(v, "odometry", odometry, "LiDAR-inertial odometry");
+    visitGroup(v, "registration", registration, "registration to the global map");
+    visitGroup(v, "search", search, "initial alignment search");
+    v.field("rate_hz", rate_hz, {"Hz", "correction rate (0: every scan)", 0, 100});
+    v.field("clock", clock, {"", "when a correction lands", -1e300, 1e300, "replay|immediate"});
   }
 };
 

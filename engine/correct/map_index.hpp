@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "engine/core/point_cloud.hpp"
 #include "engine/correct/correct_params.hpp"
@@ -16,25 +17,40 @@ namespace adit::correct {
 struct MapIndexStats {
   std::size_t points = 0, non_finite = 0;
   std::size_t coarse_cells = 0, fine_cells = 0;
-  std::size_t fine_planes = 0;  ///< fine cells with a plane
+  std::size_t fine_planes = 0;                                                   ///< fine cells with a plane
+  Eigen::Vector3d min = Eigen::Vector3d::Zero(), max = Eigen::Vector3d::Zero();  ///< [m] bounding box
   double build_s = 0;
   /// Not empty when most fine cells are too sparse for a plane: the map's density does not
   /// suit the chosen voxel sizes (says the numbers).
   std::string warning;
 };
 
+/// The lowest map point of a 1 m x 1 m column: where the floor is (candidate start poses).
+struct FloorColumn {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  double floor_z = 0;
+};
+
 class MapIndex {
  public:
+  static constexpr double kColumnSize = 1.0;  ///< [m]
+
   /// Throws core::Error(source, ...) for an empty map or one without a finite point.
-  MapIndex(const core::PointCloud& map, const RegistrationParams& p, const std::string& source);
+  /// droppedNonFinite: points the reader already dropped for a NaN or Inf coordinate.
+  MapIndex(const core::PointCloud& map, const RegistrationParams& p, const std::string& source,
+           std::size_t droppedNonFinite = 0);
 
   const lio::PlaneMap& coarse() const { return *coarse_; }
   const lio::PlaneMap& fine() const { return *fine_; }
   const MapIndexStats& stats() const { return stats_; }
+  const std::vector<FloorColumn>& columns() const { return columns_; }
+  /// Whether p lies within the map's bounding box grown by margin.
+  bool covers(const Eigen::Vector3d& p, double margin) const;
 
  private:
   std::unique_ptr<lio::PlaneMap> coarse_, fine_;
   MapIndexStats stats_;
+  std::vector<FloorColumn> columns_;
 };
 
 }  // namespace adit::correct

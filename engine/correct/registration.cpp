@@ -48,16 +48,19 @@ struct Normal {
 Normal linearise(const lio::PlaneMap& planes, const std::vector<Eigen::Vector3d>& pts, const core::Pose3& T,
                  const StepParams& s) {
   Normal n;
+  const Eigen::Vector3d centre = T.translation();
   for (const auto& p : pts) {
     const Eigen::Vector3d q = T * p;
     const lio::VoxelPlane* pl = planes.planeAt(q);
     if (!pl) continue;
     const double r = pl->normal.dot(q) + pl->offset;
     if (std::abs(r) > s.max_distance) continue;
-    // Left perturbation T' = Exp(dtheta) T + dt: dr/dt = n, dr/dtheta = q x n.
+    // Rotation about the body, not the map origin (hundreds of metres away, where a small
+    // rotation is a large translation and the two could not be told apart per direction):
+    // T' = (Exp(dtheta) R, t + dt), so dr/dt = n and dr/dtheta = (q - t) x n.
     Vec6 J;
     J.head<3>() = pl->normal;
-    J.tail<3>() = q.cross(pl->normal);
+    J.tail<3>() = (q - centre).cross(pl->normal);
     const double w = std::abs(r) <= s.huber ? 1.0 : s.huber / std::abs(r);
     n.H += w * J * J.transpose();
     n.b += w * J * r;
@@ -105,7 +108,7 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> observedDirections(const Normal& n, con
 core::Pose3 applyIncrement(const core::Pose3& T, const Vec6& d) {
   core::Pose3 out = T;
   out.linear() = lio::expSO3(d.tail<3>()) * T.linear();
-  out.translation() = lio::expSO3(d.tail<3>()) * T.translation() + d.head<3>();
+  out.translation() = T.translation() + d.head<3>();
   return out;
 }
 
@@ -152,10 +155,9 @@ RegistrationResult registerScan(const MapIndex& map, const std::vector<Eigen::Ve
   // Whatever the coarse step did along unobserved directions is undone: take the refined pose
   // only along the observed ones, relative to the prediction.
   if (observed.cols() > 0 && observed.cols() < 6) {
-    const Eigen::Matrix3d dR = T.linear() * initial.linear().transpose();  // T = Exp(dtheta) initial + dt
-    Vec6 delta;
-    delta.head<3>() = T.translation() - dR * initial.translation();
-    delta.tail<3>() = lio::logSO3(dR);
+    Vec6 delta;  // T = (Exp(dtheta) R0, t0 + dt)
+    delta.head<3>() = T.translation() - initial.translation();
+    delta.tail<3>() = lio::logSO3(T.linear() * initial.linear().transpose());
     // The observed directions are unit vectors of the translation or of the rotation part.
     const Vec6 kept = observed * (observed.transpose() * delta);
     T = applyIncrement(initial, kept);
@@ -164,14 +166,17 @@ RegistrationResult registerScan(const MapIndex& map, const std::vector<Eigen::Ve
   res.rms_residual = n.inliers ? std::sqrt(n.sq / static_cast<double>(n.inliers)) : 0;
   res.jump = (T.translation() - initial.translation()).norm();
   if (res.unobserved == 6 || n.inliers < 12)
+    res.test = "observability",
     res.reason = fmt("no direction is observed (%.0f %% of the points matched a map plane, weakest std %.2f m)",
                      100 * res.inlier_share, res.weakest_std);
   else if (res.inlier_share < p.accept.min_inliers)
-    res.reason = fmt("only %.0f %% of the points matched a map plane (need %.0f %%)", 100 * res.inlier_share,
-                     100 * p.accept.min_inliers);
+    res.test = "inliers", res.reason = fmt("only %.0f %% of the points matched a map plane (need %.0f %%)",
+                                           100 * res.inlier_share, 100 * p.accept.min_inliers);
   else if (res.rms_residual > p.accept.max_residual)
+    res.test = "residual",
     res.reason = fmt("RMS residual %.3f m is above %.3f m", res.rms_residual, p.accept.max_residual);
   else if (res.jump > p.accept.max_jump)
+    res.test = "jump",
     res.reason = fmt("the correction would move the pose %.2f m (more than %.2f m)", res.jump, p.accept.max_jump);
   res.accepted = res.reason.empty();
   if (res.accepted) res.pose = T;

@@ -22,6 +22,7 @@ struct RegistrationResult {
   core::Pose3 pose = core::Pose3::Identity();  ///< the refined global pose (the initial one if rejected)
   bool accepted = false;
   std::string reason;  ///< why it was rejected ("" when accepted)
+  std::string test;    ///< the failed test: observability | inliers | residual | jump ("" when accepted)
   double inlier_share = 0;
   double rms_residual = 0;  ///< [m] of the fine step's inliers
   int unobserved = 0;       ///< directions kept from the prediction (of 6)

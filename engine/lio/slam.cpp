@@ -1,7 +1,6 @@
 #include "engine/lio/slam.hpp"
 
 #include <algorithm>
-#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -9,10 +8,10 @@
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
-#include "engine/core/transform_tree.hpp"
 #include "engine/io/bag_reader.hpp"
 #include "engine/io/point_cloud_file.hpp"
 #include "engine/io/trajectory_file.hpp"
+#include "engine/lio/log_odometry.hpp"
 #include "engine/lio/loop_closure.hpp"
 #include "engine/lio/odometry.hpp"
 #include "engine/lio/pose_graph.hpp"
@@ -27,53 +26,6 @@ double peakRssMb() {
   for (std::string line; std::getline(in, line);)
     if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
   return 0;
-}
-
-std::string pickTopic(const io::LogReader& log, const std::string& wanted, io::MessageKind kind, const char* what) {
-  if (!wanted.empty()) {
-    const io::TopicInfo* t = log.topic(wanted);
-    if (!t) throw core::Error(log.path(), "", "has no topic " + wanted);
-    if (t->kind != kind) throw core::Error(log.path(), "topic " + wanted, std::string("is not a ") + what + " topic");
-    return wanted;
-  }
-  const auto topics = log.topicsOfKind(kind);
-  return topics.empty() ? std::string() : topics.front();
-}
-
-struct Extrinsics {
-  core::Pose3 imu_lidar = core::Pose3::Identity(), imu_base = core::Pose3::Identity();
-  std::string lidar_frame, imu_frame, base_frame;
-};
-
-Extrinsics extrinsicsOf(const io::LogReader& log, const OdometryParams& p, const std::string& lidarTopic,
-                        const std::string& imuTopic) {
-  Extrinsics e;
-  e.lidar_frame = log.topic(lidarTopic)->frame_id;
-  e.imu_frame = imuTopic.empty() ? e.lidar_frame : log.topic(imuTopic)->frame_id;
-  const core::TransformTree tree = log.staticTransforms();
-  const auto lookup = [&](const std::string& target, const std::string& source) {
-    if (target == source) return core::Pose3::Identity();
-    try {
-      return tree.lookup(target, source);
-    } catch (const core::Error& err) {
-      throw core::Error(
-          log.path(), "/tf_static",
-          std::string(err.reason()) + " (give odometry.extrinsic / odometry.base_frame in the parameters)");
-    }
-  };
-  if (p.extrinsic.size() == 6) {
-    e.imu_lidar = core::makePose3(p.extrinsic[0], p.extrinsic[1], p.extrinsic[2], p.extrinsic[3] * M_PI / 180,
-                                  p.extrinsic[4] * M_PI / 180, p.extrinsic[5] * M_PI / 180);
-  } else if (!p.extrinsic.empty()) {
-    throw core::Error("", "key 'odometry.extrinsic'", "expected 6 numbers x y z roll pitch yaw");
-  } else {
-    e.imu_lidar = lookup(e.imu_frame, e.lidar_frame);
-  }
-  e.base_frame = !p.base_frame.empty()          ? p.base_frame
-                 : tree.hasFrame(e.lidar_frame) ? tree.rootOf(e.lidar_frame)
-                                                : e.imu_frame;
-  e.imu_base = lookup(e.imu_frame, e.base_frame);
-  return e;
 }
 
 double percentile(std::vector<double> v, double q) {
@@ -109,26 +61,12 @@ core::Trajectory corrected(const core::Trajectory& odo, const std::vector<Keyfra
 SlamSummary runSlam(const std::string& logPath, const SlamParams& params, const std::string& outDir,
                     core::Progress& progress) {
   const OdometryParams& op = params.odometry;
-  const io::LogReader log(logPath);
-  const std::string lidarTopic = pickTopic(log, op.lidar_topic, io::MessageKind::PointCloud2, "PointCloud2");
-  if (lidarTopic.empty())
-    throw core::Error(logPath, "", "has no sensor_msgs/PointCloud2 topic: nothing to run SLAM on");
-  std::string imuTopic = op.use_imu ? pickTopic(log, op.imu_topic, io::MessageKind::Imu, "Imu") : std::string();
-  if (op.use_imu && imuTopic.empty())
-    throw core::Error(logPath, "", "has no sensor_msgs/Imu topic; set odometry.use_imu: false for LiDAR-only odometry");
-  if (op.use_imu) {
-    const io::TopicInfo *l = log.topic(lidarTopic), *i = log.topic(imuTopic);
-    if (i->last < l->first || l->last < i->first)
-      throw core::Error(logPath, "",
-                        "the IMU (" + imuTopic + ", " + core::formatSeconds(i->first, 3) + " - " +
-                            core::formatSeconds(i->last, 3) + ") and the LiDAR (" + lidarTopic + ", " +
-                            core::formatSeconds(l->first, 3) + " - " + core::formatSeconds(l->last, 3) +
-                            ") do not overlap in time");
-  }
-  const Extrinsics ex = extrinsicsOf(log, op, lidarTopic, imuTopic);
+  LogOdometry run(logPath, op);
+  const std::string& lidarTopic = run.lidarTopic();
+  const std::string& imuTopic = run.imuTopic();
+  const Extrinsics& ex = run.extrinsics();
   fs::create_directories(outDir);
 
-  Odometry odo(op, ex.imu_lidar, ex.imu_base);
   SlamSummary summary;
   std::vector<double> times;
   std::vector<Keyframe> keyframes;
@@ -141,25 +79,11 @@ SlamSummary runSlam(const std::string& logPath, const SlamParams& params, const 
   double path = 0;
   core::Pose3 lastKf = core::Pose3::Identity();
 
-  std::vector<std::string> topics{lidarTopic};
-  if (!imuTopic.empty()) topics.push_back(imuTopic);
-  io::LogStream stream = log.stream(topics);
-  progress.begin("LiDAR-inertial odometry", static_cast<std::int64_t>(log.topic(lidarTopic)->count), "scans");
-  struct PendingScan {
-    core::LidarScan scan;
-    core::Stamp end;  // computed once: the wait loop below checks it at every IMU sample
-  };
-  std::deque<PendingScan> pending;
-
-  const auto handle = [&](const core::LidarScan& scan) {
-    const auto r = odo.addScan(scan);
-    progress.advance();
-    progress.throwIfCancelled();
-    if (!r) return;
-    if (!summary.odometry.empty()) {
-      if (!(summary.odometry.endTime() < r->stamp)) return;
+  progress.begin("LiDAR-inertial odometry", static_cast<std::int64_t>(run.scanCount()), "scans");
+  run.run(progress, [&](const ScanResult& scanResult, const Odometry& odo) {
+    const ScanResult* r = &scanResult;
+    if (!summary.odometry.empty())
       path += (r->base_pose.translation() - summary.odometry.poses().back().pose.translation()).norm();
-    }
     summary.odometry.push_back({r->stamp, r->base_pose});
     ++summary.scans;
     times.push_back(r->time_ms);
@@ -182,25 +106,7 @@ SlamSummary runSlam(const std::string& logPath, const SlamParams& params, const 
       keyframes.push_back({r->stamp, r->imu_pose, odo.lastScan(), path});
       lastKf = r->imu_pose;
     }
-  };
-
-  while (auto rec = stream.next()) {
-    if (const auto* imu = std::get_if<core::ImuSample>(&rec->message)) {
-      odo.addImu(*imu);
-    } else {
-      core::LidarScan scan = std::get<core::LidarScan>(std::move(rec->message));
-      const core::Stamp end = scanEndTime(scan);
-      pending.push_back({std::move(scan), end});
-    }
-    // A scan waits until the IMU has passed its end (or there is no IMU).
-    while (!pending.empty()) {
-      const auto latest = odo.latestImu();
-      if (op.use_imu && (!latest || *latest < pending.front().end)) break;
-      handle(pending.front().scan);
-      pending.pop_front();
-    }
-  }
-  for (const auto& s : pending) handle(s.scan);  // IMU ended first: propagate on the last sample
+  });
   if (inDegenerate)
     degenerate.push_back({{"start", degStart.seconds()},
                           {"end", summary.odometry.endTime().seconds()},
@@ -244,6 +150,7 @@ SlamSummary runSlam(const std::string& logPath, const SlamParams& params, const 
   io::writeTum(outDir + "/optimised.tum", summary.optimised);
   core::writeFileAtomic(outDir + "/scans.csv", csv.str());
 
+  const Odometry& odo = run.odometry();
   const SkipCounts& sk = odo.skipped();
   summary.skipped = sk.before_init + sk.time_backwards + sk.too_few_points;
   summary.median_ms = percentile(times, 0.5);

@@ -1,0 +1,115 @@
+#include "engine/correct/correct_report.hpp"
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "engine/core/atomic_file.hpp"
+#include "engine/eval/evaluation.hpp"
+#include "engine/eval/marker_file.hpp"
+#include "engine/eval/reference_source.hpp"
+#include "engine/io/trajectory_file.hpp"
+
+namespace adit::correct {
+namespace {
+
+using Json = nlohmann::json;
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+TrajectoryError errorOf(const core::Trajectory& ref, const core::Trajectory& est, const std::string& refName,
+                        const std::string& estName) {
+  eval::EvalParams p;
+  p.align = "none";
+  const eval::TrajectoryMetrics m = eval::evaluateTrajectories(ref, est, p, refName, estName);
+  return {m.ape_translation.stats.rmse, m.ape_translation.stats.max};
+}
+
+Json rowsJson(const eval::MarkerTable& t) {
+  Json rows = Json::array();
+  for (const auto& r : t.rows) {
+    if (!r.reached || !r.estimated) continue;
+    rows.push_back({{"id", r.id},
+                    {"from_takeoff_m", r.from_takeoff_m},
+                    {"along_m", r.along},
+                    {"lateral_m", r.lateral},
+                    {"vertical_m", r.vertical},
+                    {"error_m", r.norm},
+                    {"true_position", {r.marker_true.x(), r.marker_true.y(), r.marker_true.z()}},
+                    {"estimated_position", {r.marker_estimated.x(), r.marker_estimated.y(), r.marker_estimated.z()}}});
+  }
+  return rows;
+}
+
+}  // namespace
+
+AccuracyReport evaluateCorrection(const CorrectionSummary& run, const std::string& truth, const std::string& takeoff) {
+  AccuracyReport r;
+  const eval::ReferenceSource src = eval::resolveReference(truth);
+  r.truth_name = src.trajectory;
+  r.markers_name = src.markers;
+  const core::Trajectory ref = io::readTrajectory(src.trajectory);
+  r.odometry = errorOf(ref, run.odometry, src.trajectory, "odometry.tum");
+  r.live = errorOf(ref, run.live, src.trajectory, "live.tum");
+  r.corrected = errorOf(ref, run.corrected, src.trajectory, "corrected.tum");
+  if (!src.markers.empty()) {
+    const auto markers = eval::readMarkers(src.markers);
+    eval::MarkerTableParams mp;
+    mp.origin_align = false;  // both are in the map frame: the errors are the global ones
+    r.odometry_markers = eval::buildMarkerTable(ref, run.odometry, markers, takeoff, mp, src.markers, "odometry.tum");
+    r.corrected_markers =
+        eval::buildMarkerTable(ref, run.corrected, markers, takeoff, mp, src.markers, "corrected.tum");
+  }
+  return r;
+}
+
+void writeAccuracy(const std::string& dir, const AccuracyReport& a) {
+  Json j;
+  j["truth"] = a.truth_name;
+  const auto err = [](const TrajectoryError& e) { return Json{{"rmse_m", e.rmse}, {"max_m", e.max}}; };
+  j["position_error"] = {{"odometry", err(a.odometry)}, {"live", err(a.live)}, {"corrected", err(a.corrected)}};
+  std::ostringstream md;
+  md << "# Prior-map correction against the ground truth\n\nTruth `" << a.truth_name
+     << "`. Position errors in the map frame, nothing fitted.\n\n"
+     << "| trajectory | RMSE [m] | max [m] |\n|---|---|---|\n"
+     << "| odometry only (initial alignment) | " << fmt("%.3f", a.odometry.rmse) << " | " << fmt("%.3f", a.odometry.max)
+     << " |\n| live output | " << fmt("%.3f", a.live.rmse) << " | " << fmt("%.3f", a.live.max)
+     << " |\n| corrected (re-composed) | " << fmt("%.3f", a.corrected.rmse) << " | " << fmt("%.3f", a.corrected.max)
+     << " |\n";
+  if (a.odometry_markers && a.corrected_markers) {
+    const eval::MarkerTable &o = *a.odometry_markers, &c = *a.corrected_markers;
+    j["markers"] = {
+        {"file", a.markers_name}, {"takeoff", o.takeoff_id}, {"odometry", rowsJson(o)}, {"corrected", rowsJson(c)}};
+    md << "\n## Table 1: error at each marker, take-off at " << o.takeoff_id << "\n\n"
+       << "| marker | from take-off [m] | odometry: along | lateral | vertical | 3D [m] | corrected: along | lateral | "
+          "vertical | 3D [m] |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    for (std::size_t i = 0; i < o.rows.size() && i < c.rows.size(); ++i) {
+      const eval::MarkerRow &ro = o.rows[i], &rc = c.rows[i];
+      if (!ro.reached || !ro.estimated || !rc.estimated) continue;
+      md << "| " << ro.id << " | " << fmt("%.0f", ro.from_takeoff_m);
+      for (const eval::MarkerRow* r : {&ro, &rc})
+        md << " | " << fmt("%+.3f", r->along) << " | " << fmt("%+.3f", r->lateral) << " | " << fmt("%+.3f", r->vertical)
+           << " | " << fmt("%.3f", r->norm);
+      md << " |\n";
+    }
+    md << "\n## Table 2: marker coordinates [m]\n\n"
+       << "| marker | true x | y | z | odometry x | y | z | corrected x | y | z "
+          "|\n|---|---|---|---|---|---|---|---|---|---|\n";
+    for (std::size_t i = 0; i < o.rows.size() && i < c.rows.size(); ++i) {
+      const eval::MarkerRow &ro = o.rows[i], &rc = c.rows[i];
+      if (!ro.reached || !ro.estimated || !rc.estimated) continue;
+      md << "| " << ro.id;
+      for (const Eigen::Vector3d* v : {&ro.marker_true, &ro.marker_estimated, &rc.marker_estimated})
+        for (int k = 0; k < 3; ++k) md << " | " << fmt("%.3f", (*v)(k));
+      md << " |\n";
+    }
+  }
+  core::writeFileAtomic(dir + "/accuracy.json", j.dump(2) + "\n");
+  core::writeFileAtomic(dir + "/accuracy.md", md.str());
+}
+
+}  // namespace adit::correct

@@ -1,0 +1,219 @@
+#include "engine/correct/correct_run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "engine/core/atomic_file.hpp"
+#include "engine/core/error.hpp"
+#include "engine/correct/correction_worker.hpp"
+#include "engine/correct/drift_timeline.hpp"
+#include "engine/io/point_cloud_file.hpp"
+#include "engine/io/trajectory_file.hpp"
+#include "engine/lio/log_odometry.hpp"
+#include "engine/lio/voxel_map.hpp"
+
+namespace adit::correct {
+namespace {
+
+using Json = nlohmann::json;
+
+Json vec(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
+
+Json poseJson(const core::Pose3& T) {
+  const core::RollPitchYaw r = core::rollPitchYaw(T.linear());
+  return {{"xyz", vec(T.translation())},
+          {"rpy_deg", Json::array({r.roll * 180 / M_PI, r.pitch * 180 / M_PI, r.yaw * 180 / M_PI})}};
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(std::min<double>(v.size() - 1, std::floor(q * (v.size() - 1) + 0.5)))];
+}
+
+Json eventJson(const CorrectionEvent& e) {
+  const RegistrationResult& r = e.result;
+  Json j = {{"scan", e.scan},
+            {"time", e.stamp.seconds()},
+            {"applied_at", e.applied_at.seconds()},
+            {"latency_s", (e.applied_at - e.stamp).seconds()},
+            {"compute_ms", e.compute_ms},
+            {"accepted", r.accepted},
+            {"inlier_share", r.inlier_share},
+            {"rms_residual_m", r.rms_residual},
+            {"unobserved_directions", r.unobserved},
+            {"weakest_std_m", r.weakest_std},
+            {"weakest_direction", vec(r.weakest_direction)},
+            {"jump_m", r.jump},
+            {"points", r.points},
+            {"delta", poseJson(e.delta)}};
+  if (!r.accepted) j["rejected"] = {{"test", r.test}, {"reason", r.reason}};
+  return j;
+}
+
+Json summaryJson(const CorrectionSummary& s, const CorrectParams& p, const std::string& logPath,
+                 const std::string& mapPath) {
+  std::vector<double> ms;
+  std::map<std::string, std::size_t> tests;
+  for (const auto& e : s.events) {
+    ms.push_back(e.compute_ms);
+    if (!e.result.accepted) ++tests[e.result.test];
+  }
+  const auto rate = [](const core::Trajectory& t) {
+    return t.size() > 1 ? static_cast<double>(t.size() - 1) / (t.endTime() - t.startTime()).seconds() : 0.0;
+  };
+  const InitialAlignment& i = s.initial;
+  Json j;
+  j["log"] = logPath;
+  j["map"] = {{"file", mapPath},
+              {"points", s.map.points},
+              {"non_finite_points", s.map.non_finite},
+              {"coarse_cells", s.map.coarse_cells},
+              {"fine_cells", s.map.fine_cells},
+              {"fine_planes", s.map.fine_planes},
+              {"extent_min", vec(s.map.min)},
+              {"extent_max", vec(s.map.max)},
+              {"load_s", s.map_load_s},
+              {"index_build_s", s.map.build_s}};
+  if (!s.map.warning.empty()) j["map"]["warning"] = s.map.warning;
+  j["base_frame"] = s.base_frame;
+  j["initial_alignment"] = {{"method", i.method},         {"pose", poseJson(i.pose)},
+                            {"score", i.score},           {"runner_up_score", i.runner_up},
+                            {"candidates", i.candidates}, {"unobserved_directions", i.registration.unobserved},
+                            {"seconds", i.seconds},       {"found_at", i.at.seconds()}};
+  j["rate_hz"] = p.rate_hz;
+  j["clock"] = p.rate_hz == 0 ? "every scan" : p.clock;
+  j["corrections"] = {{"computed", s.events.size()}, {"accepted", s.accepted}, {"rejected", s.rejected}};
+  j["corrections"]["rejected_by_test"] = tests;
+  j["timing_ms"] = {{"median", percentile(ms, 0.5)}, {"p95", percentile(ms, 0.95)}, {"max", percentile(ms, 1.0)}};
+  j["output"] = {{"odometry_poses", s.odometry.size()},
+                 {"live_poses", s.live.size()},
+                 {"corrected_poses", s.corrected.size()},
+                 {"odometry_rate_hz", rate(s.odometry)},
+                 {"live_rate_hz", rate(s.live)}};
+  Json events = Json::array();
+  for (const auto& e : s.events) events.push_back(eventJson(e));
+  j["events"] = events;
+  return j;
+}
+
+}  // namespace
+
+CorrectionSummary runCorrection(const std::string& logPath, const std::string& mapPath, const CorrectParams& params,
+                                const InitialGuess& guess, const std::string& outDir, core::Progress& progress) {
+  if (params.rate_hz > 0 && params.clock != "replay" && params.clock != "immediate")
+    throw core::Error("", "key 'clock'", "expected replay or immediate, not " + params.clock);
+  CorrectionSummary s;
+  lio::LogOdometry run(logPath, params.odometry);  // checks the log before the map is loaded
+  s.base_frame = run.extrinsics().base_frame;
+
+  progress.begin("loading the global map " + mapPath);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::size_t dropped = 0;
+  const core::PointCloud cloud = io::readPointCloud(mapPath, &dropped);
+  const MapIndex map(cloud, params.registration, mapPath, dropped);
+  s.map_load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  s.map = map.stats();
+  std::filesystem::create_directories(outDir);
+
+  std::unique_ptr<DriftTimeline> timeline;
+  CorrectionWorker worker(map, params.registration);
+  std::optional<CorrectionDone> landed;  // finished, but later than the current scan time (replay)
+  core::Trajectory lio;                  // odometry world <- base
+  std::optional<core::Stamp> lastSubmit;
+  const core::Duration period = core::Duration::fromSeconds(params.rate_hz > 0 ? 1.0 / params.rate_hz : 0.0);
+
+  const auto apply = [&](const CorrectionDone& d, core::Stamp now) {
+    CorrectionEvent e;
+    e.scan = d.job.scan, e.stamp = d.job.stamp, e.applied_at = now, e.compute_ms = 1e3 * d.compute_s;
+    e.result = d.result;
+    if (d.result.accepted) {
+      const core::Pose3 T_GM = d.result.pose * d.job.T_lio.inverse();
+      e.delta = T_GM * timeline->current().inverse();
+      timeline->apply(d.job.stamp, T_GM);
+      ++s.accepted;
+    } else {
+      ++s.rejected;
+    }
+    s.events.push_back(std::move(e));
+  };
+
+  progress.begin("odometry and corrections", static_cast<std::int64_t>(run.scanCount()), "scans");
+  // Until the start is known, poses wait here (and, for the search, the submap grows).
+  std::vector<lio::ScanResult> waiting;
+  std::vector<Eigen::Vector3d> submap;  // in the first waiting scan's body frame
+  double travelled = 0;
+  const bool useSubmap = guess.kind == InitialGuess::Kind::Search && params.search.submap_distance > 0;
+  const auto align = [&](const std::vector<Eigen::Vector3d>& scan) {
+    progress.setMessage("initial alignment");
+    const core::Pose3& first = waiting.front().imu_pose;
+    s.initial = alignInitial(map, scan, first, guess, params, mapPath);
+    s.initial.at = waiting.back().stamp;
+    timeline = std::make_unique<DriftTimeline>(s.initial.pose * first.inverse());
+    for (const auto& w : waiting) s.live.push_back({w.stamp, timeline->current() * w.base_pose});
+    waiting.clear();
+    progress.setMessage("odometry and corrections");
+  };
+  run.run(progress, [&](const lio::ScanResult& r, const lio::Odometry& odo) {
+    const std::size_t index = lio.size();
+    if (!lio.empty()) travelled += (r.base_pose.translation() - lio.poses().back().pose.translation()).norm();
+    lio.push_back({r.stamp, r.base_pose});
+    if (!timeline) {
+      waiting.push_back(r);
+      if (!useSubmap) {
+        align(odo.lastScan());
+        return;
+      }
+      const core::Pose3 toFirst = waiting.front().imu_pose.inverse() * r.imu_pose;
+      for (const auto& p : odo.lastScan()) submap.push_back(toFirst * p);
+      submap = lio::voxelDownsample(submap, params.search.submap_voxel);
+      if (travelled >= params.search.submap_distance) align(submap);
+      return;
+    }
+    CorrectionJob job{index, r.stamp, {}, r.imu_pose, timeline->current()};
+    if (params.rate_hz == 0) {  // every scan, synchronously
+      job.points = odo.lastScan();
+      const auto c0 = std::chrono::steady_clock::now();
+      CorrectionDone d{std::move(job),
+                       registerScan(map, odo.lastScan(), timeline->current() * r.imu_pose, params.registration), 0};
+      d.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+      apply(d, r.stamp);
+    } else {
+      // Results that have landed by this scan's time (replay: compute time passed in log time).
+      if (!landed && !worker.idle()) {
+        landed = params.clock == "immediate" ? worker.waitUntilStartedPlus(1e9)
+                                             : worker.waitUntilStartedPlus((r.stamp - lastSubmit.value()).seconds());
+      }
+      if (landed && (params.clock == "immediate" || landed->compute_s <= (r.stamp - landed->job.stamp).seconds())) {
+        apply(*landed, r.stamp);
+        landed.reset();
+      }
+      if (!landed && worker.idle() && (!lastSubmit || !(r.stamp < *lastSubmit + period))) {
+        job.points = odo.lastScan();
+        worker.submit(std::move(job));
+        lastSubmit = r.stamp;
+      }
+    }
+    s.live.push_back({r.stamp, timeline->current() * r.base_pose});
+  });
+  if (lio.size() < 2) throw core::Error(logPath, "", "the odometry produced fewer than two poses");
+  if (!timeline) align(submap);  // the whole log was shorter than the search's submap
+  // A correction still running when the log ends corrects the re-composed trajectory only.
+  if (!landed && !worker.idle()) landed = worker.waitUntilStartedPlus(1e9);
+  if (landed) apply(*landed, lio.endTime());
+
+  for (const auto& p : lio.poses()) s.odometry.push_back({p.stamp, timeline->initial() * p.pose});
+  s.corrected = timeline->recompose(lio);
+  io::writeTum(outDir + "/corrected.tum", s.corrected);
+  io::writeTum(outDir + "/live.tum", s.live);
+  io::writeTum(outDir + "/odometry.tum", s.odometry);
+  core::writeFileAtomic(outDir + "/corrections.json", summaryJson(s, params, logPath, mapPath).dump(2) + "\n");
+  progress.finish();
+  return s;
+}
+
+}  // namespace adit::correct

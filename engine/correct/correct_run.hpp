@@ -1,0 +1,45 @@
+#pragma once
+// `adit correct`: the drone paper's Algorithm 1 over a log. The LiDAR-inertial odometry
+// gives a pose per scan; every pose goes out as T_GM * T_lio at the odometry rate. Every
+// 1 / rate_hz seconds of log time a scan is registered to the global map on a worker thread
+// and its result updates T_GM from that scan's time on. Writes to the output folder:
+//   corrected.tum     every odometry pose re-composed with the corrections (map frame)
+//   live.tum          the poses as they went out, each with the T_GM known at that moment
+//   odometry.tum      odometry only: the initial alignment, never corrected (map frame)
+//   corrections.json  the initial alignment, every correction (time, delta, residuals,
+//                     accepted or the test it failed and why), counts, timing, rates
+
+#include <string>
+#include <vector>
+
+#include "engine/core/progress.hpp"
+#include "engine/core/trajectory.hpp"
+#include "engine/correct/initial_alignment.hpp"
+
+namespace adit::correct {
+
+struct CorrectionEvent {
+  std::size_t scan = 0;
+  core::Stamp stamp;       ///< the scan's time: the correction holds from here on
+  core::Stamp applied_at;  ///< the scan time at which the result landed in the live output
+  double compute_ms = 0;
+  RegistrationResult result;
+  core::Pose3 delta = core::Pose3::Identity();  ///< new T_GM * old T_GM^-1 (identity when rejected)
+};
+
+struct CorrectionSummary {
+  core::Trajectory odometry, live, corrected;  ///< base frame, map frame
+  InitialAlignment initial;
+  std::vector<CorrectionEvent> events;
+  std::size_t accepted = 0, rejected = 0;
+  MapIndexStats map;
+  double map_load_s = 0;
+  std::string base_frame;
+};
+
+/// Throws core::Error naming the file for a log or map it cannot use, and naming the map for
+/// a start it cannot find (see alignInitial).
+CorrectionSummary runCorrection(const std::string& logPath, const std::string& mapPath, const CorrectParams& params,
+                                const InitialGuess& guess, const std::string& outDir, core::Progress& progress);
+
+}  // namespace adit::correct

@@ -71,7 +71,7 @@ struct SearchParams {
   double distinct = 3.0;                     ///< [m] candidates closer than this are the same place
   /// The best candidate must beat every distinct other by this share of its score, or the
   /// start is ambiguous (a repetitive roadway) and the search refuses.
-  double min_margin = 0.05;
+  double min_margin = 0.02;
   double min_score = 0.6;  ///< share of the scan matching the map at the best candidate
   /// [m] the search waits until the odometry has flown this far and matches the odometry's
   /// map of it (one scan of a roadway fits almost anywhere along it; a stretch with its bends

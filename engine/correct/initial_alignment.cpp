@@ -152,10 +152,14 @@ InitialAlignment alignInitial(const MapIndex& map, const std::vector<Eigen::Vect
     }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
+  // A map in millimetres (or another frame) has its points where a metre-scale scan finds
+  // no planes; its cells then look far too sparse, which says so with the numbers.
+  const std::string sparse = map.stats().warning.empty() ? "" : "; note: " + map.stats().warning;
   if (guess.kind == InitialGuess::Kind::Pose && !top.r.accepted)
     throw core::Error(mapName, "initial alignment",
                       "the scan does not fit the map at the initial pose (" + top.r.reason +
-                          "): is the pose right, and the map in the same frame and unit?");
+                          "): is the pose right, and the map in the same frame and unit? (map extent " +
+                          extentOf(map) + sparse + ")");
   if (!top.r.accepted)
     throw core::Error(mapName, "initial alignment",
                       fmt("no start found: none of the %.0f best of %.0f candidates passes the acceptance test",

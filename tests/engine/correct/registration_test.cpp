@@ -2,53 +2,16 @@
 
 #include <gtest/gtest.h>
 
-#include <random>
-
 #include "engine/core/error.hpp"
+#include "tests/engine/correct/synthetic_roadway.hpp"
 #include "tests/support/error_text.hpp"
 
 namespace adit::correct {
 namespace {
 
-// A 60 m roadway along x, 5 m wide and 4 m high, sampled every 0.1 m with 1 cm noise.
-// With `ribs`, steel sets stand 0.15 m off the walls every 4 m (what lets a scan see where
-// along the roadway it is) and a cross-cut opens at x = 33.
-core::PointCloud roadway(bool ribs, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<float> g(0.f, 0.01f);
-  core::PointCloud c;
-  auto add = [&](double x, double y, double z) { c.points.emplace_back(x + g(rng), y + g(rng), z + g(rng)); };
-  for (double x = 0; x < 60; x += 0.1) {
-    const bool rib = ribs && std::fmod(x, 4.0) < 0.3;
-    const bool crossCut = ribs && x > 33 && x < 37;
-    const double wall = rib ? 2.35 : 2.5;
-    for (double t = -2.5; t <= 2.5; t += 0.1) add(x, t, 0), add(x, t, rib ? 3.85 : 4.0);
-    for (double z = 0; z <= 4; z += 0.1) {
-      if (!crossCut) add(x, -wall, z);
-      add(x, wall, z);
-    }
-  }
-  if (ribs)  // the cross-cut's far wall
-    for (double y = -8; y < -2.5; y += 0.1)
-      for (double z = 0; z <= 4; z += 0.1) add(33, y, z), add(37, y, z);
-  return c;
-}
-
-// What a LiDAR at `pose` sees: the map's points within 20 m, in the body frame.
-std::vector<Eigen::Vector3d> scanAt(const core::PointCloud& world, const core::Pose3& pose) {
-  std::vector<Eigen::Vector3d> out;
-  const core::Pose3 inv = pose.inverse();
-  for (const auto& q : world.points)
-    if ((q.cast<double>() - pose.translation()).norm() < 20) out.push_back(inv * q.cast<double>());
-  return out;
-}
-
-core::Pose3 poseOf(double x, double y, double z, double yawDeg) {
-  core::Pose3 T = core::Pose3::Identity();
-  T.linear() = Eigen::AngleAxisd(yawDeg * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  T.translation() = Eigen::Vector3d(x, y, z);
-  return T;
-}
+using test::poseOf;
+using test::roadway;
+using test::scanAt;
 
 }  // namespace
 
@@ -81,6 +44,22 @@ TEST(Registration, KeepsThePredictionAlongAFeaturelessRoadwayAndCorrectsTheRest)
   EXPECT_NEAR(r.pose.translation().z(), 1.5, 0.02);
 }
 
+TEST(Registration, KeepsTheAxisAndDoesNotJumpFarFromTheMapOrigin) {
+  // 800 m from the origin a small rotation about the origin is a large translation; the
+  // registration rotates about the body, so keeping the unobserved axis keeps the pose.
+  const Eigen::Vector3f far(800, -300, 40);
+  RegistrationParams p;
+  const MapIndex map(roadway(false, 1, far), p, "map.pcd");
+  const core::Pose3 truth = poseOf(830, -300, 41.5, 0);
+  const auto scan = scanAt(roadway(false, 2, far), truth);
+  const RegistrationResult r = registerScan(map, scan, poseOf(830.4, -299.8, 41.6, 1), p);
+  ASSERT_TRUE(r.accepted) << r.reason;
+  EXPECT_NEAR(r.pose.translation().x(), 830.4, 0.01);
+  EXPECT_NEAR(r.pose.translation().y(), -300.0, 0.02);
+  EXPECT_NEAR(r.pose.translation().z(), 41.5, 0.02);
+  EXPECT_LT(r.jump, 0.25);
+}
+
 TEST(Registration, RejectsAScanThatLandsOffTheMapAndSaysWhy) {
   const RegistrationParams p;
   const MapIndex map(roadway(true, 1), p, "map.pcd");
@@ -88,6 +67,7 @@ TEST(Registration, RejectsAScanThatLandsOffTheMapAndSaysWhy) {
   const RegistrationResult r = registerScan(map, scan, poseOf(130, 40, 1.5, 0), p);
   EXPECT_FALSE(r.accepted);
   EXPECT_NE(r.reason.find("% of the points matched a map plane"), std::string::npos) << r.reason;
+  EXPECT_FALSE(r.test.empty());
   EXPECT_NEAR(r.pose.translation().x(), 130, 1e-9);  // the prediction is kept
 }
 
@@ -99,6 +79,9 @@ TEST(MapIndex, RefusesAnEmptyOrAllNaNMap) {
             "m.pcd: the global map has no points");
   EXPECT_EQ(adit::test::errorOf([&] { MapIndex(nan, p, "m.pcd"); }),
             "m.pcd: the global map has no finite point (all NaN or Inf)");
+  // The PCD reader drops non-finite points itself and passes the count on.
+  EXPECT_EQ(adit::test::errorOf([&] { MapIndex(core::PointCloud{}, p, "m.pcd", 7); }),
+            "m.pcd: the global map has no finite point: all 7 points have a NaN or Inf coordinate");
 }
 
 TEST(MapIndex, WarnsWithTheNumbersWhenTheMapIsTooSparseForItsCells) {

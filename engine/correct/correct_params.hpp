@@ -27,7 +27,7 @@ struct StepParams {
 
 struct AcceptParams {
   double min_inliers = 0.5;    ///< share of the scan's points matched within the fine distance
-  double max_residual = 0.05;  ///< [m] RMS point-to-plane residual of the inliers
+  double max_residual = 0.10;  ///< [m] RMS point-to-plane residual of the inliers (sensor + survey noise: 3-7 cm)
   double min_information =
       0.02;               ///< [m] a direction the scan places worse than this (1 sigma) keeps the old correction
   double max_jump = 1.0;  ///< [m] larger changes of the correction are refused

@@ -140,15 +140,24 @@ InitialAlignment alignInitial(const MapIndex& map, const std::vector<Eigen::Vect
   std::sort(refined.begin(), refined.end(), [](const Refined& a, const Refined& b) {
     return a.r.accepted != b.r.accepted ? a.r.accepted : a.r.inlier_share > b.r.inlier_share;
   });
-  const Refined& top = refined.front();
+  Refined& top = refined.front();
+  // A direction the scan cannot place (the axis of a plain stretch of roadway): a marker
+  // gives that coordinate; a search cannot know it.
+  const bool axisUnknown = top.r.accepted && top.r.unobserved_translations > 0;
+  if (axisUnknown && guess.kind == InitialGuess::Kind::Marker) {
+    const Eigen::Vector3d d = top.r.weakest_direction.normalized();
+    top.pose.translation() += d * d.dot(guess.position - top.pose.translation()) * (std::abs(d.z()) < 0.5 ? 1 : 0);
+  }
   out.pose = top.pose;
   out.registration = top.r;
   out.score = top.r.inlier_share;
+  // The best other place that passes the acceptance test too (in a roadway many places match
+  // as large a share of the submap; the residuals tell the right one).
   for (const auto& r : refined)
-    if (r.r.accepted && (r.pose.translation() - top.pose.translation()).norm() > s.distinct) {
+    if (r.r.accepted && (r.pose.translation() - top.pose.translation()).norm() > s.distinct &&
+        r.r.inlier_share > out.runner_up) {
       out.runner_up = r.r.inlier_share;
       out.runner_up_position = r.pose.translation();
-      break;
     }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -174,6 +183,15 @@ InitialAlignment alignInitial(const MapIndex& map, const std::vector<Eigen::Vect
         fmt("no start found: the best of %.0f candidates matches %.0f %% of the scan (need %.0f %%)",
             static_cast<double>(std::max<std::size_t>(out.candidates, 1)), 100 * out.score, 100 * s.min_score) +
             "; is the map in the same unit and does it cover the start? (map extent " + extentOf(map) + ")");
+  if (axisUnknown && guess.kind == InitialGuess::Kind::Search) {
+    const Eigen::Vector3d d = top.r.weakest_direction;
+    throw core::Error(mapName, "initial alignment",
+                      fmt("the start is ambiguous along (%.2f, %.2f, %.2f): the map there has no feature that places "
+                          "the scan along it",
+                          d.x(), d.y(), d.z()) +
+                          fmt("; best guess (%.1f, %.1f); give --initial-pose or --initial-marker",
+                              top.pose.translation().x(), top.pose.translation().y()));
+  }
   if (guess.kind != InitialGuess::Kind::Pose && out.runner_up > out.score - s.min_margin)
     throw core::Error(mapName, "initial alignment",
                       fmt("the start is ambiguous: (%.1f, %.1f) matches %.1f %% of the scan",

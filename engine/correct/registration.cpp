@@ -82,6 +82,7 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> observedDirections(const Normal& n, con
   std::vector<Vec6> dirs;
   res.weakest_std = 0;
   res.unobserved = 0;
+  res.unobserved_translations = 0;
   for (int block = 0; block < 2; ++block) {
     const Eigen::Matrix3d S = block == 0 ? Eigen::Matrix3d(Htt - Htr * Hrr.ldlt().solve(Htr.transpose()))
                                          : Eigen::Matrix3d(Hrr - Htr.transpose() * Htt.ldlt().solve(Htr));
@@ -96,6 +97,7 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> observedDirections(const Normal& n, con
         dirs.push_back(d);
       } else {
         ++res.unobserved;
+        res.unobserved_translations += block == 0;
       }
       if (block == 0 && std > res.weakest_std) res.weakest_std = std, res.weakest_direction = es.eigenvectors().col(k);
     }

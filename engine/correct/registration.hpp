@@ -26,6 +26,7 @@ struct RegistrationResult {
   double inlier_share = 0;
   double rms_residual = 0;  ///< [m] of the fine step's inliers
   int unobserved = 0;       ///< directions kept from the prediction (of 6)
+  int unobserved_translations = 0;  ///< of them, translations (of 3)
   double weakest_std = 0;   ///< [m] how well the scan places its least observed direction
   Eigen::Vector3d weakest_direction = Eigen::Vector3d::Zero();  ///< its translation part (map frame)
   double jump = 0;                                              ///< [m] translation change from the initial pose

@@ -31,4 +31,12 @@ if(ADIT_BUILD_GUI)
 endif()
 adit_bench(adit_bench_grid SOURCES grid_bench.cpp DEPS adit_grid adit_io_ros adit_io_files adit_test_sample_logs)
 adit_bench(adit_bench_amcl SOURCES amcl_bench.cpp DEPS adit_amcl adit_grid adit_io_ros adit_io_files adit_test_sample_logs)
-adit_bench(adit_bench_correct SOURCES correct_bench.cpp DEPS adit_correct adit_io_ros adit_io_pcl adit_io_files adit_test_sample_logs)
+# PCL's two-step correction (VoxelGrid + ICP, then ICP / GICP / NDT) in its own library.
+add_library(adit_bench_pcl_two_step STATIC pcl_two_step.cpp)
+target_include_directories(adit_bench_pcl_two_step PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(adit_bench_pcl_two_step SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(adit_bench_pcl_two_step PUBLIC Eigen3::Eigen PRIVATE pcl_common pcl_filters pcl_registration)
+adit_warnings(adit_bench_pcl_two_step)
+target_compile_options(adit_bench_pcl_two_step PRIVATE -Wno-array-bounds)
+adit_bench(adit_bench_correct SOURCES correct_bench.cpp
+  DEPS adit_correct adit_io_ros adit_io_pcl adit_io_files adit_test_sample_logs adit_bench_pcl_two_step)

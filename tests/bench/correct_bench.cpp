@@ -1,16 +1,19 @@
-// Prior-map correction speed and accuracy on one core: the simulated 200 m coal roadway
-// (sample_logs/roadway_200m, drone, 16-ring LiDAR) registered to the simulator's survey
-// cloud (its own 2 cm noise). Scans are deskewed with the true trajectory (the LIO does it
-// in the pipeline) and the prediction is put 0.3 m along, 0.2 m across, 0.1 m up and 1 deg
-// in yaw off the truth; the counters give the error after correction (also along the
-// flight and across it, in the body frame), the directions left to the prediction and the
-// share of corrections accepted. Also the map index's build time.
+// Prior-map correction speed and accuracy on one core, against PCL's two-step pipeline on
+// the same scans and map. The map is the simulator's survey cloud of the whole 1000 m coal
+// roadway (its own 2 cm noise, 15 points/m^2). Scans: the 32 x 1024 LiDAR over 60 m from
+// M300 (sample_logs/roadway_os2_60m) and the rosette LiDAR over 100 m from M200
+// (sample_logs/roadway_livox_100m), one every 5 s, deskewed with the true trajectory (the
+// LIO does that in the pipeline). Each correction starts 0.3 m along, 0.2 m across, 0.1 m up
+// and 1 deg in yaw off the truth; the counters give the error after it (also along the
+// flight and across it, in the body frame) and, for Adit, the directions left to the
+// prediction and the share accepted. Argument 0: OS2-32 scans, 1: rosette scans.
 #include <benchmark/benchmark.h>
 
 #include "engine/correct/registration.hpp"
 #include "engine/io/bag_reader.hpp"
 #include "engine/io/point_cloud_file.hpp"
 #include "engine/io/trajectory_file.hpp"
+#include "tests/bench/pcl_two_step.hpp"
 #include "tests/support/sample_logs.hpp"
 
 using namespace adit;
@@ -27,35 +30,38 @@ struct Fixture {
   std::vector<Case> cases;
 };
 
-const Fixture& fixture() {
-  static const Fixture f = [] {
-    Fixture x;
-    const std::string dir = test::sampleLog("roadway_200m");
-    x.map = io::readPointCloud(dir + "/world_survey.pcd");
-    const auto truth = io::readTum(dir + "/truth_base_link.tum");
-    const io::LogReader log(dir + "/log.bag");
-    const std::string topic = log.topicsOfKind(io::MessageKind::PointCloud2).front();
-    const core::Pose3 mount = log.staticTransforms().lookup("base_link", log.topic(topic)->frame_id);
-    io::LogStream s = log.stream({topic});
-    while (auto r = s.next()) {
-      if (r->index % 100 != 50) continue;  // every 10 s of the flight
-      const auto& scan = std::get<core::LidarScan>(r->message);
-      float last = 0;
-      for (const auto& q : scan.points) last = std::max(last, q.time_offset);
-      const auto end = truth.at(scan.stamp + core::Duration::fromSeconds(last));
-      if (!end) continue;
-      Case c;
-      c.truth = *end;
-      const core::Pose3 inv = end->inverse();
-      for (const auto& q : scan.points) {
-        const auto at = truth.at(scan.stamp + core::Duration::fromSeconds(q.time_offset));
-        if (at) c.scan.push_back(inv * (*at * (mount * q.position.cast<double>())));
-      }
-      x.cases.push_back(std::move(c));
+Fixture load(const std::string& scenario) {
+  Fixture x;
+  const std::string dir = test::sampleLog(scenario);
+  x.map = io::readPointCloud(dir + "/world_survey.pcd");
+  const auto truth = io::readTum(dir + "/truth_base_link.tum");
+  const io::LogReader log(dir + "/log.bag");
+  const std::string topic = log.topicsOfKind(io::MessageKind::PointCloud2).front();
+  const core::Pose3 mount = log.staticTransforms().lookup("base_link", log.topic(topic)->frame_id);
+  io::LogStream s = log.stream({topic});
+  while (auto r = s.next()) {
+    if (r->index % 50 != 40) continue;  // every 5 s of the flight, after take-off
+    const auto& scan = std::get<core::LidarScan>(r->message);
+    float last = 0;
+    for (const auto& q : scan.points) last = std::max(last, q.time_offset);
+    const auto end = truth.at(scan.stamp + core::Duration::fromSeconds(last));
+    if (!end) continue;
+    Case c;
+    c.truth = *end;
+    const core::Pose3 inv = end->inverse();
+    for (const auto& q : scan.points) {
+      const auto at = truth.at(scan.stamp + core::Duration::fromSeconds(q.time_offset));
+      if (at) c.scan.push_back(inv * (*at * (mount * q.position.cast<double>())));
     }
-    return x;
-  }();
-  return f;
+    x.cases.push_back(std::move(c));
+  }
+  return x;
+}
+
+const Fixture& fixture(int which) {
+  static const Fixture os2 = load("roadway_os2_60m");
+  static const Fixture livox = load("roadway_livox_100m");
+  return which == 0 ? os2 : livox;
 }
 
 core::Pose3 offset(const core::Pose3& truth) {
@@ -65,36 +71,70 @@ core::Pose3 offset(const core::Pose3& truth) {
   return truth * d;
 }
 
-void BM_TwoStepCorrection(benchmark::State& state) {
-  const Fixture& f = fixture();
+struct Errors {
+  std::size_t runs = 0;
+  double before = 0, after = 0, along = 0, across = 0;
+
+  void add(const Case& c, const core::Pose3& start, const core::Pose3& result) {
+    ++runs;
+    before += (start.translation() - c.truth.translation()).norm();
+    after += (result.translation() - c.truth.translation()).norm();
+    const Eigen::Vector3d e = c.truth.linear().transpose() * (result.translation() - c.truth.translation());
+    along += std::abs(e.x()), across += e.tail<2>().norm();
+  }
+  void report(benchmark::State& state, std::size_t cases) const {
+    const double n = static_cast<double>(std::max<std::size_t>(runs, 1));
+    state.counters["error_before_m"] = before / n;
+    state.counters["error_after_m"] = after / n;
+    state.counters["along_after_m"] = along / n;
+    state.counters["across_after_m"] = across / n;
+    state.counters["scans"] = static_cast<double>(cases);
+  }
+};
+
+void BM_AditTwoStep(benchmark::State& state) {
+  const Fixture& f = fixture(static_cast<int>(state.range(0)));
   const correct::RegistrationParams p;
   const correct::MapIndex map(f.map, p, "world_survey.pcd");
-  std::size_t k = 0, accepted = 0, runs = 0;
-  double err = 0, errBefore = 0, along = 0, across = 0, unobserved = 0;
+  std::size_t k = 0, accepted = 0;
+  double unobserved = 0;
+  Errors e;
   for (auto _ : state) {
     const Case& c = f.cases[k++ % f.cases.size()];
     const core::Pose3 start = offset(c.truth);
     const auto r = correct::registerScan(map, c.scan, start, p);
-    ++runs;
-    accepted += r.accepted;
-    err += (r.pose.translation() - c.truth.translation()).norm();
-    const Eigen::Vector3d e = c.truth.linear().transpose() * (r.pose.translation() - c.truth.translation());
-    along += std::abs(e.x()), across += e.tail<2>().norm(), unobserved += r.unobserved;
-    errBefore += (start.translation() - c.truth.translation()).norm();
+    e.add(c, start, r.pose);
+    accepted += r.accepted, unobserved += r.unobserved;
     if (!r.accepted) state.SetLabel(r.reason);  // the last rejection's reason
   }
-  state.counters["error_before_m"] = errBefore / static_cast<double>(runs);
-  state.counters["error_after_m"] = err / static_cast<double>(runs);
-  state.counters["along_after_m"] = along / static_cast<double>(runs);
-  state.counters["across_after_m"] = across / static_cast<double>(runs);
-  state.counters["unobserved_directions"] = unobserved / static_cast<double>(runs);
-  state.counters["accepted_share"] = static_cast<double>(accepted) / static_cast<double>(runs);
-  state.counters["scans"] = static_cast<double>(f.cases.size());
+  e.report(state, f.cases.size());
+  state.counters["unobserved_directions"] = unobserved / static_cast<double>(e.runs);
+  state.counters["accepted_share"] = static_cast<double>(accepted) / static_cast<double>(e.runs);
 }
-BENCHMARK(BM_TwoStepCorrection)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AditTwoStep)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void pclTwoStep(benchmark::State& state, bench::PclFine fine) {
+  const Fixture& f = fixture(static_cast<int>(state.range(0)));
+  std::vector<Eigen::Vector3f> pts(f.map.points.begin(), f.map.points.end());
+  const bench::PclTwoStep pcl(pts, fine);
+  std::size_t k = 0;
+  Errors e;
+  for (auto _ : state) {
+    const Case& c = f.cases[k++ % f.cases.size()];
+    const core::Pose3 start = offset(c.truth);
+    e.add(c, start, pcl.correct(c.scan, start));
+  }
+  e.report(state, f.cases.size());
+}
+void BM_PclIcpThenIcp(benchmark::State& state) { pclTwoStep(state, bench::PclFine::Icp); }
+void BM_PclIcpThenGicp(benchmark::State& state) { pclTwoStep(state, bench::PclFine::Gicp); }
+void BM_PclIcpThenNdt(benchmark::State& state) { pclTwoStep(state, bench::PclFine::Ndt); }
+BENCHMARK(BM_PclIcpThenIcp)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(8);
+BENCHMARK(BM_PclIcpThenGicp)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(8);
+BENCHMARK(BM_PclIcpThenNdt)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(8);
 
 void BM_MapIndexBuild(benchmark::State& state) {
-  const Fixture& f = fixture();
+  const Fixture& f = fixture(0);
   const correct::RegistrationParams p;
   for (auto _ : state) benchmark::DoNotOptimize(correct::MapIndex(f.map, p, "world_survey.pcd"));
   state.counters["map_points"] = static_cast<double>(f.map.size());

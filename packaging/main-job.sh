@@ -6,7 +6,8 @@
 # KITTI -> TUM, bag scan -> PCD -> PLY -> PCD, true map -> scale -> trinary), run
 # LiDAR-inertial SLAM on it and evaluate the trajectory against the ground truth, build the
 # 2D grid map from the flattened trajectory and check it against the true map, then replay
-# AMCL localization on that map with the 2D LiDARs and wheel odometry only.
+# AMCL localization on that map with the 2D LiDARs and wheel odometry only; then a drone's
+# flight in the coal roadway corrected against the roadway's survey map (prior-map correction).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=$1
@@ -55,5 +56,12 @@ step "AMCL localization on the grid map from the 2D LiDARs and wheel odometry (a
 
 step "global localization without an initial pose (adit localize)"
 "$adit" localize "$log/log.bag" --map "$out/grid/map.yaml" --truth "$log" --out "$out/localize-global"
+
+step "simulate sample_logs/roadway_200m.yaml: the drone's roadway flight and the survey map of the 1000 m roadway"
+roadway=$("$adit" simulate "$root/sample_logs/roadway_200m.yaml" --cache "$build/sample_cache")
+echo "$roadway" > "$out/roadway_log_dir"
+
+step "LiDAR-inertial odometry corrected against the survey map, start found by search (adit correct)"
+"$adit" correct "$roadway/log.bag" --map "$roadway/world_survey.pcd" --truth "$roadway" --out "$out/correct"
 
 step "done: results in $out"

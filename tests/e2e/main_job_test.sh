@@ -86,5 +86,12 @@ for run in ("localize", "localize-global"):
         assert acc["episodes"] == [], (run, acc)
     else:
         assert all(e["start_s"] < 0.5 and e["end_s"] < 5.0 for e in acc["episodes"]), (run, acc)
+# Prior-map correction of the 200 m roadway flight: the drone paper's target is < 0.10 m at
+# every marker after correction.
+acc = json.load(open(f"{out}/correct/accuracy.json"))
+assert acc["position_error"]["corrected"]["max_m"] < 0.10, acc["position_error"]
+assert all(r["error_m"] < 0.10 for r in acc["markers"]["corrected"]), acc["markers"]["corrected"]
+cor = json.load(open(f"{out}/correct/corrections.json"))
+assert cor["output"]["live_poses"] == cor["output"]["odometry_poses"], cor["output"]
 print("main job round trips: OK", len(a), "poses,", n1, "points,", size0[0].decode(), "x", size0[1].decode(), "map")
 PY

@@ -1,6 +1,7 @@
 #include "engine/project/steps.hpp"
 
 #include "engine/core/error.hpp"
+#include "engine/project/correct_step.hpp"
 #include "engine/project/grid_step.hpp"
 #include "engine/project/localize_step.hpp"
 #include "engine/project/simulate_step.hpp"
@@ -9,8 +10,9 @@
 namespace adit::project {
 
 const std::vector<Step>& steps() {
-  // correct and merge join here as their engine modules land.
-  static const std::vector<Step> registry = {makeSimulateStep(), makeSlamStep(), makeGridStep(), makeLocalizeStep()};
+  // merge joins here as its engine module lands.
+  static const std::vector<Step> registry = {makeSimulateStep(), makeSlamStep(), makeCorrectStep(), makeGridStep(),
+                                             makeLocalizeStep()};
   return registry;
 }
 

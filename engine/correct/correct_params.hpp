@@ -107,6 +107,11 @@ struct CorrectParams {
   /// replay: a correction lands at the first scan after its computation time has passed in
   /// log time (what a vehicle would have seen); immediate: at the next scan whatever it took.
   std::string clock = "replay";
+  /// [m] a correction refused only for its size (accept.max_jump) is taken when the next one
+  /// proposes the same pose within this distance: after a long featureless stretch the
+  /// odometry may have drifted farther than max_jump, and two agreeing registrations are not
+  /// a fluke. 0: never.
+  double confirm_distance = 0.2;
 
   template <class V>
   void visit(V& v) {
@@ -115,6 +120,8 @@ struct CorrectParams {
     visitGroup(v, "search", search, "initial alignment search");
     v.field("rate_hz", rate_hz, {"Hz", "correction rate (0: every scan)", 0, 100});
     v.field("clock", clock, {"", "when a correction lands", -1e300, 1e300, "replay|immediate"});
+    v.field("confirm_distance", confirm_distance,
+            {"m", "agreement of two consecutive too-large corrections that makes them accepted (0: never)", 0, 10});
   }
 };
 

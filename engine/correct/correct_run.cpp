@@ -11,6 +11,7 @@
 #include "engine/core/error.hpp"
 #include "engine/correct/correction_worker.hpp"
 #include "engine/correct/drift_timeline.hpp"
+#include "engine/correct/jump_confirmation.hpp"
 #include "engine/io/point_cloud_file.hpp"
 #include "engine/io/trajectory_file.hpp"
 #include "engine/lio/log_odometry.hpp"
@@ -52,6 +53,7 @@ Json eventJson(const CorrectionEvent& e) {
             {"points", r.points},
             {"delta", poseJson(e.delta)}};
   if (!r.accepted) j["rejected"] = {{"test", r.test}, {"reason", r.reason}};
+  if (e.confirmed) j["confirmed"] = "refused for its size (" + r.reason + "), taken as the next correction agreed";
   return j;
 }
 
@@ -127,14 +129,21 @@ CorrectionSummary runCorrection(const std::string& logPath, const std::string& m
   std::optional<core::Stamp> lastSubmit;
   const core::Duration period = core::Duration::fromSeconds(params.rate_hz > 0 ? 1.0 / params.rate_hz : 0.0);
 
+  JumpConfirmation confirmation(params.confirm_distance);
   const auto apply = [&](const CorrectionDone& d, core::Stamp now) {
     CorrectionEvent e;
     e.scan = d.job.scan, e.stamp = d.job.stamp, e.applied_at = now, e.compute_ms = 1e3 * d.compute_s;
     e.result = d.result;
-    if (d.result.accepted) {
-      const core::Pose3 T_GM = d.result.pose * d.job.T_lio.inverse();
-      e.delta = T_GM * timeline->current().inverse();
-      timeline->apply(d.job.stamp, T_GM);
+    if (confirmation.confirms(d.result, d.job.T_lio)) {
+      e.confirmed = true;
+      e.result.accepted = true;
+      e.result.pose = d.result.proposed;
+    }
+    if (e.result.accepted) {
+      const core::Pose3 before = timeline->current() * d.job.T_lio;
+      e.delta.linear() = e.result.pose.linear() * before.linear().transpose();
+      e.delta.translation() = e.result.pose.translation() - before.translation();
+      timeline->apply(d.job.stamp, e.result.pose * d.job.T_lio.inverse());
       ++s.accepted;
     } else {
       ++s.rejected;

@@ -24,7 +24,10 @@ struct CorrectionEvent {
   core::Stamp applied_at;  ///< the scan time at which the result landed in the live output
   double compute_ms = 0;
   RegistrationResult result;
-  core::Pose3 delta = core::Pose3::Identity();  ///< new T_GM * old T_GM^-1 (identity when rejected)
+  bool confirmed = false;  ///< refused for its size alone, then taken because the next one agreed
+  /// How the correction moved the vehicle's pose at the scan: translation difference (map
+  /// frame) and rotation new * old^-1; identity when rejected.
+  core::Pose3 delta = core::Pose3::Identity();
 };
 
 struct CorrectionSummary {

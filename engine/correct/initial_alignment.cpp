@@ -167,8 +167,8 @@ InitialAlignment alignInitial(const MapIndex& map, const std::vector<Eigen::Vect
   if (guess.kind == InitialGuess::Kind::Pose && !top.r.accepted)
     throw core::Error(mapName, "initial alignment",
                       "the scan does not fit the map at the initial pose (" + top.r.reason +
-                          "): is the pose right, and the map in the same frame and unit? (map extent " +
-                          extentOf(map) + sparse + ")");
+                          "): is the pose right, and the map in the same frame and unit? (map extent " + extentOf(map) +
+                          sparse + ")");
   if (!top.r.accepted)
     throw core::Error(mapName, "initial alignment",
                       fmt("no start found: none of the %.0f best of %.0f candidates passes the acceptance test",

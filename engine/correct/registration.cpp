@@ -181,6 +181,7 @@ RegistrationResult registerScan(const MapIndex& map, const std::vector<Eigen::Ve
     res.test = "jump",
     res.reason = fmt("the correction would move the pose %.2f m (more than %.2f m)", res.jump, p.accept.max_jump);
   res.accepted = res.reason.empty();
+  res.proposed = T;
   if (res.accepted) res.pose = T;
   return res;
 }

@@ -19,15 +19,16 @@
 namespace adit::correct {
 
 struct RegistrationResult {
-  core::Pose3 pose = core::Pose3::Identity();  ///< the refined global pose (the initial one if rejected)
+  core::Pose3 pose = core::Pose3::Identity();      ///< the refined global pose (the initial one if rejected)
+  core::Pose3 proposed = core::Pose3::Identity();  ///< the refined pose whether accepted or not
   bool accepted = false;
   std::string reason;  ///< why it was rejected ("" when accepted)
   std::string test;    ///< the failed test: observability | inliers | residual | jump ("" when accepted)
   double inlier_share = 0;
-  double rms_residual = 0;  ///< [m] of the fine step's inliers
-  int unobserved = 0;       ///< directions kept from the prediction (of 6)
+  double rms_residual = 0;          ///< [m] of the fine step's inliers
+  int unobserved = 0;               ///< directions kept from the prediction (of 6)
   int unobserved_translations = 0;  ///< of them, translations (of 3)
-  double weakest_std = 0;   ///< [m] how well the scan places its least observed direction
+  double weakest_std = 0;           ///< [m] how well the scan places its least observed direction
   Eigen::Vector3d weakest_direction = Eigen::Vector3d::Zero();  ///< its translation part (map frame)
   double jump = 0;                                              ///< [m] translation change from the initial pose
   std::size_t points = 0;                                       ///< scan points used by the fine step

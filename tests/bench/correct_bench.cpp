@@ -9,6 +9,9 @@
 // prediction and the share accepted. Argument 0: OS2-32 scans, 1: rosette scans.
 #include <benchmark/benchmark.h>
 
+#include <fstream>
+#include <random>
+
 #include "engine/correct/registration.hpp"
 #include "engine/io/bag_reader.hpp"
 #include "engine/io/point_cloud_file.hpp"
@@ -133,13 +136,52 @@ BENCHMARK(BM_PclIcpThenIcp)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iter
 BENCHMARK(BM_PclIcpThenGicp)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(8);
 BENCHMARK(BM_PclIcpThenNdt)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(8);
 
-void BM_MapIndexBuild(benchmark::State& state) {
-  const Fixture& f = fixture(0);
-  const correct::RegistrationParams p;
-  for (auto _ : state) benchmark::DoNotOptimize(correct::MapIndex(f.map, p, "world_survey.pcd"));
-  state.counters["map_points"] = static_cast<double>(f.map.size());
+// The map index of the survey cloud (arg 0: 311 k points), of the true cloud (arg 1) and of
+// the true cloud 8 times over with 5 mm jitter (arg 2: millions of points, the size of a
+// dense laser survey of the roadway), with its peak memory; and loading the survey's PCD.
+const core::PointCloud& indexMap(int which) {
+  static const core::PointCloud truth = io::readPointCloud(test::sampleLog("roadway_os2_60m") + "/world_truth.pcd");
+  static const core::PointCloud dense = [] {
+    core::PointCloud d;
+    std::mt19937 rng(5);
+    std::normal_distribution<float> g(0.f, 0.005f);
+    for (int k = 0; k < 8; ++k)
+      for (const auto& p : truth.points) d.points.push_back(p + Eigen::Vector3f(g(rng), g(rng), g(rng)));
+    return d;
+  }();
+  return which == 0 ? fixture(0).map : which == 1 ? truth : dense;
 }
-BENCHMARK(BM_MapIndexBuild)->Unit(benchmark::kMillisecond);
+
+double residentMb() {
+  std::ifstream in("/proc/self/status");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("VmRSS:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return 0;
+}
+
+void BM_MapIndexBuild(benchmark::State& state) {
+  const core::PointCloud& map = indexMap(static_cast<int>(state.range(0)));
+  const correct::RegistrationParams p;
+  std::size_t cells = 0;
+  double memory = 0;
+  for (auto _ : state) {
+    const double before = residentMb();
+    const correct::MapIndex index(map, p, "map.pcd");
+    memory = std::max(memory, residentMb() - before);  // the index itself (its build copies are freed)
+    cells = index.stats().coarse_cells + index.stats().fine_cells;
+  }
+  state.counters["index_mb"] = memory;
+  state.counters["map_points"] = static_cast<double>(map.size());
+  state.counters["cells"] = static_cast<double>(cells);
+}
+BENCHMARK(BM_MapIndexBuild)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+void BM_MapLoadAndIndex(benchmark::State& state) {
+  const std::string file = test::sampleLog("roadway_os2_60m") + "/world_survey.pcd";
+  const correct::RegistrationParams p;
+  for (auto _ : state) benchmark::DoNotOptimize(correct::MapIndex(io::readPointCloud(file), p, file));
+}
+BENCHMARK(BM_MapLoadAndIndex)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

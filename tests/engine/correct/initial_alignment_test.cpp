@@ -90,8 +90,7 @@ TEST(InitialAlignment, SaysTheMapMayBeInAnotherUnitWhenTheScanFitsNothing) {
   const std::string outside = adit::test::errorOf([&] {
     alignInitial(map, test::scanAt(test::roadway(true, 2), poseOf(30, 0, 1.5, 0)), lioPose(), g, p, "map_mm.pcd");
   });
-  EXPECT_NE(outside.find("the initial pose (30.00, 9000.00, 1.50) lies outside the map"), std::string::npos)
-      << outside;
+  EXPECT_NE(outside.find("the initial pose (30.00, 9000.00, 1.50) lies outside the map"), std::string::npos) << outside;
   EXPECT_NE(outside.find("another frame or unit"), std::string::npos) << outside;
 }
 
@@ -101,9 +100,8 @@ TEST(InitialAlignment, RefusesAPoseWhereTheScanDoesNotFitTheMap) {
   g.kind = InitialGuess::Kind::Pose;
   g.position = {30, 0, 1.5};
   g.yaw = M_PI / 2;  // across the roadway
-  const std::string e = adit::test::errorOf([&] {
-    alignInitial(w.map, test::scanAt(w.other, poseOf(30, 0, 1.5, 0)), lioPose(), g, w.params, "map.pcd");
-  });
+  const std::string e = adit::test::errorOf(
+      [&] { alignInitial(w.map, test::scanAt(w.other, poseOf(30, 0, 1.5, 0)), lioPose(), g, w.params, "map.pcd"); });
   EXPECT_NE(e.find("the scan does not fit the map at the initial pose"), std::string::npos) << e;
 }
 

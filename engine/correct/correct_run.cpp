@@ -80,7 +80,8 @@ Json summaryJson(const CorrectionSummary& s, const CorrectParams& p, const std::
               {"extent_min", vec(s.map.min)},
               {"extent_max", vec(s.map.max)},
               {"load_s", s.map_load_s},
-              {"index_build_s", s.map.build_s}};
+              {"index_build_s", s.map.build_s},
+              {"index_mb", static_cast<double>(s.map.memory_bytes) / (1 << 20)}};
   if (!s.map.warning.empty()) j["map"]["warning"] = s.map.warning;
   j["base_frame"] = s.base_frame;
   j["initial_alignment"] = {{"method", i.method},         {"pose", poseJson(i.pose)},

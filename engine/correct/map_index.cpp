@@ -65,6 +65,7 @@ MapIndex::MapIndex(const core::PointCloud& map, const RegistrationParams& p, con
                   static_cast<double>(pts.size()) / static_cast<double>(fine_->size()));
     stats_.warning = b;
   }
+  stats_.memory_bytes = coarse_->memoryBytes() + fine_->memoryBytes() + columns_.capacity() * sizeof(FloorColumn);
   stats_.build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 

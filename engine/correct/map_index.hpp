@@ -19,6 +19,7 @@ struct MapIndexStats {
   std::size_t coarse_cells = 0, fine_cells = 0;
   std::size_t fine_planes = 0;                                                   ///< fine cells with a plane
   Eigen::Vector3d min = Eigen::Vector3d::Zero(), max = Eigen::Vector3d::Zero();  ///< [m] bounding box
+  std::size_t memory_bytes = 0;  ///< both plane maps and the floor columns
   double build_s = 0;
   /// Not empty when most fine cells are too sparse for a plane: the map's density does not
   /// suit the chosen voxel sizes (says the numbers).

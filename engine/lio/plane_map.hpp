@@ -34,6 +34,11 @@ class PlaneMap {
   /// Drops every cell whose points' mean is farther than radius from centre.
   std::size_t removeFarFrom(const Eigen::Vector3d& centre, double radius);
   std::size_t size() const { return cells_.size(); }
+  /// Heap bytes of the cells and the hash table (an estimate of the node overhead included).
+  std::size_t memoryBytes() const {
+    return cells_.size() * (sizeof(std::pair<const Key, Cell>) + 2 * sizeof(void*)) +
+           cells_.bucket_count() * sizeof(void*);
+  }
   /// How many cells have a plane, and how many hold fewer points than a plane needs.
   struct Census {
     std::size_t planes = 0, sparse = 0;

@@ -9,7 +9,6 @@
 // prediction and the share accepted. Argument 0: OS2-32 scans, 1: rosette scans.
 #include <benchmark/benchmark.h>
 
-#include <fstream>
 #include <random>
 
 #include "engine/correct/registration.hpp"
@@ -152,22 +151,14 @@ const core::PointCloud& indexMap(int which) {
   return which == 0 ? fixture(0).map : which == 1 ? truth : dense;
 }
 
-double residentMb() {
-  std::ifstream in("/proc/self/status");
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("VmRSS:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
-  return 0;
-}
-
 void BM_MapIndexBuild(benchmark::State& state) {
   const core::PointCloud& map = indexMap(static_cast<int>(state.range(0)));
   const correct::RegistrationParams p;
   std::size_t cells = 0;
   double memory = 0;
   for (auto _ : state) {
-    const double before = residentMb();
     const correct::MapIndex index(map, p, "map.pcd");
-    memory = std::max(memory, residentMb() - before);  // the index itself (its build copies are freed)
+    memory = static_cast<double>(index.stats().memory_bytes) / (1 << 20);
     cells = index.stats().coarse_cells + index.stats().fine_cells;
   }
   state.counters["index_mb"] = memory;

@@ -16,13 +16,17 @@ adit_bench(adit_bench_eval SOURCES eval_bench.cpp DEPS adit_eval)
 # The LIO benchmark with PCL's GICP odometry as the baseline (PCL registration stays in
 # pcl_gicp_odometry.cpp, its own library).
 find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search filters registration)
-add_library(adit_bench_pcl_gicp STATIC pcl_gicp_odometry.cpp)
-target_include_directories(adit_bench_pcl_gicp PUBLIC ${PROJECT_SOURCE_DIR})
-target_include_directories(adit_bench_pcl_gicp SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-target_link_libraries(adit_bench_pcl_gicp PUBLIC Eigen3::Eigen PRIVATE pcl_common pcl_filters pcl_registration)
-adit_warnings(adit_bench_pcl_gicp)
-# GCC 12 reports a false -Warray-bounds inside Eigen's Umeyama as PCL instantiates it.
-target_compile_options(adit_bench_pcl_gicp PRIVATE -Wno-array-bounds)
+# A baseline library around PCL's registration templates (one translation unit each).
+function(adit_bench_pcl_library name source)
+  add_library(${name} STATIC ${source})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_include_directories(${name} SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+  target_link_libraries(${name} PUBLIC Eigen3::Eigen PRIVATE pcl_common pcl_filters pcl_registration)
+  adit_warnings(${name})
+  # GCC 12 reports a false -Warray-bounds inside Eigen's Umeyama as PCL instantiates it.
+  target_compile_options(${name} PRIVATE -Wno-array-bounds)
+endfunction()
+adit_bench_pcl_library(adit_bench_pcl_gicp pcl_gicp_odometry.cpp)
 adit_bench(adit_bench_lio SOURCES lio_bench.cpp DEPS adit_lio adit_sim adit_bench_pcl_gicp)
 if(ADIT_BUILD_GUI)
   include(AditGui)
@@ -32,11 +36,6 @@ endif()
 adit_bench(adit_bench_grid SOURCES grid_bench.cpp DEPS adit_grid adit_io_ros adit_io_files adit_test_sample_logs)
 adit_bench(adit_bench_amcl SOURCES amcl_bench.cpp DEPS adit_amcl adit_grid adit_io_ros adit_io_files adit_test_sample_logs)
 # PCL's two-step correction (VoxelGrid + ICP, then ICP / GICP / NDT) in its own library.
-add_library(adit_bench_pcl_two_step STATIC pcl_two_step.cpp)
-target_include_directories(adit_bench_pcl_two_step PUBLIC ${PROJECT_SOURCE_DIR})
-target_include_directories(adit_bench_pcl_two_step SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-target_link_libraries(adit_bench_pcl_two_step PUBLIC Eigen3::Eigen PRIVATE pcl_common pcl_filters pcl_registration)
-adit_warnings(adit_bench_pcl_two_step)
-target_compile_options(adit_bench_pcl_two_step PRIVATE -Wno-array-bounds)
+adit_bench_pcl_library(adit_bench_pcl_two_step pcl_two_step.cpp)
 adit_bench(adit_bench_correct SOURCES correct_bench.cpp
   DEPS adit_correct adit_io_ros adit_io_pcl adit_io_files adit_test_sample_logs adit_bench_pcl_two_step)

@@ -40,6 +40,14 @@ Eigen::Matrix4f align(pcl::Registration<Point, Point>& reg, const Cloud::Ptr& sc
   return reg.hasConverged() && T.allFinite() ? T : guess;
 }
 
+// ICP and GICP: correspondences within `distance`, 30 iterations.
+pcl::Registration<Point, Point>& configured(pcl::Registration<Point, Point>& reg, double distance) {
+  reg.setMaxCorrespondenceDistance(distance);
+  reg.setMaximumIterations(30);
+  reg.setTransformationEpsilon(1e-6);
+  return reg;
+}
+
 }  // namespace
 
 PclTwoStep::PclTwoStep(const std::vector<Eigen::Vector3f>& map, PclFine fine) : impl_(std::make_unique<Impl>()) {
@@ -62,27 +70,19 @@ Eigen::Isometry3d PclTwoStep::correct(const std::vector<Eigen::Vector3d>& scan,
   crop.filter(*local);
 
   pcl::IterativeClosestPoint<Point, Point> coarse;
-  coarse.setMaxCorrespondenceDistance(2.0);
-  coarse.setMaximumIterations(30);
-  coarse.setTransformationEpsilon(1e-6);
-  Eigen::Matrix4f T = align(coarse, voxel(raw, 1.0f), voxel(local, 1.0f), prediction.matrix().cast<float>());
+  Eigen::Matrix4f T =
+      align(configured(coarse, 2.0), voxel(raw, 1.0f), voxel(local, 1.0f), prediction.matrix().cast<float>());
 
   const Cloud::Ptr scanFine = voxel(raw, 0.3f), mapFine = voxel(local, 0.3f);
   switch (impl_->fine) {
     case PclFine::Icp: {
       pcl::IterativeClosestPoint<Point, Point> icp;
-      icp.setMaxCorrespondenceDistance(1.0);
-      icp.setMaximumIterations(30);
-      icp.setTransformationEpsilon(1e-6);
-      T = align(icp, scanFine, mapFine, T);
+      T = align(configured(icp, 1.0), scanFine, mapFine, T);
       break;
     }
     case PclFine::Gicp: {
       pcl::GeneralizedIterativeClosestPoint<Point, Point> gicp;
-      gicp.setMaxCorrespondenceDistance(1.0);
-      gicp.setMaximumIterations(30);
-      gicp.setTransformationEpsilon(1e-6);
-      T = align(gicp, scanFine, mapFine, T);
+      T = align(configured(gicp, 1.0), scanFine, mapFine, T);
       break;
     }
     case PclFine::Ndt: {

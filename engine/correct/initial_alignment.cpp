@@ -27,7 +27,7 @@ std::string extentOf(const MapIndex& map) {
          fmt(", z %.1f..%.1f m", s.min.z(), s.max.z());
 }
 
-// Share of the sample within half the coarse correspondence distance of a coarse plane.
+// Share of the sample within maxDistance of a coarse plane (a quick test of a candidate).
 double scoreOf(const MapIndex& map, const std::vector<Eigen::Vector3d>& sample, const core::Pose3& T,
                double maxDistance) {
   std::size_t hits = 0;
@@ -57,7 +57,7 @@ core::Pose3 poseAt(const Eigen::Vector3d& t, double yaw, const Eigen::Matrix3d& 
 std::vector<Candidate> scoreCandidates(const MapIndex& map, const std::vector<Eigen::Vector3d>& sample,
                                        const Eigen::Matrix3d& level, const SearchParams& s,
                                        const Eigen::Vector2d* centre, double radius) {
-  const double maxDistance = 0.5 * std::max(0.2, 0.5 * s.spacing);
+  const double maxDistance = 0.5 * std::max(0.2, 0.5 * s.spacing);  // a candidate is up to spacing / 2 off
   std::vector<Candidate> out;
   const int stride = std::max(1, static_cast<int>(std::lround(s.spacing / MapIndex::kColumnSize)));
   for (const auto& c : map.columns()) {

@@ -5,7 +5,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io)
-find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs video)
 find_package(Threads REQUIRED)
 
 # ROS1 bag storage. Its pkg-config file is broken and its CMake config drags in ROS 2

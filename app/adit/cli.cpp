@@ -20,6 +20,7 @@ int runCli(int argc, const char* const* argv, Streams io) {
   addGridCommand(app, io);
   addMapcheckCommand(app, io);
   addLocalizeCommand(app, io);
+  addMergeCommand(app, io);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version

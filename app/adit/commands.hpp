@@ -25,6 +25,7 @@ void addSlamCommand(CLI::App& app, Streams io);
 void addGridCommand(CLI::App& app, Streams io);
 void addMapcheckCommand(CLI::App& app, Streams io);
 void addLocalizeCommand(CLI::App& app, Streams io);
+void addMergeCommand(CLI::App& app, Streams io);
 
 /// Parses and runs. Exit codes: 0 ok, 1 bad input, 2 usage error.
 int runCli(int argc, const char* const* argv, Streams io);

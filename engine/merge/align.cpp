@@ -1,0 +1,172 @@
+#include "engine/merge/align.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/video/tracking.hpp>
+
+#include "engine/core/error.hpp"
+#include "engine/merge/regrid.hpp"
+
+namespace adit::merge {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Images {
+  cv::Mat wallsA, wallsB, knownB;  // CV_32F 0/1, CV_32F 0/1, CV_8U 0/255 on the window at the finest cell
+};
+
+cv::Mat wallImage(const core::GridMap& m, const CellClassifier& cls) {
+  cv::Mat img(m.height, m.width, CV_32F);
+  for (int y = 0; y < m.height; ++y) {
+    auto* row = img.ptr<float>(y);
+    for (int x = 0; x < m.width; ++x) row[x] = cls(m.at(x, y)) == CellState::Occupied ? 1.0f : 0.0f;
+  }
+  return img;
+}
+
+cv::Mat knownImage(const core::GridMap& m, const CellClassifier& cls) {
+  cv::Mat img(m.height, m.width, CV_8U);
+  for (int y = 0; y < m.height; ++y) {
+    auto* row = img.ptr<std::uint8_t>(y);
+    for (int x = 0; x < m.width; ++x) row[x] = cls(m.at(x, y)) != CellState::Unknown ? 255 : 0;
+  }
+  return img;
+}
+
+cv::Mat blurred(const cv::Mat& img, double sigmaPx) {
+  if (sigmaPx < 0.3) return img.clone();
+  const int k = 2 * static_cast<int>(std::ceil(3 * sigmaPx)) + 1;
+  cv::Mat out;
+  cv::GaussianBlur(img, out, cv::Size(k, k), sigmaPx, sigmaPx, cv::BORDER_CONSTANT);
+  return out;
+}
+
+cv::Mat shrink(const cv::Mat& img, int factor) {
+  if (factor == 1) return img;
+  cv::Mat out;
+  cv::resize(img, out, cv::Size(img.cols / factor, img.rows / factor), 0, 0, cv::INTER_AREA);
+  return out;
+}
+
+// Metric window warp (u_B = R u_A + t) <-> ECC's pixel warp at cell r (pixel centres at (i + 0.5) r).
+cv::Mat toPixels(double yaw, double tx, double ty, double r) {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  cv::Mat w = (cv::Mat_<float>(2, 3) << c, -s, tx / r + 0.5 * (c - s) - 0.5, s, c, ty / r + 0.5 * (s + c) - 0.5);
+  return w;
+}
+
+void toMetric(const cv::Mat& w, double r, double& yaw, double& tx, double& ty) {
+  const double c = w.at<float>(0, 0), s = w.at<float>(1, 0);
+  yaw = std::atan2(s, c);
+  const double cn = std::cos(yaw), sn = std::sin(yaw);
+  tx = r * (w.at<float>(0, 2) - 0.5 * (cn - sn) + 0.5);
+  ty = r * (w.at<float>(1, 2) - 0.5 * (sn + cn) + 0.5);
+}
+
+double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+}  // namespace
+
+Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::Pose2& initial, const AlignParams& p,
+                    const CellClassifier& cls, const std::string& aName, const std::string& bName) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Alignment out;
+  out.initial = out.a_from_b = initial;
+  std::size_t walls = 0;
+  for (auto v : b.cells) walls += cls(v) == CellState::Occupied;
+  if (walls < static_cast<std::size_t>(p.min_wall_cells))
+    throw core::Error(bName, "", "has " + std::to_string(walls) + " occupied cells, fewer than the " +
+                                     std::to_string(p.min_wall_cells) + " an alignment needs (no walls to align on)");
+
+  // The window: B's known cells where the guess puts them, plus the margin, inside A.
+  double bx0, by0, bx1, by1;
+  if (!knownBounds(b, initial, cls, bx0, by0, bx1, by1))
+    throw core::Error(bName, "", "has no known cells (nothing observed)");
+  const double ax0 = a.origin.x, ay0 = a.origin.y, ax1 = ax0 + a.width * a.resolution,
+               ay1 = ay0 + a.height * a.resolution;
+  if (bx0 >= ax1 || bx1 <= ax0 || by0 >= ay1 || by1 <= ay0) {
+    char why[256];
+    std::snprintf(why, sizeof why,
+                  "the update map placed by the initial guess (x %.1f..%.1f, y %.1f..%.1f m) lies entirely outside "
+                  "this map (x %.1f..%.1f, y %.1f..%.1f m): nothing to align on",
+                  bx0, bx1, by0, by1, ax0, ax1, ay0, ay1);
+    throw core::Error(aName, "", why);
+  }
+  const double rf = std::max(p.finest_cell, a.resolution);
+  const int levels = 1 + std::max(0, static_cast<int>(std::lround(std::log2(std::max(1.0, p.coarsest_cell / rf)))));
+  const int top = 1 << (levels - 1);
+  Frame win;
+  win.resolution = rf;
+  win.x0 = std::max(ax0, bx0 - p.margin);
+  win.y0 = std::max(ay0, by0 - p.margin);
+  const double wx1 = std::min(ax1, bx1 + p.margin), wy1 = std::min(ay1, by1 + p.margin);
+  win.width = std::max(top, (static_cast<int>(std::ceil((wx1 - win.x0) / rf)) + top - 1) / top * top);
+  win.height = std::max(top, (static_cast<int>(std::ceil((wy1 - win.y0) / rf)) + top - 1) / top * top);
+
+  Images im;
+  im.wallsA = wallImage(resample(a, core::Pose2(), win, cls), cls);
+  const core::GridMap bw = resample(b, initial, win, cls);
+  im.wallsB = wallImage(bw, cls);
+  im.knownB = knownImage(bw, cls);
+
+  double yaw = 0, tx = 0, ty = 0;  // metric window warp, identity = the guess
+  for (int l = levels - 1; l >= 0; --l) {
+    const int f = 1 << l;
+    const double r = rf * f;
+    const double frac = levels > 1 ? static_cast<double>(l) / (levels - 1) : 0.0;
+    const double sigma = p.blur_sigma * std::pow(p.coarse_blur_sigma / p.blur_sigma, frac);
+    const cv::Mat tA = blurred(shrink(im.wallsA, f), sigma / r);
+    const cv::Mat iB = blurred(shrink(im.wallsB, f), sigma / r);
+    cv::Mat mask = shrink(im.knownB, f) >= 128;
+    cv::Mat warp = toPixels(yaw, tx, ty, r);
+    double rho = 0;
+    try {
+      rho = cv::findTransformECC(tA, iB, warp, cv::MOTION_EUCLIDEAN,
+                                 cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, p.iterations,
+                                                  p.epsilon),
+                                 mask, 1);
+    } catch (const cv::Exception& e) {
+      out.refused = true;
+      char why[200];
+      std::snprintf(why, sizeof why, "the correlation search did not converge at the %.2f m level (%s)", r,
+                    e.err.c_str());
+      out.reason = why;
+      break;
+    }
+    toMetric(warp, r, yaw, tx, ty);
+    out.levels.push_back({r, rho});
+    out.correlation = rho;
+  }
+  if (!out.refused) {
+    // u_B = R u_A + t in window coordinates; B placed by the guess -> A is its inverse.
+    const core::Pose2 W(tx, ty, yaw), X0(win.x0, win.y0, 0);
+    out.a_from_b = X0 * W.inverse() * X0.inverse() * initial;
+  }
+  const Eigen::Vector2d centre(0.5 * (bx0 + bx1), 0.5 * (by0 + by1));  // placed by the guess
+  const Eigen::Vector2d moved = out.a_from_b * (initial.inverse() * centre);
+  out.shift = (moved - centre).norm();
+  out.turn_deg = wrap(out.a_from_b.yaw - initial.yaw) * 180 / kPi;
+  if (!out.refused && out.correlation < p.min_correlation) {
+    out.refused = true;
+    char why[200];
+    std::snprintf(why, sizeof why, "the wall correlation %.3f is below the %.3f required (the maps do not match here)",
+                  out.correlation, p.min_correlation);
+    out.reason = why;
+  } else if (!out.refused && (out.shift > p.max_correction || std::abs(out.turn_deg) > p.max_correction_deg)) {
+    out.refused = true;
+    char why[240];
+    std::snprintf(why, sizeof why,
+                  "the best match moved B %.2f m and %.2f deg from the initial guess, more than the %.2f m / %.1f deg "
+                  "allowed (a look-alike place, not a correction of the localization)",
+                  out.shift, out.turn_deg, p.max_correction, p.max_correction_deg);
+    out.reason = why;
+  }
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace adit::merge

@@ -1,0 +1,46 @@
+#pragma once
+// Registration of an update map B to the current map A (the paper's Algorithm 1): the
+// transform A_from_B that maximises the correlation of the two maps' Gaussian-blurred wall
+// images, found coarse to fine (an image pyramid from `coarsest_cell` down to
+// `finest_cell`, blur shrinking with it) by OpenCV's ECC (findTransformECC, Euclidean
+// motion), starting from the vehicle's localization at the start of the update drive.
+// Only the cells B knows take part, and only a window of A around where the guess puts B.
+//
+// The result is refused (refused = true, reason says why) when ECC does not converge, when
+// the final correlation is below min_correlation, or when it moved B farther from the guess
+// than max_correction / max_correction_deg (a localization is never that wrong; a pillar
+// layout repeats, so a far optimum is a look-alike, not the truth). The workstation then
+// offers manual alignment.
+
+#include <string>
+#include <vector>
+
+#include "engine/core/grid_map.hpp"
+#include "engine/merge/cell_class.hpp"
+#include "engine/merge/merge_params.hpp"
+
+namespace adit::merge {
+
+struct AlignLevel {
+  double cell = 0;         ///< [m]
+  double correlation = 0;  ///< ECC correlation reached at this level
+};
+
+struct Alignment {
+  core::Pose2 initial;      ///< the guess A_from_B
+  core::Pose2 a_from_b;     ///< the result (the guess when ECC failed)
+  double correlation = 0;   ///< at the finest level
+  double shift = 0;         ///< [m] how far the result moved B's centre from the guess
+  double turn_deg = 0;      ///< how far it turned B from the guess
+  std::vector<AlignLevel> levels;
+  bool refused = false;
+  std::string reason;       ///< why it was refused ("" if not)
+  double seconds = 0;
+};
+
+/// Throws core::Error naming `bName` when B has fewer than min_wall_cells occupied cells, and
+/// naming `aName` when the guess puts B's known cells entirely outside A.
+Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::Pose2& initial, const AlignParams& p,
+                    const CellClassifier& cls, const std::string& aName = "A", const std::string& bName = "B");
+
+}  // namespace adit::merge

@@ -114,32 +114,47 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
   im.knownB = knownImage(bw, cls);
 
   double yaw = 0, tx = 0, ty = 0;  // metric window warp, identity = the guess
+  // Rotation about B's centre in window coordinates: u_B = R (u_A - c) + c.
+  const double cx = 0.5 * (bx0 + bx1) - win.x0, cy = 0.5 * (by0 + by1) - win.y0;
+  const cv::TermCriteria stop(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, p.iterations, p.epsilon);
   for (int l = levels - 1; l >= 0; --l) {
+    const auto tl = std::chrono::steady_clock::now();
     const int f = 1 << l;
     const double r = rf * f;
     const double frac = levels > 1 ? static_cast<double>(l) / (levels - 1) : 0.0;
     const double sigma = p.blur_sigma * std::pow(p.coarse_blur_sigma / p.blur_sigma, frac);
     const cv::Mat tA = blurred(shrink(im.wallsA, f), sigma / r);
     const cv::Mat iB = blurred(shrink(im.wallsB, f), sigma / r);
-    cv::Mat mask = shrink(im.knownB, f) >= 128;
-    cv::Mat warp = toPixels(yaw, tx, ty, r);
-    double rho = 0;
-    try {
-      rho = cv::findTransformECC(tA, iB, warp, cv::MOTION_EUCLIDEAN,
-                                 cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, p.iterations,
-                                                  p.epsilon),
-                                 mask, 1);
-    } catch (const cv::Exception& e) {
+    const cv::Mat mask = shrink(im.knownB, f) >= 128;
+    std::vector<double> starts = {0.0};
+    if (l == levels - 1 && p.yaw_step_deg > 0)
+      for (double d = p.yaw_step_deg; d <= p.max_correction_deg + 1e-9; d += p.yaw_step_deg)
+        starts.insert(starts.end(), {d * kPi / 180, -d * kPi / 180});
+    double bestRho = -2;
+    cv::Mat best;
+    std::string failure;
+    for (double y0 : starts) {
+      const double c = std::cos(yaw + y0), s = std::sin(yaw + y0);
+      cv::Mat warp = y0 == 0 ? toPixels(yaw, tx, ty, r)
+                             : toPixels(yaw + y0, cx - (c * cx - s * cy), cy - (s * cx + c * cy), r);
+      try {
+        const double rho = cv::findTransformECC(tA, iB, warp, cv::MOTION_EUCLIDEAN, stop, mask, 1);
+        if (rho > bestRho) bestRho = rho, best = warp;
+      } catch (const cv::Exception& e) {
+        failure = e.err;
+      }
+    }
+    if (best.empty()) {
       out.refused = true;
-      char why[200];
+      char why[300];
       std::snprintf(why, sizeof why, "the correlation search did not converge at the %.2f m level (%s)", r,
-                    e.err.c_str());
+                    failure.c_str());
       out.reason = why;
       break;
     }
-    toMetric(warp, r, yaw, tx, ty);
-    out.levels.push_back({r, rho});
-    out.correlation = rho;
+    toMetric(best, r, yaw, tx, ty);
+    out.levels.push_back({r, bestRho, std::chrono::duration<double>(std::chrono::steady_clock::now() - tl).count()});
+    out.correlation = bestRho;
   }
   if (!out.refused) {
     // u_B = R u_A + t in window coordinates; B placed by the guess -> A is its inverse.

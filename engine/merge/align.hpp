@@ -5,6 +5,9 @@
 // `finest_cell`, blur shrinking with it) by OpenCV's ECC (findTransformECC, Euclidean
 // motion), starting from the vehicle's localization at the start of the update drive.
 // Only the cells B knows take part, and only a window of A around where the guess puts B.
+// ECC's basin is a few blur widths, so the coarsest level first tries the guess turned by
+// multiples of `yaw_step_deg` within +- max_correction_deg (about B's centre) and continues
+// from the best of them.
 //
 // The result is refused (refused = true, reason says why) when ECC does not converge, when
 // the final correlation is below min_correlation, or when it moved B farther from the guess
@@ -24,6 +27,7 @@ namespace adit::merge {
 struct AlignLevel {
   double cell = 0;         ///< [m]
   double correlation = 0;  ///< ECC correlation reached at this level
+  double seconds = 0;
 };
 
 struct Alignment {

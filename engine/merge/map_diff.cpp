@@ -81,10 +81,20 @@ MapDiff diffMaps(const core::GridMap& a, const core::GridMap& b, const DiffParam
   }
   for (const auto& r : d.regions) d.changed_area += r.area;
 
-  // Agreement on the overlap outside the regions and their margin.
-  cv::Mat excluded = kept;
+  // Agreement on the overlap outside the change: a blast opens new ground where A knew rock
+  // (A unknown, B free); what A knew next to that (the old face) may differ. Everything
+  // else both maps know must agree; a misaligned B also opens "new ground", but puts its
+  // walls into A's free space far from it, which counts.
+  cv::Mat newGround = cv::Mat::zeros(h, w, CV_8U);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (kept.at<std::uint8_t>(y, x) && cls(a.at(x, y)) == CellState::Unknown &&
+          cls(b.at(x, y)) == CellState::Free)
+        newGround.at<std::uint8_t>(y, x) = 255;
+  cv::Mat excluded = newGround;
   const int m = static_cast<int>(std::ceil(p.omega_margin / res));
-  if (m > 0) cv::dilate(kept, excluded, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * m + 1, 2 * m + 1)));
+  if (m > 0)
+    cv::dilate(newGround, excluded, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * m + 1, 2 * m + 1)));
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       if (excluded.at<std::uint8_t>(y, x)) continue;
@@ -92,6 +102,31 @@ MapDiff diffMaps(const core::GridMap& a, const core::GridMap& b, const DiffParam
       if (sa == CellState::Unknown || sb == CellState::Unknown) continue;
       (sa == sb ? d.overlap_agree : d.overlap_disagree)++;
     }
+  // The same index on the wall cells (either map occupied), a wall agreeing with a wall of the
+  // other map within wall_tolerance cells: free cells dominate the plain omega of a
+  // room-and-pillar map (0.99 even 1 m off), the walls do not.
+  cv::Mat occA = cv::Mat::zeros(h, w, CV_8U), occB = cv::Mat::zeros(h, w, CV_8U);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      occA.at<std::uint8_t>(y, x) = cls(a.at(x, y)) == CellState::Occupied ? 255 : 0;
+      occB.at<std::uint8_t>(y, x) = cls(b.at(x, y)) == CellState::Occupied ? 255 : 0;
+    }
+  cv::Mat nearA = occA, nearB = occB;
+  if (p.wall_tolerance > 0) {
+    const cv::Mat kt = cv::Mat::ones(2 * p.wall_tolerance + 1, 2 * p.wall_tolerance + 1, CV_8U);
+    cv::dilate(occA, nearA, kt);
+    cv::dilate(occB, nearB, kt);
+  }
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (excluded.at<std::uint8_t>(y, x)) continue;
+      const CellState sa = cls(a.at(x, y)), sb = cls(b.at(x, y));
+      if (sa == CellState::Unknown || sb == CellState::Unknown) continue;
+      if (sb == CellState::Occupied) (nearA.at<std::uint8_t>(y, x) ? d.wall_agree : d.wall_disagree)++;
+      if (sa == CellState::Occupied) (nearB.at<std::uint8_t>(y, x) ? d.wall_agree : d.wall_disagree)++;
+    }
+  const std::size_t wv = d.wall_agree + d.wall_disagree;
+  d.wall_omega = wv ? static_cast<double>(d.wall_agree) / static_cast<double>(wv) : 0.0;
   const std::size_t ov = d.overlap_agree + d.overlap_disagree;
   d.overlap_omega = ov ? static_cast<double>(d.overlap_agree) / static_cast<double>(ov) : 0.0;
   d.region_mask.assign(static_cast<std::size_t>(w) * h, 0);

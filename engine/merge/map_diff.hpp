@@ -5,10 +5,15 @@
 // cell off, speckle) are noise, not a region: a region is grown from the parts of the
 // change that survive a morphological opening, and kept when it covers min_area. Each
 // region is reported as its outline polygon (cell centres, world metres), its area, its
-// bounding box and what changed in it. On the overlap of A and B outside the regions (and
-// omega_margin around them) the Birk-Carpin acceptance index omega = agree / (agree +
+// bounding box and what changed in it. On the cells both maps know, except those within
+// omega_margin of a region's new ground (A unknown, B free: what a blast opens, next to
+// which the old face changes), the Birk-Carpin acceptance index omega = agree / (agree +
 // disagree) says whether the alignment is good: a low omega there is a bad alignment, not
-// a blast.
+// a blast (a misaligned B puts walls into A's free space, away from any new ground).
+// Free cells dominate that index on room-and-pillar maps (0.998 aligned, still 0.99 one
+// metre off), so the same index is also taken on the wall cells only (a cell either map
+// has occupied; it agrees when the other map has a wall within wall_tolerance cells):
+// wall_omega, which is what refuses a bad alignment.
 
 #include <vector>
 
@@ -32,6 +37,8 @@ struct MapDiff {
   std::size_t changed_cells = 0;  ///< before the noise filter
   std::size_t overlap_agree = 0, overlap_disagree = 0;
   double overlap_omega = 0;       ///< 0 when there is no overlap
+  std::size_t wall_agree = 0, wall_disagree = 0;
+  double wall_omega = 0;          ///< omega on the wall cells, with wall_tolerance (0 without walls)
   std::vector<std::uint8_t> region_mask;  ///< 1 for cells in a region, row-major on the maps' frame
 };
 

@@ -49,13 +49,13 @@ MergeResult MapMerger::merge(const core::GridMap& a, const core::GridMap& b, con
   if (r.diff.overlap_agree + r.diff.overlap_disagree == 0) {
     r.refused = true;
     r.reason = "A and B share no known cells outside the change: nothing confirms the alignment";
-  } else if (r.diff.overlap_omega < p_.align.min_overlap_omega) {
+  } else if (r.diff.wall_omega < p_.align.min_wall_omega) {
     r.refused = true;
-    char why[240];
+    char why[300];
     std::snprintf(why, sizeof why,
-                  "A and B agree on only %.3f of their overlap outside the change (omega; %.3f required): a bad "
-                  "alignment, not a blast",
-                  r.diff.overlap_omega, p_.align.min_overlap_omega);
+                  "A's and B's walls agree on only %.3f of their overlap outside the change (wall omega; %.3f "
+                  "required; omega of all cells %.4f): a bad alignment, not a blast",
+                  r.diff.wall_omega, p_.align.min_wall_omega, r.diff.overlap_omega);
     r.reason = why;
   }
   if (r.refused) r.c = core::GridMap();

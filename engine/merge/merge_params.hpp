@@ -14,13 +14,14 @@ struct AlignParams {
   double coarse_blur_sigma = 0.6;   ///< [m] blur at the coarsest level (interpolated in between)
   double coarsest_cell = 0.4;       ///< [m] cell size of the coarsest pyramid level
   double finest_cell = 0.05;        ///< [m] cell size of the finest level (never finer than A's cells)
-  int iterations = 50;              ///< ECC iterations per level
+  int iterations = 30;              ///< ECC iterations per level
+  double yaw_step_deg = 2.5;        ///< turns of the guess tried at the coarsest level (0: the guess only)
   double epsilon = 1e-5;            ///< ECC stop: change of the warp below this
   double margin = 4.0;              ///< [m] of A around B's placed footprint that is searched
   double min_correlation = 0.45;    ///< refuse below this ECC correlation at the finest level
   double max_correction = 3.0;      ///< [m] refuse a result farther than this from the initial guess
   double max_correction_deg = 10;   ///< refuse a result turned more than this from the initial guess
-  double min_overlap_omega = 0.85;  ///< refuse when A and B agree less than this outside the change
+  double min_wall_omega = 0.7;      ///< refuse when A's and B's walls agree less than this outside the change
   int min_wall_cells = 50;          ///< B needs at least this many occupied cells to be aligned
 
   template <class V>
@@ -30,12 +31,13 @@ struct AlignParams {
     v.field("coarsest_cell", coarsest_cell, {"m", "cell of the coarsest pyramid level", 0.01, 5});
     v.field("finest_cell", finest_cell, {"m", "cell of the finest pyramid level", 0.005, 5});
     v.field("iterations", iterations, {"", "ECC iterations per level", 1, 1000});
+    v.field("yaw_step_deg", yaw_step_deg, {"deg", "turns of the guess tried at the coarsest level", 0, 90});
     v.field("epsilon", epsilon, {"", "ECC convergence threshold", 1e-10, 1e-1});
     v.field("margin", margin, {"m", "search margin around B's footprint", 0.5, 100});
     v.field("min_correlation", min_correlation, {"", "refuse below this correlation", 0, 1});
     v.field("max_correction", max_correction, {"m", "largest accepted shift from the initial guess", 0.01, 1000});
     v.field("max_correction_deg", max_correction_deg, {"deg", "largest accepted turn from the initial guess", 0.01, 180});
-    v.field("min_overlap_omega", min_overlap_omega, {"", "refuse below this agreement outside the change", 0, 1});
+    v.field("min_wall_omega", min_wall_omega, {"", "refuse below this wall agreement outside the change", 0, 1});
     v.field("min_wall_cells", min_wall_cells, {"", "occupied cells B needs", 1, 1e9});
   }
 };
@@ -65,13 +67,15 @@ struct CellParams {
 struct DiffParams {
   int open_size = 5;         ///< [cells] changes thinner than this (wall noise) are not a change region
   double min_area = 0.5;     ///< [m^2] smallest change region reported
-  double omega_margin = 0.5; ///< [m] around the change regions left out of the overlap's omega
+  double omega_margin = 0.5;  ///< [m] around a change's new ground left out of the overlap's omega
+  int wall_tolerance = 2;     ///< [cells] a wall agrees with a wall of the other map this close
 
   template <class V>
   void visit(V& v) {
     v.field("open_size", open_size, {"cells", "thinner changes are noise", 1, 101});
     v.field("min_area", min_area, {"m^2", "smallest change region", 0, 1e6});
-    v.field("omega_margin", omega_margin, {"m", "margin around changes left out of omega", 0, 50});
+    v.field("omega_margin", omega_margin, {"m", "margin around new ground left out of omega", 0, 50});
+    v.field("wall_tolerance", wall_tolerance, {"cells", "walls this close agree (wall omega)", 0, 20});
   }
 };
 

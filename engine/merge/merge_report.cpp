@@ -64,7 +64,7 @@ std::string mergeJson(const MergeReport& r) {
   j["refused"] = m.refused;
   j["reason"] = m.reason;
   json levels = json::array();
-  for (const auto& l : al.levels) levels.push_back({{"cell_m", l.cell}, {"correlation", r6(l.correlation)}});
+  for (const auto& l : al.levels) levels.push_back({{"cell_m", l.cell}, {"correlation", r6(l.correlation)}, {"seconds", r6(l.seconds)}});
   j["alignment"] = {{"method", "ECC (Euclidean) on Gaussian-blurred wall images, coarse to fine"},
                     {"initial", poseJson(al.initial)},
                     {"transform", poseJson(al.a_from_b)},
@@ -93,7 +93,11 @@ std::string mergeJson(const MergeReport& r) {
     j["overlap"] = {{"omega", r6(m.diff.overlap_omega)},
                     {"agree", m.diff.overlap_agree},
                     {"disagree", m.diff.overlap_disagree},
-                    {"min_omega", r.params.align.min_overlap_omega},
+                    {"wall_omega", r6(m.diff.wall_omega)},
+                    {"wall_agree", m.diff.wall_agree},
+                    {"wall_disagree", m.diff.wall_disagree},
+                    {"min_wall_omega", r.params.align.min_wall_omega},
+                    {"wall_tolerance_cells", r.params.diff.wall_tolerance},
                     {"margin_m", r.params.diff.omega_margin}};
     j["clean"] = {{"closed_cells", m.clean.closed},
                   {"dropped_cells", m.clean.dropped},
@@ -137,9 +141,10 @@ std::string mergeSummary(const MergeReport& r) {
   for (const auto& n : m.notes) s += "note: " + n + "\n";
   if (m.refused) return s + "refused: " + m.reason + "\n";
   std::snprintf(line, sizeof line,
-                "merged: %zu change region(s), %.1f m^2 changed; omega %.4f on the overlap outside the change; "
-                "%zu cells replaced, %zu added, %zu kept from the base\n",
-                m.diff.regions.size(), m.diff.changed_area, m.diff.overlap_omega, m.merge.replaced, m.merge.added,
+                "merged: %zu change region(s), %.1f m^2 changed; on the overlap outside the change omega %.4f, "
+                "wall omega %.3f; %zu cells replaced, %zu added, %zu kept from the base\n",
+                m.diff.regions.size(), m.diff.changed_area, m.diff.overlap_omega, m.diff.wall_omega, m.merge.replaced,
+                m.merge.added,
                 m.merge.kept);
   s += line;
   if (r.truth) {

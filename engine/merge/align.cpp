@@ -16,7 +16,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 struct Images {
-  cv::Mat wallsA, wallsB, knownB;  // CV_32F 0/1, CV_32F 0/1, CV_8U 0/255 on the window at the finest cell
+  cv::Mat wallsA, wallsB, knownA, knownB;  // CV_32F 0/1 walls, CV_8U 0/255 known, on the window at the finest cell
 };
 
 cv::Mat wallImage(const core::GridMap& m, const CellClassifier& cls) {
@@ -82,7 +82,7 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
     throw core::Error(bName, "", "has " + std::to_string(walls) + " occupied cells, fewer than the " +
                                      std::to_string(p.min_wall_cells) + " an alignment needs (no walls to align on)");
 
-  // The window: B's known cells where the guess puts them, plus the margin, inside A.
+  // The window: B's known cells where the guess puts them, plus the margin.
   double bx0, by0, bx1, by1;
   if (!knownBounds(b, initial, cls, bx0, by0, bx1, by1))
     throw core::Error(bName, "", "has no known cells (nothing observed)");
@@ -101,14 +101,18 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
   const int top = 1 << (levels - 1);
   Frame win;
   win.resolution = rf;
-  win.x0 = std::max(ax0, bx0 - p.margin);
-  win.y0 = std::max(ay0, by0 - p.margin);
-  const double wx1 = std::min(ax1, bx1 + p.margin), wy1 = std::min(ay1, by1 + p.margin);
+  // All of B's placed footprint (its part outside A counts against the overlap), and of A
+  // only what lies within the margin of it.
+  win.x0 = bx0 - p.margin;
+  win.y0 = by0 - p.margin;
+  const double wx1 = bx1 + p.margin, wy1 = by1 + p.margin;
   win.width = std::max(top, (static_cast<int>(std::ceil((wx1 - win.x0) / rf)) + top - 1) / top * top);
   win.height = std::max(top, (static_cast<int>(std::ceil((wy1 - win.y0) / rf)) + top - 1) / top * top);
 
   Images im;
-  im.wallsA = wallImage(resample(a, core::Pose2(), win, cls), cls);
+  const core::GridMap aw = resample(a, core::Pose2(), win, cls);
+  im.wallsA = wallImage(aw, cls);
+  im.knownA = knownImage(aw, cls);
   const core::GridMap bw = resample(b, initial, win, cls);
   im.wallsB = wallImage(bw, cls);
   im.knownB = knownImage(bw, cls);
@@ -125,7 +129,20 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
     const double sigma = p.blur_sigma * std::pow(p.coarse_blur_sigma / p.blur_sigma, frac);
     const cv::Mat tA = blurred(shrink(im.wallsA, f), sigma / r);
     const cv::Mat iB = blurred(shrink(im.wallsB, f), sigma / r);
-    const cv::Mat mask = shrink(im.knownB, f) >= 128;
+    // What B observed, grown by two blur widths: B's walls sit on the edge of its known
+    // cells (rock behind them is unknown), and their blurred profile must be inside.
+    cv::Mat maskB = shrink(im.knownB, f) >= 128;
+    const int grow = 1 + static_cast<int>(std::ceil(2 * sigma / r));
+    const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * grow + 1, 2 * grow + 1));
+    cv::dilate(maskB, maskB, disc);
+    // ... and only where A knows the ground too (grown the same): the new ground of the update
+    // (rock in A) does not correlate with anything and would make ECC oscillate. A's known
+    // cells are brought into B's window coordinates with the estimate so far.
+    cv::Mat knownA = shrink(im.knownA, f) >= 128, knownAinB;
+    cv::dilate(knownA, knownA, disc);
+    cv::warpAffine(knownA, knownAinB, toPixels(yaw, tx, ty, r), maskB.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT,
+                   0);
+    const cv::Mat mask = maskB & knownAinB;
     std::vector<double> starts = {0.0};
     if (l == levels - 1 && p.yaw_step_deg > 0)
       for (double d = p.yaw_step_deg; d <= p.max_correction_deg + 1e-9; d += p.yaw_step_deg)
@@ -153,6 +170,12 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
       break;
     }
     toMetric(best, r, yaw, tx, ty);
+    if (l == 0) {  // how much of what B observed A knows, at the result
+      cv::Mat knownAinBNow;
+      cv::warpAffine(knownA, knownAinBNow, best, mask.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, 0);
+      const int grownB = cv::countNonZero(maskB);
+      out.overlap = grownB ? static_cast<double>(cv::countNonZero(maskB & knownAinBNow)) / grownB : 0.0;
+    }
     out.levels.push_back({r, bestRho, std::chrono::duration<double>(std::chrono::steady_clock::now() - tl).count()});
     out.correlation = bestRho;
   }
@@ -170,6 +193,14 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
     char why[200];
     std::snprintf(why, sizeof why, "the wall correlation %.3f is below the %.3f required (the maps do not match here)",
                   out.correlation, p.min_correlation);
+    out.reason = why;
+  } else if (!out.refused && out.overlap < p.min_overlap) {
+    out.refused = true;
+    char why[240];
+    std::snprintf(why, sizeof why,
+                  "only %.0f%% of what B observed falls on ground A knows (%.0f%% required): B is not where the "
+                  "guess puts it",
+                  100 * out.overlap, 100 * p.min_overlap);
     out.reason = why;
   } else if (!out.refused && (out.shift > p.max_correction || std::abs(out.turn_deg) > p.max_correction_deg)) {
     out.refused = true;

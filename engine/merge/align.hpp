@@ -4,13 +4,17 @@
 // images, found coarse to fine (an image pyramid from `coarsest_cell` down to
 // `finest_cell`, blur shrinking with it) by OpenCV's ECC (findTransformECC, Euclidean
 // motion), starting from the vehicle's localization at the start of the update drive.
-// Only the cells B knows take part, and only a window of A around where the guess puts B.
+// Only the cells both maps know take part (grown by two blur widths, so that walls on the edge
+// of the known ground count; the update's new ground is rock in A and left out), and only a
+// window of A around where the guess puts B.
 // ECC's basin is a few blur widths, so the coarsest level first tries the guess turned by
 // multiples of `yaw_step_deg` within +- max_correction_deg (about B's centre) and continues
 // from the best of them.
 //
 // The result is refused (refused = true, reason says why) when ECC does not converge, when
-// the final correlation is below min_correlation, or when it moved B farther from the guess
+// the final correlation is below min_correlation, when less than min_overlap of what B
+// observed lies on ground A knows (the correlation only sees that part: a look-alike place
+// can score well on a small overlap), or when it moved B farther from the guess
 // than max_correction / max_correction_deg (a localization is never that wrong; a pillar
 // layout repeats, so a far optimum is a look-alike, not the truth). The workstation then
 // offers manual alignment.
@@ -36,6 +40,7 @@ struct Alignment {
   double correlation = 0;   ///< at the finest level
   double shift = 0;         ///< [m] how far the result moved B's centre from the guess
   double turn_deg = 0;      ///< how far it turned B from the guess
+  double overlap = 0;       ///< share of B's observed ground (grown) that A knows, at the result
   std::vector<AlignLevel> levels;
   bool refused = false;
   std::string reason;       ///< why it was refused ("" if not)

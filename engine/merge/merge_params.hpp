@@ -10,7 +10,7 @@
 namespace adit::merge {
 
 struct AlignParams {
-  double blur_sigma = 0.15;         ///< [m] Gaussian blur of the wall images at the finest level
+  double blur_sigma = 0.1;          ///< [m] Gaussian blur of the wall images at the finest level
   double coarse_blur_sigma = 0.6;   ///< [m] blur at the coarsest level (interpolated in between)
   double coarsest_cell = 0.4;       ///< [m] cell size of the coarsest pyramid level
   double finest_cell = 0.05;        ///< [m] cell size of the finest level (never finer than A's cells)
@@ -18,7 +18,8 @@ struct AlignParams {
   double yaw_step_deg = 2.5;        ///< turns of the guess tried at the coarsest level (0: the guess only)
   double epsilon = 1e-5;            ///< ECC stop: change of the warp below this
   double margin = 4.0;              ///< [m] of A around B's placed footprint that is searched
-  double min_correlation = 0.45;    ///< refuse below this ECC correlation at the finest level
+  double min_correlation = 0.6;     ///< refuse below this ECC correlation at the finest level
+  double min_overlap = 0.5;         ///< refuse when less of B's observed ground than this lies on A's known ground
   double max_correction = 3.0;      ///< [m] refuse a result farther than this from the initial guess
   double max_correction_deg = 10;   ///< refuse a result turned more than this from the initial guess
   double min_wall_omega = 0.7;      ///< refuse when A's and B's walls agree less than this outside the change
@@ -35,6 +36,7 @@ struct AlignParams {
     v.field("epsilon", epsilon, {"", "ECC convergence threshold", 1e-10, 1e-1});
     v.field("margin", margin, {"m", "search margin around B's footprint", 0.5, 100});
     v.field("min_correlation", min_correlation, {"", "refuse below this correlation", 0, 1});
+    v.field("min_overlap", min_overlap, {"", "share of B's ground A must know", 0, 1});
     v.field("max_correction", max_correction, {"m", "largest accepted shift from the initial guess", 0.01, 1000});
     v.field("max_correction_deg", max_correction_deg, {"deg", "largest accepted turn from the initial guess", 0.01, 180});
     v.field("min_wall_omega", min_wall_omega, {"", "refuse below this wall agreement outside the change", 0, 1});

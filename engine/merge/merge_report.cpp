@@ -70,6 +70,8 @@ std::string mergeJson(const MergeReport& r) {
                     {"transform", poseJson(al.a_from_b)},
                     {"correlation", r6(al.correlation)},
                     {"min_correlation", r.params.align.min_correlation},
+                    {"overlap", r6(al.overlap)},
+                    {"min_overlap", r.params.align.min_overlap},
                     {"shift_from_initial_m", r6(al.shift)},
                     {"turn_from_initial_deg", r6(al.turn_deg)},
                     {"levels", levels},

@@ -54,10 +54,10 @@ TEST(Align, RecoversTheTransformFromOneMetreAndFiveDegreesOff) {
     EXPECT_LT(angleDiffDeg(al.a_from_b.yaw, p.truth.yaw), 0.2) << e[0] << "," << e[1] << "," << e[2];
     EXPECT_GT(al.correlation, 0.6);
     if (std::getenv("ADIT_MERGE_VERBOSE")) {  // the figures of the merge note
-      std::printf("err %.1f %.1f %.1f: dx %.4f dy %.4f dyaw %.4f deg rho %.4f %.3f s [", e[0], e[1], e[2],
+      std::printf("err %.1f %.1f %.1f: dx %.4f dy %.4f dyaw %.4f deg rho %.4f overlap %.3f %.3f s [", e[0], e[1], e[2],
                   al.a_from_b.x - p.truth.x, al.a_from_b.y - p.truth.y,
                   std::atan2(std::sin(al.a_from_b.yaw - p.truth.yaw), std::cos(al.a_from_b.yaw - p.truth.yaw)) / kDeg,
-                  al.correlation, al.seconds);
+                  al.correlation, al.overlap, al.seconds);
       for (const auto& l : al.levels) std::printf(" %.2f:%.4f/%.3fs", l.cell, l.correlation, l.seconds);
       std::printf(" ]\n");
     }
@@ -70,8 +70,10 @@ TEST(Align, RefusesATenMetreErrorInsteadOfMergingALookAlike) {
   for (const auto& e : {Eigen::Vector3d(10, 0, 0), Eigen::Vector3d(0, 10, 0), Eigen::Vector3d(-7, 7, 5)}) {
     const core::Pose2 guess = p.truth * core::Pose2(e.x(), e.y(), e.z() * kDeg);
     const merge::Alignment al = merge::alignMaps(p.a, p.b, guess, merge::AlignParams{}, cls);
-    EXPECT_TRUE(al.refused) << e.transpose() << ": got " << al.a_from_b.x << "," << al.a_from_b.y
-                            << " correlation " << al.correlation;
+    EXPECT_TRUE(al.refused) << e.transpose() << ": got " << al.a_from_b.x - p.truth.x << ","
+                            << al.a_from_b.y - p.truth.y << " correlation " << al.correlation << " shift " << al.shift << " overlap " << al.overlap;
+    if (std::getenv("ADIT_MERGE_VERBOSE"))
+      std::printf("err %.1f %.1f %.1f: refused: %s\n", e.x(), e.y(), e.z(), al.reason.c_str());
     EXPECT_FALSE(al.reason.empty());
   }
 }

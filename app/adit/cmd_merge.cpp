@@ -99,8 +99,7 @@ void addMergeCommand(CLI::App& app, Streams io) {
       if (!restore->empty()) {
         if (!cur) throw core::Error(*out, "", "has no versions to restore");
         const merge::VersionInfo from = store.find(*restore);
-        v = store.add("restore", cur->id, store.loadMap(from),
-                      nlohmann::json({{"restored_from", from.id}}).dump());
+        v = store.add("restore", cur->id, store.loadMap(from), nlohmann::json({{"restored_from", from.id}}).dump());
       } else {
         const io::LoadedMap m = io::readGridMap(*remap);
         auto details = nlohmann::json::parse(inputJson(*remap, m.map));
@@ -146,8 +145,9 @@ void addMergeCommand(CLI::App& app, Streams io) {
       std::filesystem::create_directories(*out, ec);
       core::writeFileAtomic(*out + "/diff.json", merge::mergeJson(rep));
       io.out << merge::mergeSummary(rep);
-      throw core::Error(*update, "", "merge refused: " + r.reason + "; nothing was merged (" + *out +
-                                         "/diff.json has the details; align by hand and pass --initial)");
+      throw core::Error(*update, "",
+                        "merge refused: " + r.reason + "; nothing was merged (" + *out +
+                            "/diff.json has the details; align by hand and pass --initial)");
     }
     if (!truth->empty()) {
       rep.truth_name = *truth;
@@ -156,13 +156,13 @@ void addMergeCommand(CLI::App& app, Streams io) {
     std::string parent = cur ? cur->id : "";
     if (!cur) parent = store.add("base", "", a, inputJson(*base, a)).id;
     rep.parent = parent;
-    const merge::VersionInfo v = store.add("merge", parent, r.c, "{}", [&](const std::string& folder,
-                                                                        const merge::VersionInfo& info) {
-      rep.version = info.id;
-      io::writeGridMap(folder + "/update.yaml", b.map);
-      core::writeFileAtomic(folder + "/diff.json", merge::mergeJson(rep));
-      merge::renderChanges(folder + "/changes.png", r);
-    });
+    const merge::VersionInfo v =
+        store.add("merge", parent, r.c, "{}", [&](const std::string& folder, const merge::VersionInfo& info) {
+          rep.version = info.id;
+          io::writeGridMap(folder + "/update.yaml", b.map);
+          core::writeFileAtomic(folder + "/diff.json", merge::mergeJson(rep));
+          merge::renderChanges(folder + "/changes.png", r);
+        });
     store.publish();
     core::writeFileAtomic(*out + "/diff.json", core::readFile(v.folder + "/diff.json"));
     core::writeFileAtomic(*out + "/changes.png", core::readFile(v.folder + "/changes.png"));

@@ -79,8 +79,9 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
   std::size_t walls = 0;
   for (auto v : b.cells) walls += cls(v) == CellState::Occupied;
   if (walls < static_cast<std::size_t>(p.min_wall_cells))
-    throw core::Error(bName, "", "has " + std::to_string(walls) + " occupied cells, fewer than the " +
-                                     std::to_string(p.min_wall_cells) + " an alignment needs (no walls to align on)");
+    throw core::Error(bName, "",
+                      "has " + std::to_string(walls) + " occupied cells, fewer than the " +
+                          std::to_string(p.min_wall_cells) + " an alignment needs (no walls to align on)");
 
   // The window: B's known cells where the guess puts them, plus the margin.
   double bx0, by0, bx1, by1;
@@ -152,8 +153,8 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
     std::string failure;
     for (double y0 : starts) {
       const double c = std::cos(yaw + y0), s = std::sin(yaw + y0);
-      cv::Mat warp = y0 == 0 ? toPixels(yaw, tx, ty, r)
-                             : toPixels(yaw + y0, cx - (c * cx - s * cy), cy - (s * cx + c * cy), r);
+      cv::Mat warp =
+          y0 == 0 ? toPixels(yaw, tx, ty, r) : toPixels(yaw + y0, cx - (c * cx - s * cy), cy - (s * cx + c * cy), r);
       try {
         const double rho = cv::findTransformECC(tA, iB, warp, cv::MOTION_EUCLIDEAN, stop, mask, 1);
         if (rho > bestRho) bestRho = rho, best = warp;

@@ -35,15 +35,15 @@ struct AlignLevel {
 };
 
 struct Alignment {
-  core::Pose2 initial;      ///< the guess A_from_B
-  core::Pose2 a_from_b;     ///< the result (the guess when ECC failed)
-  double correlation = 0;   ///< at the finest level
-  double shift = 0;         ///< [m] how far the result moved B's centre from the guess
-  double turn_deg = 0;      ///< how far it turned B from the guess
-  double overlap = 0;       ///< share of B's observed ground (grown) that A knows, at the result
+  core::Pose2 initial;     ///< the guess A_from_B
+  core::Pose2 a_from_b;    ///< the result (the guess when ECC failed)
+  double correlation = 0;  ///< at the finest level
+  double shift = 0;        ///< [m] how far the result moved B's centre from the guess
+  double turn_deg = 0;     ///< how far it turned B from the guess
+  double overlap = 0;      ///< share of B's observed ground (grown) that A knows, at the result
   std::vector<AlignLevel> levels;
   bool refused = false;
-  std::string reason;       ///< why it was refused ("" if not)
+  std::string reason;  ///< why it was refused ("" if not)
   double seconds = 0;
 };
 

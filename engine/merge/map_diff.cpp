@@ -28,7 +28,8 @@ MapDiff diffMaps(const core::GridMap& a, const core::GridMap& b, const DiffParam
   const cv::Mat k = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(p.open_size, p.open_size));
   cv::Mat core, grown, region;
   cv::morphologyEx(changed, core, cv::MORPH_OPEN, k);
-  cv::dilate(core, grown, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * p.open_size + 1, 2 * p.open_size + 1)));
+  cv::dilate(core, grown,
+             cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * p.open_size + 1, 2 * p.open_size + 1)));
   region = (grown & changed) | core;
   cv::morphologyEx(region, region, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
   region &= grown;
@@ -88,8 +89,7 @@ MapDiff diffMaps(const core::GridMap& a, const core::GridMap& b, const DiffParam
   cv::Mat newGround = cv::Mat::zeros(h, w, CV_8U);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
-      if (kept.at<std::uint8_t>(y, x) && cls(a.at(x, y)) == CellState::Unknown &&
-          cls(b.at(x, y)) == CellState::Free)
+      if (kept.at<std::uint8_t>(y, x) && cls(a.at(x, y)) == CellState::Unknown && cls(b.at(x, y)) == CellState::Free)
         newGround.at<std::uint8_t>(y, x) = 255;
   cv::Mat excluded = newGround;
   const int m = static_cast<int>(std::ceil(p.omega_margin / res));
@@ -131,7 +131,8 @@ MapDiff diffMaps(const core::GridMap& a, const core::GridMap& b, const DiffParam
   d.overlap_omega = ov ? static_cast<double>(d.overlap_agree) / static_cast<double>(ov) : 0.0;
   d.region_mask.assign(static_cast<std::size_t>(w) * h, 0);
   for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) d.region_mask[static_cast<std::size_t>(y) * w + x] = kept.at<std::uint8_t>(y, x) ? 1 : 0;
+    for (int x = 0; x < w; ++x)
+      d.region_mask[static_cast<std::size_t>(y) * w + x] = kept.at<std::uint8_t>(y, x) ? 1 : 0;
   return d;
 }
 

@@ -23,12 +23,12 @@
 namespace adit::merge {
 
 struct ChangeRegion {
-  std::vector<Eigen::Vector2d> polygon;  ///< [m] outline, counter-clockwise or as traced
-  double area = 0;                       ///< [m^2] changed cells in the region
+  std::vector<Eigen::Vector2d> polygon;               ///< [m] outline, counter-clockwise or as traced
+  double area = 0;                                    ///< [m^2] changed cells in the region
   double x_min = 0, y_min = 0, x_max = 0, y_max = 0;  ///< [m] bounding box
-  std::size_t new_free = 0;      ///< cells unknown in A, free now (new ground)
-  std::size_t opened = 0;        ///< cells occupied in A, free now (rock blasted away)
-  std::size_t new_walls = 0;     ///< cells free or unknown in A, occupied now
+  std::size_t new_free = 0;                           ///< cells unknown in A, free now (new ground)
+  std::size_t opened = 0;                             ///< cells occupied in A, free now (rock blasted away)
+  std::size_t new_walls = 0;                          ///< cells free or unknown in A, occupied now
 };
 
 struct MapDiff {
@@ -36,9 +36,9 @@ struct MapDiff {
   double changed_area = 0;        ///< [m^2] all regions
   std::size_t changed_cells = 0;  ///< before the noise filter
   std::size_t overlap_agree = 0, overlap_disagree = 0;
-  double overlap_omega = 0;       ///< 0 when there is no overlap
+  double overlap_omega = 0;  ///< 0 when there is no overlap
   std::size_t wall_agree = 0, wall_disagree = 0;
-  double wall_omega = 0;          ///< omega on the wall cells, with wall_tolerance (0 without walls)
+  double wall_omega = 0;                  ///< omega on the wall cells, with wall_tolerance (0 without walls)
   std::vector<std::uint8_t> region_mask;  ///< 1 for cells in a region, row-major on the maps' frame
 };
 

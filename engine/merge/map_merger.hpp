@@ -32,14 +32,14 @@ struct MergeResult {
   Alignment alignment;
   std::vector<std::string> notes;  ///< things the user should know (re-gridding, ...)
   bool refused = false;
-  std::string reason;              ///< why it was refused
-  Frame frame;                     ///< C's frame
+  std::string reason;  ///< why it was refused
+  Frame frame;         ///< C's frame
   CleanStats clean;
   MergeStats merge;
   MapDiff diff;
-  core::GridMap c;                 ///< the merged map (empty when refused)
-  core::GridMap b_on_frame;        ///< the cleaned update on C's frame (for reports)
-  double seconds = 0;              ///< align + merge + diff
+  core::GridMap c;           ///< the merged map (empty when refused)
+  core::GridMap b_on_frame;  ///< the cleaned update on C's frame (for reports)
+  double seconds = 0;        ///< align + merge + diff
 };
 
 class MapMerger {

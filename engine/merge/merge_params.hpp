@@ -10,20 +10,20 @@
 namespace adit::merge {
 
 struct AlignParams {
-  double blur_sigma = 0.1;          ///< [m] Gaussian blur of the wall images at the finest level
-  double coarse_blur_sigma = 0.6;   ///< [m] blur at the coarsest level (interpolated in between)
-  double coarsest_cell = 0.4;       ///< [m] cell size of the coarsest pyramid level
-  double finest_cell = 0.05;        ///< [m] cell size of the finest level (never finer than A's cells)
-  int iterations = 30;              ///< ECC iterations per level
-  double yaw_step_deg = 2.5;        ///< turns of the guess tried at the coarsest level (0: the guess only)
-  double epsilon = 1e-5;            ///< ECC stop: change of the warp below this
-  double margin = 4.0;              ///< [m] of A around B's placed footprint that is searched
-  double min_correlation = 0.6;     ///< refuse below this ECC correlation at the finest level
-  double min_overlap = 0.5;         ///< refuse when less of B's observed ground than this lies on A's known ground
-  double max_correction = 3.0;      ///< [m] refuse a result farther than this from the initial guess
-  double max_correction_deg = 10;   ///< refuse a result turned more than this from the initial guess
-  double min_wall_omega = 0.7;      ///< refuse when A's and B's walls agree less than this outside the change
-  int min_wall_cells = 50;          ///< B needs at least this many occupied cells to be aligned
+  double blur_sigma = 0.1;         ///< [m] Gaussian blur of the wall images at the finest level
+  double coarse_blur_sigma = 0.6;  ///< [m] blur at the coarsest level (interpolated in between)
+  double coarsest_cell = 0.4;      ///< [m] cell size of the coarsest pyramid level
+  double finest_cell = 0.05;       ///< [m] cell size of the finest level (never finer than A's cells)
+  int iterations = 30;             ///< ECC iterations per level
+  double yaw_step_deg = 2.5;       ///< turns of the guess tried at the coarsest level (0: the guess only)
+  double epsilon = 1e-5;           ///< ECC stop: change of the warp below this
+  double margin = 4.0;             ///< [m] of A around B's placed footprint that is searched
+  double min_correlation = 0.7;    ///< refuse below this ECC correlation at the finest level
+  double min_overlap = 0.5;        ///< refuse when less of B's observed ground than this lies on A's known ground
+  double max_correction = 3.0;     ///< [m] refuse a result farther than this from the initial guess
+  double max_correction_deg = 10;  ///< refuse a result turned more than this from the initial guess
+  double min_wall_omega = 0.7;     ///< refuse when A's and B's walls agree less than this outside the change
+  int min_wall_cells = 50;         ///< B needs at least this many occupied cells to be aligned
 
   template <class V>
   void visit(V& v) {
@@ -38,7 +38,8 @@ struct AlignParams {
     v.field("min_correlation", min_correlation, {"", "refuse below this correlation", 0, 1});
     v.field("min_overlap", min_overlap, {"", "share of B's ground A must know", 0, 1});
     v.field("max_correction", max_correction, {"m", "largest accepted shift from the initial guess", 0.01, 1000});
-    v.field("max_correction_deg", max_correction_deg, {"deg", "largest accepted turn from the initial guess", 0.01, 180});
+    v.field("max_correction_deg", max_correction_deg,
+            {"deg", "largest accepted turn from the initial guess", 0.01, 180});
     v.field("min_wall_omega", min_wall_omega, {"", "refuse below this wall agreement outside the change", 0, 1});
     v.field("min_wall_cells", min_wall_cells, {"", "occupied cells B needs", 1, 1e9});
   }
@@ -67,8 +68,8 @@ struct CellParams {
 };
 
 struct DiffParams {
-  int open_size = 5;         ///< [cells] changes thinner than this (wall noise) are not a change region
-  double min_area = 0.5;     ///< [m^2] smallest change region reported
+  int open_size = 5;          ///< [cells] changes thinner than this (wall noise) are not a change region
+  double min_area = 0.5;      ///< [m^2] smallest change region reported
   double omega_margin = 0.5;  ///< [m] around a change's new ground left out of the overlap's omega
   int wall_tolerance = 2;     ///< [cells] a wall agrees with a wall of the other map this close
 

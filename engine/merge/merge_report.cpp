@@ -64,7 +64,8 @@ std::string mergeJson(const MergeReport& r) {
   j["refused"] = m.refused;
   j["reason"] = m.reason;
   json levels = json::array();
-  for (const auto& l : al.levels) levels.push_back({{"cell_m", l.cell}, {"correlation", r6(l.correlation)}, {"seconds", r6(l.seconds)}});
+  for (const auto& l : al.levels)
+    levels.push_back({{"cell_m", l.cell}, {"correlation", r6(l.correlation)}, {"seconds", r6(l.seconds)}});
   j["alignment"] = {{"method", "ECC (Euclidean) on Gaussian-blurred wall images, coarse to fine"},
                     {"initial", poseJson(al.initial)},
                     {"transform", poseJson(al.a_from_b)},
@@ -85,13 +86,14 @@ std::string mergeJson(const MergeReport& r) {
     for (const auto& g : m.diff.regions) {
       json poly = json::array();
       for (const auto& q : g.polygon) poly.push_back({r6(q.x()), r6(q.y())});
-      regions.push_back({{"polygon", poly},
-                         {"area_m2", r6(g.area)},
-                         {"bbox", {{"x_min", r6(g.x_min)}, {"y_min", r6(g.y_min)}, {"x_max", r6(g.x_max)},
-                                   {"y_max", r6(g.y_max)}}},
-                         {"cells", {{"new_free", g.new_free}, {"opened", g.opened}, {"new_walls", g.new_walls}}}});
+      regions.push_back(
+          {{"polygon", poly},
+           {"area_m2", r6(g.area)},
+           {"bbox", {{"x_min", r6(g.x_min)}, {"y_min", r6(g.y_min)}, {"x_max", r6(g.x_max)}, {"y_max", r6(g.y_max)}}},
+           {"cells", {{"new_free", g.new_free}, {"opened", g.opened}, {"new_walls", g.new_walls}}}});
     }
-    j["diff"] = {{"regions", regions}, {"changed_area_m2", r6(m.diff.changed_area)}, {"changed_cells", m.diff.changed_cells}};
+    j["diff"] = {
+        {"regions", regions}, {"changed_area_m2", r6(m.diff.changed_area)}, {"changed_cells", m.diff.changed_cells}};
     j["overlap"] = {{"omega", r6(m.diff.overlap_omega)},
                     {"agree", m.diff.overlap_agree},
                     {"disagree", m.diff.overlap_disagree},
@@ -136,9 +138,9 @@ std::string mergeSummary(const MergeReport& r) {
   std::string s;
   std::snprintf(line, sizeof line,
                 "alignment: x %.3f m, y %.3f m, yaw %.3f deg (moved %.3f m / %.3f deg from the initial guess), "
-                "correlation %.3f, %.2f s\n",
+                "correlation %.3f, %.0f%% of B on ground A knows, %.2f s\n",
                 al.a_from_b.x, al.a_from_b.y, al.a_from_b.yaw * kDeg, al.shift, al.turn_deg, al.correlation,
-                al.seconds);
+                100 * al.overlap, al.seconds);
   s += line;
   for (const auto& n : m.notes) s += "note: " + n + "\n";
   if (m.refused) return s + "refused: " + m.reason + "\n";
@@ -146,8 +148,7 @@ std::string mergeSummary(const MergeReport& r) {
                 "merged: %zu change region(s), %.1f m^2 changed; on the overlap outside the change omega %.4f, "
                 "wall omega %.3f; %zu cells replaced, %zu added, %zu kept from the base\n",
                 m.diff.regions.size(), m.diff.changed_area, m.diff.overlap_omega, m.diff.wall_omega, m.merge.replaced,
-                m.merge.added,
-                m.merge.kept);
+                m.merge.added, m.merge.kept);
   s += line;
   if (r.truth) {
     std::snprintf(line, sizeof line, "against the truth: wall distance mean %.3f m (%.2f cells), p95 %.3f m\n",

@@ -19,7 +19,7 @@ struct MergeReport {
   const core::GridMap* update = nullptr;
   MergeParams params;
   const MergeResult* result = nullptr;
-  std::string version, parent;           ///< the version the merge made ("" when refused)
+  std::string version, parent;            ///< the version the merge made ("" when refused)
   std::optional<grid::MapMetrics> truth;  ///< C against a truth map, when one was given
   std::string truth_name;
 };

@@ -10,10 +10,10 @@
 namespace adit::merge {
 
 struct MergeStats {
-  std::size_t observed = 0;   ///< cells B knows
-  std::size_t replaced = 0;   ///< cells A knew whose value B changed
-  std::size_t added = 0;      ///< cells A did not know that B filled in
-  std::size_t kept = 0;       ///< cells taken from A (B did not observe them)
+  std::size_t observed = 0;        ///< cells B knows
+  std::size_t replaced = 0;        ///< cells A knew whose value B changed
+  std::size_t added = 0;           ///< cells A did not know that B filled in
+  std::size_t kept = 0;            ///< cells taken from A (B did not observe them)
   std::size_t kept_differing = 0;  ///< of those, cells not identical to A (always 0: a check)
 };
 

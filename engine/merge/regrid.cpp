@@ -21,8 +21,8 @@ int rank(std::int8_t v, const CellClassifier& cls) {
 }
 
 // World corners of a map's cell area placed by T.
-void placedCorners(const core::GridMap& m, const core::Pose2& T, double& xmin, double& ymin, double& xmax,
-                   double& ymax, int i0, int j0, int i1, int j1) {
+void placedCorners(const core::GridMap& m, const core::Pose2& T, double& xmin, double& ymin, double& xmax, double& ymax,
+                   int i0, int j0, int i1, int j1) {
   xmin = ymin = 1e300, xmax = ymax = -1e300;
   const core::Pose2 P = T * m.origin;
   for (int cx : {i0, i1})
@@ -35,8 +35,8 @@ void placedCorners(const core::GridMap& m, const core::Pose2& T, double& xmin, d
 
 }  // namespace
 
-bool knownBounds(const core::GridMap& m, const core::Pose2& T, const CellClassifier& cls, double& xmin,
-                 double& ymin, double& xmax, double& ymax) {
+bool knownBounds(const core::GridMap& m, const core::Pose2& T, const CellClassifier& cls, double& xmin, double& ymin,
+                 double& xmax, double& ymax) {
   int i0 = m.width, j0 = m.height, i1 = -1, j1 = -1;
   for (int y = 0; y < m.height; ++y)
     for (int x = 0; x < m.width; ++x)
@@ -51,8 +51,9 @@ bool knownBounds(const core::GridMap& m, const core::Pose2& T, const CellClassif
 
 Frame unionFrame(const core::GridMap& a, const core::GridMap& b, const core::Pose2& aFromB, const std::string& aName) {
   if (std::abs(a.origin.yaw) > 1e-9)
-    throw core::Error(aName, "origin", "has a yaw of " + std::to_string(a.origin.yaw) +
-                                           " rad; nav2 ignores it and so cannot a merge (re-save the map with yaw 0)");
+    throw core::Error(aName, "origin",
+                      "has a yaw of " + std::to_string(a.origin.yaw) +
+                          " rad; nav2 ignores it and so cannot a merge (re-save the map with yaw 0)");
   Frame f;
   f.resolution = a.resolution;
   double xmin, ymin, xmax, ymax;
@@ -64,8 +65,9 @@ Frame unionFrame(const core::GridMap& a, const core::GridMap& b, const core::Pos
   const long i1 = std::max(static_cast<long>(a.width), hi(xmax, a.origin.x));
   const long j1 = std::max(static_cast<long>(a.height), hi(ymax, a.origin.y));
   if (i1 - i0 > kMaxSide || j1 - j0 > kMaxSide)
-    throw core::Error(aName, "", "the merged map would be " + std::to_string(i1 - i0) + " x " +
-                                     std::to_string(j1 - j0) + " cells (over 32767 a side): B is placed far outside A");
+    throw core::Error(aName, "",
+                      "the merged map would be " + std::to_string(i1 - i0) + " x " + std::to_string(j1 - j0) +
+                          " cells (over 32767 a side): B is placed far outside A");
   f.x0 = a.origin.x + static_cast<double>(i0) * r;
   f.y0 = a.origin.y + static_cast<double>(j0) * r;
   f.width = static_cast<int>(i1 - i0);

@@ -31,14 +31,13 @@ Frame unionFrame(const core::GridMap& a, const core::GridMap& b, const core::Pos
 core::GridMap placeOnFrame(const core::GridMap& a, const Frame& f);
 
 /// `b` resampled onto `f` through fFromB (maps B's world frame into f's world frame).
-core::GridMap resample(const core::GridMap& b, const core::Pose2& fFromB, const Frame& f,
-                       const CellClassifier& cls);
+core::GridMap resample(const core::GridMap& b, const core::Pose2& fFromB, const Frame& f, const CellClassifier& cls);
 
 /// "" when resolutions are equal or divide each other, else a sentence saying B was re-gridded.
 std::string resolutionNote(double aRes, double bRes);
 
 /// World bounding box of the cells `m` knows (free or occupied), placed by T; false if none.
-bool knownBounds(const core::GridMap& m, const core::Pose2& T, const CellClassifier& cls, double& xmin,
-                 double& ymin, double& xmax, double& ymax);
+bool knownBounds(const core::GridMap& m, const core::Pose2& T, const CellClassifier& cls, double& xmin, double& ymin,
+                 double& xmax, double& ymax);
 
 }  // namespace adit::merge

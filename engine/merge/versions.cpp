@@ -136,13 +136,14 @@ VersionInfo VersionStore::add(const std::string& kind, const std::string& parent
     io::writeGridMap((tmp / "map.yaml").string(), map);
     v.map_hash = mapHash(io::readGridMap((tmp / "map.yaml").string()).map);  // what a reader gets back
     if (extra) extra(tmp.string(), v);
-    json j = {{"id", v.id},     {"number", v.number}, {"kind", v.kind},   {"parent", v.parent},
-              {"created", v.created}, {"map", "map.yaml"}, {"map_hash", v.map_hash}};
+    json j = {{"id", v.id},           {"number", v.number}, {"kind", v.kind},        {"parent", v.parent},
+              {"created", v.created}, {"map", "map.yaml"},  {"map_hash", v.map_hash}};
     j["details"] = detailsJson.empty() ? json::object() : json::parse(detailsJson);
     core::writeFileAtomic((tmp / "version.json").string(), j.dump(2) + "\n");
     if (::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, final.c_str(), RENAME_NOREPLACE) != 0)
-      throw core::Error(final.string(), "", std::string("cannot be created (") + std::strerror(errno) +
-                                                "); versions are never overwritten");
+      throw core::Error(
+          final.string(), "",
+          std::string("cannot be created (") + std::strerror(errno) + "); versions are never overwritten");
   } catch (...) {
     fs::remove_all(tmp, ec);
     throw;
@@ -155,8 +156,12 @@ void VersionStore::publish() const {
   const auto all = list();
   json index = json::array();
   for (const auto& v : all)
-    index.push_back({{"id", v.id}, {"kind", v.kind}, {"parent", v.parent}, {"created", v.created},
-                     {"map", "versions/" + v.id + "/map.yaml"}, {"map_hash", v.map_hash}});
+    index.push_back({{"id", v.id},
+                     {"kind", v.kind},
+                     {"parent", v.parent},
+                     {"created", v.created},
+                     {"map", "versions/" + v.id + "/map.yaml"},
+                     {"map_hash", v.map_hash}});
   json j = {{"current", all.empty() ? "" : all.back().id}, {"versions", index}};
   if (!all.empty()) io::writeGridMap(dir_ + "/map.yaml", loadMap(all.back()));
   core::writeFileAtomic(dir_ + "/versions.json", j.dump(2) + "\n");

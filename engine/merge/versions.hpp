@@ -27,7 +27,7 @@
 namespace adit::merge {
 
 struct VersionInfo {
-  std::string id;        ///< "v0001"
+  std::string id;  ///< "v0001"
   int number = 0;
   std::string kind;      ///< base | merge | restore | remap
   std::string parent;    ///< "" for base and remap
@@ -54,7 +54,8 @@ class VersionStore {
   /// Writes a new version (the next number). details_json: a JSON object stored as
   /// "details"; extra(folder) may write more files into the folder before it appears.
   VersionInfo add(const std::string& kind, const std::string& parent, const core::GridMap& map,
-                  const std::string& detailsJson, const std::function<void(const std::string& folder, const VersionInfo& v)>& extra = {});
+                  const std::string& detailsJson,
+                  const std::function<void(const std::string& folder, const VersionInfo& v)>& extra = {});
 
   /// Rewrites DIR/versions.json and DIR/map.yaml (+ image) from the current version.
   void publish() const;

@@ -44,7 +44,8 @@ double angleDiffDeg(double a, double b) { return std::abs(std::atan2(std::sin(a 
 TEST(Align, RecoversTheTransformFromOneMetreAndFiveDegreesOff) {
   const Pair& p = pair();
   const merge::CellClassifier cls{merge::CellParams{}};
-  const double errors[][3] = {{1, 0, 5}, {-1, 0, -5}, {0, 1, -5}, {0, -1, 5}, {0.7, 0.7, 5}, {-0.7, 0.7, -3}, {0, 0, 0}};
+  const double errors[][3] = {{1, 0, 5},     {-1, 0, -5},     {0, 1, -5}, {0, -1, 5},
+                              {0.7, 0.7, 5}, {-0.7, 0.7, -3}, {0, 0, 0}};
   for (const auto& e : errors) {
     const core::Pose2 guess = p.truth * core::Pose2(e[0], e[1], e[2] * kDeg);  // error in the drive's start frame
     const merge::Alignment al = merge::alignMaps(p.a, p.b, guess, merge::AlignParams{}, cls);
@@ -71,7 +72,8 @@ TEST(Align, RefusesATenMetreErrorInsteadOfMergingALookAlike) {
     const core::Pose2 guess = p.truth * core::Pose2(e.x(), e.y(), e.z() * kDeg);
     const merge::Alignment al = merge::alignMaps(p.a, p.b, guess, merge::AlignParams{}, cls);
     EXPECT_TRUE(al.refused) << e.transpose() << ": got " << al.a_from_b.x - p.truth.x << ","
-                            << al.a_from_b.y - p.truth.y << " correlation " << al.correlation << " shift " << al.shift << " overlap " << al.overlap;
+                            << al.a_from_b.y - p.truth.y << " correlation " << al.correlation << " shift " << al.shift
+                            << " overlap " << al.overlap;
     if (std::getenv("ADIT_MERGE_VERBOSE"))
       std::printf("err %.1f %.1f %.1f: refused: %s\n", e.x(), e.y(), e.z(), al.reason.c_str());
     EXPECT_FALSE(al.reason.empty());

@@ -23,8 +23,8 @@ TEST(Clean, CloseFillsAOneCellGapInAWall) {
 
 TEST(Clean, DropsOccupiedComponentsSmallerThanThreeCellsAndKeepsThree) {
   core::GridMap m = freeMap(30, 30);
-  m.at(5, 5) = 100;                                 // 1 cell
-  m.at(15, 5) = 100, m.at(16, 6) = 100;             // 2 cells, diagonal (8-connected)
+  m.at(5, 5) = 100;                                         // 1 cell
+  m.at(15, 5) = 100, m.at(16, 6) = 100;                     // 2 cells, diagonal (8-connected)
   m.at(5, 20) = 100, m.at(6, 20) = 100, m.at(7, 20) = 100;  // 3 cells: kept
   merge::CleanParams p;
   p.close_size = 0;

@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/merge/regrid.hpp"
 #include <cmath>
 #include <cstdio>
+#include "engine/merge/regrid.hpp"
 
 #include "tests/engine/merge/paint.hpp"
 #include "tests/engine/merge/test_zone.hpp"
@@ -74,8 +74,8 @@ TEST(MapDiff, OmegaOnTheOverlapDropsWhenTheUpdateIsMisaligned) {
   };
   const double good = omegaAt(core::Pose2()), small = omegaAt(core::Pose2(0.05, 0, 0.2 * M_PI / 180));
   const double off = omegaAt(core::Pose2(0.5, 0, 0)), bad = omegaAt(core::Pose2(1, 0.5, 5 * M_PI / 180));
-  std::printf("wall omega: aligned %.4f, 1 cell / 0.2 deg off %.4f, 0.5 m off %.4f, 1 m + 5 deg off %.4f\n", good, small,
-              off, bad);
+  std::printf("wall omega: aligned %.4f, 1 cell / 0.2 deg off %.4f, 0.5 m off %.4f, 1 m + 5 deg off %.4f\n", good,
+              small, off, bad);
   EXPECT_GT(good, 0.9);
   EXPECT_GT(small, 0.9);
   EXPECT_LT(off, merge::AlignParams{}.min_wall_omega);

@@ -59,10 +59,12 @@ TEST(MapMerger, SixUpdatesMatchTheTrueFinalMapAndLeaveTheRestOfAUntouched) {
     EXPECT_EQ(r.merge.kept_differing, 0u);
     ASSERT_GE(r.diff.regions.size(), 1u) << "update " << k << " found no change";
     if (std::getenv("ADIT_MERGE_VERBOSE"))
-      std::printf("update %d: dx %.4f dy %.4f error %.4f m %.4f deg, correlation %.3f, omega %.4f, wall omega %.3f, %zu region(s) "
-                  "%.1f m^2, %.3f s\n",
-                  k, r.alignment.a_from_b.x - u.truth.x, r.alignment.a_from_b.y - u.truth.y, dxy, dyaw, r.alignment.correlation, r.diff.overlap_omega, r.diff.wall_omega,
-                  r.diff.regions.size(), r.diff.changed_area, r.seconds);
+      std::printf(
+          "update %d: dx %.4f dy %.4f error %.4f m %.4f deg, correlation %.3f, omega %.4f, wall omega %.3f, %zu "
+          "region(s) "
+          "%.1f m^2, %.3f s\n",
+          k, r.alignment.a_from_b.x - u.truth.x, r.alignment.a_from_b.y - u.truth.y, dxy, dyaw, r.alignment.correlation,
+          r.diff.overlap_omega, r.diff.wall_omega, r.diff.regions.size(), r.diff.changed_area, r.seconds);
     std::vector<bool> obs(r.c.cells.size());
     for (std::size_t i = 0; i < obs.size(); ++i) obs[i] = r.b_on_frame.cells[i] >= 0;
     observed.push_back(std::move(obs));
@@ -74,10 +76,11 @@ TEST(MapMerger, SixUpdatesMatchTheTrueFinalMapAndLeaveTheRestOfAUntouched) {
   const grid::MapMetrics before = grid::compareMaps(a, test::zoneTruth(6), mp);
   const grid::MapMetrics after = grid::compareMaps(c, test::zoneTruth(6), mp);
   if (std::getenv("ADIT_MERGE_VERBOSE"))
-    std::printf("against the true final map: A %.4f m mean wall distance (recall %.3f), C %.4f m = %.2f cells "
-                "(recall %.3f, p95 %.3f m)\n",
-                before.wall_mean, before.recall, after.wall_mean, after.wall_mean / after.resolution, after.recall,
-                after.wall_p95);
+    std::printf(
+        "against the true final map: A %.4f m mean wall distance (recall %.3f), C %.4f m = %.2f cells "
+        "(recall %.3f, p95 %.3f m)\n",
+        before.wall_mean, before.recall, after.wall_mean, after.wall_mean / after.resolution, after.recall,
+        after.wall_p95);
   EXPECT_LT(after.wall_mean / after.resolution, 1.5);
   EXPECT_GT(after.recall, before.recall);  // the new headings are in C
 
@@ -136,7 +139,8 @@ TEST(MapMerger, AnUpdateAtACoarserResolutionIsReGriddedOntoA) {
   merge::Frame f{0.07, u.b.origin.x, u.b.origin.y, static_cast<int>(u.b.width * 0.05 / 0.07),
                  static_cast<int>(u.b.height * 0.05 / 0.07)};
   const core::GridMap b7 = merge::resample(u.b, core::Pose2(), f, merge::CellClassifier{merge::CellParams{}});
-  const merge::MergeResult r = merge::MapMerger().merge(test::zoneTruth(0), b7, u.truth * core::Pose2(0.5, 0, 2 * kDeg));
+  const merge::MergeResult r =
+      merge::MapMerger().merge(test::zoneTruth(0), b7, u.truth * core::Pose2(0.5, 0, 2 * kDeg));
   ASSERT_FALSE(r.refused) << r.reason;
   ASSERT_EQ(r.notes.size(), 1u);
   EXPECT_NE(r.notes[0].find("do not divide"), std::string::npos);

@@ -18,10 +18,10 @@ const core::GridMap& zoneTruth(int state);
 void blastFace(int k, Eigen::Vector2d& centre, Eigen::Vector2d& direction);
 
 struct Damage {
-  double radius = 14;         ///< [m] around the centre that the drive mapped
-  double wall_drop = 0.03;    ///< share of wall cells missing
-  double wall_shift = 0.10;   ///< share of wall cells one cell off
-  double speckle = 0.001;     ///< share of free cells reported occupied
+  double radius = 14;        ///< [m] around the centre that the drive mapped
+  double wall_drop = 0.03;   ///< share of wall cells missing
+  double wall_shift = 0.10;  ///< share of wall cells one cell off
+  double speckle = 0.001;    ///< share of free cells reported occupied
   unsigned seed = 1;
 };
 

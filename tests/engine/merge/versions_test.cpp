@@ -26,9 +26,10 @@ TEST(Versions, EveryMergeIsANewVersionAndNothingIsOverwritten) {
   const auto v1 = store.add("base", "", mapWith(0), R"({"input": "a.yaml"})");
   const std::string v1Yaml = core::readFile(v1.folder + "/map.yaml");
   const std::string v1Pgm = core::readFile(v1.folder + "/map.pgm");
-  const auto v2 = store.add("merge", v1.id, mapWith(100), R"({"transform": {"x": 1}})", [](const std::string& f, const merge::VersionInfo& v) {
-    core::writeFileAtomic(f + "/diff.json", "{\"version\": \"" + v.id + "\"}");
-  });
+  const auto v2 = store.add("merge", v1.id, mapWith(100), R"({"transform": {"x": 1}})",
+                            [](const std::string& f, const merge::VersionInfo& v) {
+                              core::writeFileAtomic(f + "/diff.json", "{\"version\": \"" + v.id + "\"}");
+                            });
   store.publish();
   EXPECT_EQ(v1.id, "v0001");
   EXPECT_EQ(v2.id, "v0002");

@@ -9,6 +9,7 @@
 
 #include "engine/core/error.hpp"
 #include "engine/merge/regrid.hpp"
+#include "engine/merge/sparse_ecc.hpp"
 
 namespace adit::merge {
 namespace {
@@ -19,12 +20,28 @@ struct Images {
   cv::Mat wallsA, wallsB, knownA, knownB;  // CV_32F 0/1 walls, CV_8U 0/255 known, on the window at the finest cell
 };
 
-cv::Mat wallImage(const core::GridMap& m, const CellClassifier& cls) {
-  cv::Mat img(m.height, m.width, CV_32F);
+// Walls as 0/1 floats, without occupied specks smaller than minComponent cells (dust, people:
+// nothing to align on, and each would be a blob of signal after the blur).
+cv::Mat wallImage(const core::GridMap& m, const CellClassifier& cls, int minComponent) {
+  cv::Mat occ(m.height, m.width, CV_8U);
   for (int y = 0; y < m.height; ++y) {
-    auto* row = img.ptr<float>(y);
-    for (int x = 0; x < m.width; ++x) row[x] = cls(m.at(x, y)) == CellState::Occupied ? 1.0f : 0.0f;
+    auto* row = occ.ptr<std::uint8_t>(y);
+    for (int x = 0; x < m.width; ++x) row[x] = cls(m.at(x, y)) == CellState::Occupied ? 1 : 0;
   }
+  if (minComponent > 1) {
+    cv::Mat labels, stats, centroids;
+    const int n = cv::connectedComponentsWithStats(occ, labels, stats, centroids, 8, CV_32S);
+    std::vector<std::uint8_t> keep(static_cast<std::size_t>(n), 1);
+    keep[0] = 0;
+    for (int l = 1; l < n; ++l) keep[static_cast<std::size_t>(l)] = stats.at<int>(l, cv::CC_STAT_AREA) >= minComponent;
+    for (int y = 0; y < m.height; ++y) {
+      const int* lr = labels.ptr<int>(y);
+      auto* row = occ.ptr<std::uint8_t>(y);
+      for (int x = 0; x < m.width; ++x) row[x] = keep[static_cast<std::size_t>(lr[x])];
+    }
+  }
+  cv::Mat img;
+  occ.convertTo(img, CV_32F);
   return img;
 }
 
@@ -104,18 +121,18 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
   win.resolution = rf;
   // All of B's placed footprint (its part outside A counts against the overlap), and of A
   // only what lies within the margin of it.
-  win.x0 = bx0 - p.margin;
-  win.y0 = by0 - p.margin;
+  win.x0 = ax0 + std::floor((bx0 - p.margin - ax0) / rf) * rf;  // on A's cell edges: A is copied, not resampled
+  win.y0 = ay0 + std::floor((by0 - p.margin - ay0) / rf) * rf;
   const double wx1 = bx1 + p.margin, wy1 = by1 + p.margin;
   win.width = std::max(top, (static_cast<int>(std::ceil((wx1 - win.x0) / rf)) + top - 1) / top * top);
   win.height = std::max(top, (static_cast<int>(std::ceil((wy1 - win.y0) / rf)) + top - 1) / top * top);
 
   Images im;
   const core::GridMap aw = resample(a, core::Pose2(), win, cls);
-  im.wallsA = wallImage(aw, cls);
+  im.wallsA = wallImage(aw, cls, p.min_wall_component);
   im.knownA = knownImage(aw, cls);
   const core::GridMap bw = resample(b, initial, win, cls);
-  im.wallsB = wallImage(bw, cls);
+  im.wallsB = wallImage(bw, cls, p.min_wall_component);
   im.knownB = knownImage(bw, cls);
 
   double yaw = 0, tx = 0, ty = 0;  // metric window warp, identity = the guess
@@ -155,6 +172,18 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
       const double c = std::cos(yaw + y0), s = std::sin(yaw + y0);
       cv::Mat warp =
           y0 == 0 ? toPixels(yaw, tx, ty, r) : toPixels(yaw + y0, cx - (c * cx - s * cy), cy - (s * cx + c * cy), r);
+      if (l < levels - 1) {
+        // Below the coarsest level the search starts within a pixel or two: the sparse iteration
+        // on the pixels near walls (a tenth of the image).
+        double maxA = 0, maxB = 0;
+        cv::minMaxLoc(tA, nullptr, &maxA);
+        cv::minMaxLoc(iB, nullptr, &maxB);
+        const auto px = signalPixels(tA, iB, warp, static_cast<float>(0.02 * std::max(maxA, maxB)), 3);
+        const SparseEccResult e = sparseEcc(tA, iB, mask, px, warp, p.iterations, p.epsilon);
+        if (e.iterations > 0 && e.correlation > bestRho) bestRho = e.correlation, best = warp;
+        if (e.iterations == 0) failure = "no overlapping wall pixels";
+        continue;
+      }
       try {
         const double rho = cv::findTransformECC(tA, iB, warp, cv::MOTION_EUCLIDEAN, stop, mask, 1);
         if (rho > bestRho) bestRho = rho, best = warp;

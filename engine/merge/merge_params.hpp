@@ -18,11 +18,12 @@ struct AlignParams {
   double yaw_step_deg = 2.5;       ///< turns of the guess tried at the coarsest level (0: the guess only)
   double epsilon = 1e-5;           ///< ECC stop: change of the warp below this
   double margin = 4.0;             ///< [m] of A around B's placed footprint that is searched
-  double min_correlation = 0.7;    ///< refuse below this ECC correlation at the finest level
+  double min_correlation = 0.6;    ///< refuse below this ECC correlation at the finest level
   double min_overlap = 0.5;        ///< refuse when less of B's observed ground than this lies on A's known ground
   double max_correction = 3.0;     ///< [m] refuse a result farther than this from the initial guess
   double max_correction_deg = 10;  ///< refuse a result turned more than this from the initial guess
   double min_wall_omega = 0.7;     ///< refuse when A's and B's walls agree less than this outside the change
+  int min_wall_component = 3;      ///< [cells] occupied specks smaller than this are ignored by the alignment
   int min_wall_cells = 50;         ///< B needs at least this many occupied cells to be aligned
 
   template <class V>
@@ -41,6 +42,8 @@ struct AlignParams {
     v.field("max_correction_deg", max_correction_deg,
             {"deg", "largest accepted turn from the initial guess", 0.01, 180});
     v.field("min_wall_omega", min_wall_omega, {"", "refuse below this wall agreement outside the change", 0, 1});
+    v.field("min_wall_component", min_wall_component,
+            {"cells", "smaller occupied specks are not aligned on", 1, 10000});
     v.field("min_wall_cells", min_wall_cells, {"", "occupied cells B needs", 1, 1e9});
   }
 };

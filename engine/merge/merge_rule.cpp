@@ -13,6 +13,7 @@ core::GridMap mergeMaps(const core::GridMap& a, const core::GridMap& b, const Ce
     const CellState sb = cls(b.cells[i]);
     if (sb == CellState::Unknown) {
       ++st.kept;
+      st.kept_differing += c.cells[i] != a.cells[i];  // a self-check: always 0
       continue;
     }
     ++st.observed;
@@ -23,8 +24,6 @@ core::GridMap mergeMaps(const core::GridMap& a, const core::GridMap& b, const Ce
       ++st.replaced;
     c.cells[i] = b.cells[i];
   }
-  for (std::size_t i = 0; i < a.cells.size(); ++i)
-    if (cls(b.cells[i]) == CellState::Unknown && c.cells[i] != a.cells[i]) ++st.kept_differing;
   if (stats) *stats = st;
   return c;
 }

@@ -92,6 +92,21 @@ core::GridMap placeOnFrame(const core::GridMap& a, const Frame& f) {
 
 core::GridMap resample(const core::GridMap& b, const core::Pose2& fFromB, const Frame& f, const CellClassifier& cls) {
   core::GridMap out(f.width, f.height, f.resolution, core::Pose2(f.x0, f.y0, 0));
+  // Same cells, shifted by whole cells: a copy.
+  const core::Pose2 placed = fFromB * b.origin;
+  const double ox = (placed.x - f.x0) / f.resolution, oy = (placed.y - f.y0) / f.resolution;
+  if (std::abs(placed.yaw) < 1e-12 && std::abs(b.resolution - f.resolution) < 1e-12 * f.resolution &&
+      std::abs(ox - std::round(ox)) < 1e-6 && std::abs(oy - std::round(oy)) < 1e-6) {
+    const int dx = static_cast<int>(std::lround(ox)), dy = static_cast<int>(std::lround(oy));
+    for (int y = std::max(0, -dy); y < b.height && y + dy < f.height; ++y) {
+      const int x0 = std::max(0, -dx), x1 = std::min(b.width, f.width - dx);
+      if (x1 > x0)
+        std::copy(&b.cells[static_cast<std::size_t>(y) * b.width + x0],
+                  &b.cells[static_cast<std::size_t>(y) * b.width + x1],
+                  &out.cells[static_cast<std::size_t>(y + dy) * f.width + x0 + dx]);
+    }
+    return out;
+  }
   // Target cell -> B cell coordinates: q = (fFromB * b.origin)^-1 * p / b.res.
   const core::Pose2 cellFromWorld = (fFromB * b.origin).inverse();
   const int k = std::max(1, static_cast<int>(std::ceil(f.resolution / b.resolution - 1e-6)));

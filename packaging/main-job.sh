@@ -6,7 +6,10 @@
 # KITTI -> TUM, bag scan -> PCD -> PLY -> PCD, true map -> scale -> trinary), run
 # LiDAR-inertial SLAM on it and evaluate the trajectory against the ground truth, build the
 # 2D grid map from the flattened trajectory and check it against the true map, then replay
-# AMCL localization on that map with the 2D LiDARs and wheel odometry only.
+# AMCL localization on that map with the 2D LiDARs and wheel odometry only; finally the map
+# update after a blast: the before/after-blast pair (heading N3 advanced 8 m) gridded from the
+# simulator's true trajectories and the update merged into the map from a guess 0.7 m / 3
+# degrees off (adit merge).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=$1
@@ -55,5 +58,19 @@ step "AMCL localization on the grid map from the 2D LiDARs and wheel odometry (a
 
 step "global localization without an initial pose (adit localize)"
 "$adit" localize "$log/log.bag" --map "$out/grid/map.yaml" --truth "$log" --out "$out/localize-global"
+
+step "map update after a blast (adit merge): grid the before/after-blast drives, merge the update"
+before=$("$adit" simulate "$root/sample_logs/rp_blast_before.yaml" --cache "$build/sample_cache")
+after=$("$adit" simulate "$root/sample_logs/rp_blast_after.yaml" --cache "$build/sample_cache")
+echo "$after" > "$out/blast_after_dir"
+"$adit" grid "$before/log.bag" --trajectory "$before/truth_front_body.tum" --out "$out/grid-before" >/dev/null
+"$adit" grid "$after/log.bag" --trajectory "$after/truth_front_body.tum" --out "$out/grid-after" >/dev/null
+# Both grids are in the simulator's frame; the guess is that frame turned 3 degrees about the
+# update drive's start (49.5, 60) and shifted (0.6, -0.4) m, as a localization might be off.
+guess=$(awk 'BEGIN { sx = 49.5; sy = 60; t = 3 * atan2(0, -1) / 180; c = cos(t); s = sin(t);
+                     printf "%.6f,%.6f,3", sx - (c * sx - s * sy) + 0.6, sy - (s * sx + c * sy) - 0.4 }')
+rm -rf "$out/merge"
+"$adit" merge --base "$out/grid-before/map.yaml" --update "$out/grid-after/map.yaml" --initial="$guess" \
+  --truth "$after/truth_map.yaml" --out "$out/merge"
 
 step "done: results in $out"

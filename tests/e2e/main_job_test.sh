@@ -86,5 +86,16 @@ for run in ("localize", "localize-global"):
         assert acc["episodes"] == [], (run, acc)
     else:
         assert all(e["start_s"] < 0.5 and e["end_s"] < 5.0 for e in acc["episodes"]), (run, acc)
+# Map update: the transform back within a cell and 0.2 degrees of the truth (identity: both
+# grids are in the simulator's frame), the blasted heading found as one region reaching the
+# new face (y = 90 + 8 m; seen from 10 m away), the merged map within 1.5 cells of the true map after the blast.
+d = json.load(open(f"{out}/merge/diff.json"))
+t = d["alignment"]["transform"]
+assert not d["refused"], d["reason"]
+assert math.hypot(t["x"], t["y"]) < 0.05 and abs(t["yaw_deg"]) < 0.2, t
+regions = d["diff"]["regions"]
+assert len(regions) >= 1 and max(r["bbox"]["y_max"] for r in regions) > 95, regions
+assert d["truth"]["wall_distance_mean_cells"] < 1.5, d["truth"]
+assert d["merge"]["kept_cells_differing_from_base"] == 0
 print("main job round trips: OK", len(a), "poses,", n1, "points,", size0[0].decode(), "x", size0[1].decode(), "map")
 PY

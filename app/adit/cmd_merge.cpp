@@ -156,8 +156,26 @@ void addMergeCommand(CLI::App& app, Streams io) {
     std::string parent = cur ? cur->id : "";
     if (!cur) parent = store.add("base", "", a, inputJson(*base, a)).id;
     rep.parent = parent;
+    // version.json's details: the inputs, the transform, the metrics and the diff in short
+    // (diff.json next to it has everything).
+    const auto full = nlohmann::json::parse(merge::mergeJson(rep));
+    nlohmann::json details = {
+        {"inputs",
+         {{"base", {{"path", aName}, {"map_hash", merge::mapHash(a)}}},
+          {"update", {{"path", *update}, {"map_hash", merge::mapHash(b.map)}, {"copy", "update.yaml"}}}}},
+        {"transform", full["alignment"]["transform"]},
+        {"initial", full["alignment"]["initial"]},
+        {"correlation", full["alignment"]["correlation"]},
+        {"overlap", full["overlap"]},
+        {"diff",
+         {{"regions", full["diff"]["regions"].size()},
+          {"changed_area_m2", full["diff"]["changed_area_m2"]},
+          {"file", "diff.json"},
+          {"png", "changes.png"}}},
+        {"notes", full["notes"]}};
+    if (full.contains("truth")) details["truth"] = full["truth"];
     const merge::VersionInfo v =
-        store.add("merge", parent, r.c, "{}", [&](const std::string& folder, const merge::VersionInfo& info) {
+        store.add("merge", parent, r.c, details.dump(), [&](const std::string& folder, const merge::VersionInfo& info) {
           rep.version = info.id;
           io::writeGridMap(folder + "/update.yaml", b.map);
           core::writeFileAtomic(folder + "/diff.json", merge::mergeJson(rep));

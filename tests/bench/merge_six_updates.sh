@@ -4,7 +4,8 @@
 # again, 6 m each). A base drive along the north drift (state 0) and, after each blast k, a
 # short update drive into the blasted heading (state k) are simulated; each goes through
 # the real pipeline (adit slam, then adit grid on the SLAM trajectory: the base aligned to
-# the simulator's frame, each update left in its own SLAM frame) and each update is merged
+# the simulator's frame, each update left in its own SLAM frame; --partial, as SLAM skips the
+# first second of a short drive) and each update is merged
 # into the current map with `adit merge` from the update's true start pose spoiled by up to
 # 1 m / 5 degrees. Prints the alignment errors, the merged map against the true final map,
 # and checks that the part of the zone no update saw (y < 70 m) is still A, cell for cell.
@@ -62,9 +63,9 @@ pipeline() {  # name -> run folder; slam + grids (aligned to the simulator's fra
   run=$("$adit" simulate "$work/scenarios/$1.yaml" --cache "$work/cache" 2>/dev/null | tail -1)
   [ -f "$work/$1/slam/optimised.tum" ] || "$adit" slam "$run/log.bag" --out "$work/$1/slam" >/dev/null 2>&1
   [ -f "$work/$1/aligned/map.yaml" ] ||
-    "$adit" grid "$run/log.bag" --trajectory "$work/$1/slam/optimised.tum" --align-to "$run" --out "$work/$1/aligned" >/dev/null 2>&1
+    "$adit" grid "$run/log.bag" --trajectory "$work/$1/slam/optimised.tum" --align-to "$run" --partial --out "$work/$1/aligned" >/dev/null 2>&1
   [ -f "$work/$1/own/map.yaml" ] ||
-    "$adit" grid "$run/log.bag" --trajectory "$work/$1/slam/optimised.tum" --out "$work/$1/own" >/dev/null 2>&1
+    "$adit" grid "$run/log.bag" --trajectory "$work/$1/slam/optimised.tum" --partial --out "$work/$1/own" >/dev/null 2>&1
   echo "$run"
 }
 start=$(date +%s)

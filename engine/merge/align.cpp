@@ -86,6 +86,15 @@ void toMetric(const cv::Mat& w, double r, double& yaw, double& tx, double& ty) {
 
 double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
+constexpr std::size_t kDensePixels = 1000000;  // OpenCV's dense ECC up to this image size
+
+std::vector<cv::Point> nearWalls(const cv::Mat& tA, const cv::Mat& iB, const cv::Mat& warp) {
+  double maxA = 0, maxB = 0;
+  cv::minMaxLoc(tA, nullptr, &maxA);
+  cv::minMaxLoc(iB, nullptr, &maxB);
+  return signalPixels(tA, iB, warp, static_cast<float>(0.02 * std::max(maxA, maxB)), 3);
+}
+
 }  // namespace
 
 Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::Pose2& initial, const AlignParams& p,
@@ -172,14 +181,10 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
       const double c = std::cos(yaw + y0), s = std::sin(yaw + y0);
       cv::Mat warp =
           y0 == 0 ? toPixels(yaw, tx, ty, r) : toPixels(yaw + y0, cx - (c * cx - s * cy), cy - (s * cx + c * cy), r);
-      if (l < levels - 1) {
-        // Below the coarsest level the search starts within a pixel or two: the sparse iteration
-        // on the pixels near walls (a tenth of the image).
-        double maxA = 0, maxB = 0;
-        cv::minMaxLoc(tA, nullptr, &maxA);
-        cv::minMaxLoc(iB, nullptr, &maxB);
-        const auto px = signalPixels(tA, iB, warp, static_cast<float>(0.02 * std::max(maxA, maxB)), 3);
-        const SparseEccResult e = sparseEcc(tA, iB, mask, px, warp, p.iterations, p.epsilon);
+      if (l < levels - 1 && tA.total() > kDensePixels) {
+        // Large images below the coarsest level, where the search starts within a pixel or
+        // two: the same iteration on the pixels near walls only (a tenth of the image).
+        const SparseEccResult e = sparseEcc(tA, iB, mask, nearWalls(tA, iB, warp), warp, p.iterations, p.epsilon);
         if (e.iterations > 0 && e.correlation > bestRho) bestRho = e.correlation, best = warp;
         if (e.iterations == 0) failure = "no overlapping wall pixels";
         continue;
@@ -200,6 +205,11 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
       break;
     }
     toMetric(best, r, yaw, tx, ty);
+    if (l == 0) {
+      // The reported correlation, the same for every map size: over the pixels near walls.
+      cv::Mat w = best.clone();
+      out.correlation = sparseEcc(tA, iB, mask, nearWalls(tA, iB, best), w, 1, p.epsilon).correlation;
+    }
     if (l == 0) {  // how much of what B observed A knows, at the result
       cv::Mat knownAinBNow;
       cv::warpAffine(knownA, knownAinBNow, best, mask.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, 0);
@@ -207,7 +217,6 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
       out.overlap = grownB ? static_cast<double>(cv::countNonZero(maskB & knownAinBNow)) / grownB : 0.0;
     }
     out.levels.push_back({r, bestRho, std::chrono::duration<double>(std::chrono::steady_clock::now() - tl).count()});
-    out.correlation = bestRho;
   }
   if (!out.refused) {
     // u_B = R u_A + t in window coordinates; B placed by the guess -> A is its inverse.

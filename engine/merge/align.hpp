@@ -9,7 +9,10 @@
 // window of A around where the guess puts B.
 // ECC's basin is a few blur widths, so the coarsest level first tries the guess turned by
 // multiples of `yaw_step_deg` within +- max_correction_deg (about B's centre) and continues
-// from the best of them.
+// from the best of them. Levels over a megapixel run the same ECC iteration on the pixels
+// near walls only (sparse_ecc.hpp). The correlation reported (and tested against
+// min_correlation) is the zero-mean normalised correlation of the blurred wall images over
+// the pixels near walls at the finest level, whatever the map size.
 //
 // The result is refused (refused = true, reason says why) when ECC does not converge, when
 // the final correlation is below min_correlation, when less than min_overlap of what B

@@ -18,8 +18,8 @@ struct AlignParams {
   double yaw_step_deg = 2.5;       ///< turns of the guess tried at the coarsest level (0: the guess only)
   double epsilon = 1e-5;           ///< ECC stop: change of the warp below this
   double margin = 4.0;             ///< [m] of A around B's placed footprint that is searched
-  double min_correlation = 0.6;    ///< refuse below this ECC correlation at the finest level
-  double min_overlap = 0.5;        ///< refuse when less of B's observed ground than this lies on A's known ground
+  double min_correlation = 0.45;   ///< refuse below this ECC correlation at the finest level
+  double min_overlap = 0.65;       ///< refuse when less of B's observed ground than this lies on A's known ground
   double max_correction = 3.0;     ///< [m] refuse a result farther than this from the initial guess
   double max_correction_deg = 10;  ///< refuse a result turned more than this from the initial guess
   double min_wall_omega = 0.7;     ///< refuse when A's and B's walls agree less than this outside the change

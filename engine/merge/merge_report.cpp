@@ -66,19 +66,20 @@ std::string mergeJson(const MergeReport& r) {
   json levels = json::array();
   for (const auto& l : al.levels)
     levels.push_back({{"cell_m", l.cell}, {"correlation", r6(l.correlation)}, {"seconds", r6(l.seconds)}});
-  j["alignment"] = {{"method", "ECC (Euclidean) on Gaussian-blurred wall images, coarse to fine"},
-                    {"initial", poseJson(al.initial)},
-                    {"transform", poseJson(al.a_from_b)},
-                    {"correlation", r6(al.correlation)},
-                    {"min_correlation", r.params.align.min_correlation},
-                    {"overlap", r6(al.overlap)},
-                    {"min_overlap", r.params.align.min_overlap},
-                    {"shift_from_initial_m", r6(al.shift)},
-                    {"turn_from_initial_deg", r6(al.turn_deg)},
-                    {"levels", levels},
-                    {"refused", al.refused},
-                    {"reason", al.reason},
-                    {"seconds", r6(al.seconds)}};
+  j["alignment"] = {
+      {"method", "ECC (Euclidean) on Gaussian-blurred wall images of the ground both maps know, coarse to fine"},
+      {"initial", poseJson(al.initial)},
+      {"transform", poseJson(al.a_from_b)},
+      {"correlation", r6(al.correlation)},
+      {"min_correlation", r.params.align.min_correlation},
+      {"overlap", r6(al.overlap)},
+      {"min_overlap", r.params.align.min_overlap},
+      {"shift_from_initial_m", r6(al.shift)},
+      {"turn_from_initial_deg", r6(al.turn_deg)},
+      {"levels", levels},
+      {"refused", al.refused},
+      {"reason", al.reason},
+      {"seconds", r6(al.seconds)}};
   j["version"] = {{"id", r.version}, {"parent", r.parent}};
   j["seconds"] = r6(m.seconds);
   if (!m.c.cells.empty() || m.refused) {

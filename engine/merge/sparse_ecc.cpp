@@ -44,6 +44,7 @@ SparseEccResult sparseEcc(const cv::Mat& tmpl, const cv::Mat& input, const cv::M
   double tx = warp.at<float>(0, 2), ty = warp.at<float>(1, 2);
   double lastRho = -2;
   bool failed = false;
+  double bestRho = -2, bestTheta = theta, bestTx = tx, bestTy = ty;  // the best warp evaluated
   for (int it = 0; it < iterations; ++it) {
     const double c = std::cos(theta), s = std::sin(theta);
     std::size_t m = 0;
@@ -87,8 +88,12 @@ SparseEccResult sparseEcc(const cv::Mat& tmpl, const cv::Mat& input, const cv::M
       failed = true;
       break;
     }
-    res.correlation = rho;
     res.iterations = it + 1;
+    if (rho > bestRho) {
+      bestRho = rho, bestTheta = theta, bestTx = tx, bestTy = ty;
+    } else if (rho < bestRho - 0.05) {
+      break;  // diverging: keep the best
+    }
     const cv::Matx33d Hi = H.inv(cv::DECOMP_CHOLESKY);
     const cv::Vec3d hip = Hi * ip;
     const double lambdaN = ii - ip.dot(hip), lambdaD = ti - tp.dot(hip);
@@ -104,8 +109,11 @@ SparseEccResult sparseEcc(const cv::Mat& tmpl, const cv::Mat& input, const cv::M
     lastRho = rho;
   }
   res.converged = !failed && res.iterations > 0;
-  const double c = std::cos(theta), s = std::sin(theta);
-  warp = (cv::Mat_<float>(2, 3) << c, -s, tx, s, c, ty);
+  if (bestRho > -2) {
+    res.correlation = bestRho;
+    const double c = std::cos(bestTheta), s = std::sin(bestTheta);
+    warp = (cv::Mat_<float>(2, 3) << c, -s, bestTx, s, c, bestTy);
+  }
   return res;
 }
 

@@ -19,7 +19,9 @@ struct SparseEccResult {
 };
 
 /// tmpl, input: CV_32F of the same size; mask: CV_8U on the input (0: not observed); warp:
-/// 2x3 CV_32F (template pixel -> input pixel), updated in place.
+/// 2x3 CV_32F (template pixel -> input pixel), updated in place to the best warp evaluated
+/// (the iteration stops when the correlation falls 0.05 below the best). With iterations = 1
+/// it only measures the correlation at `warp`.
 SparseEccResult sparseEcc(const cv::Mat& tmpl, const cv::Mat& input, const cv::Mat& mask,
                           const std::vector<cv::Point>& pixels, cv::Mat& warp, int iterations, double epsilon);
 

@@ -36,6 +36,7 @@ MergeResult MapMerger::merge(const core::GridMap& a, const core::GridMap& b, con
   if (progress) progress->throwIfCancelled();
   if (progress) progress->setMessage("re-gridding and cleaning");
   r.frame = unionFrame(a, b, r.alignment.a_from_b, aName);
+  knownBounds(b, r.alignment.a_from_b, cls, r.update_box[0], r.update_box[1], r.update_box[2], r.update_box[3]);
   const core::GridMap aOn = placeOnFrame(a, r.frame);
   r.b_on_frame = resample(b, r.alignment.a_from_b, r.frame, cls);
   r.clean = cleanMap(r.b_on_frame, p_.clean, cls);

@@ -32,8 +32,9 @@ struct MergeResult {
   Alignment alignment;
   std::vector<std::string> notes;  ///< things the user should know (re-gridding, ...)
   bool refused = false;
-  std::string reason;  ///< why it was refused
-  Frame frame;         ///< C's frame
+  std::string reason;                   ///< why it was refused
+  Frame frame;                          ///< C's frame
+  double update_box[4] = {0, 0, 0, 0};  ///< [m] x_min, y_min, x_max, y_max of B's known cells, placed
   CleanStats clean;
   MergeStats merge;
   MapDiff diff;

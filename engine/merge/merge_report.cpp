@@ -114,6 +114,10 @@ std::string mergeJson(const MergeReport& r) {
                   {"added_cells", m.merge.added},
                   {"kept_cells", m.merge.kept},
                   {"kept_cells_differing_from_base", m.merge.kept_differing}};
+    j["update_footprint"] = {{"x_min", r6(m.update_box[0])},
+                             {"y_min", r6(m.update_box[1])},
+                             {"x_max", r6(m.update_box[2])},
+                             {"y_max", r6(m.update_box[3])}};
     j["output"] = {{"width", m.frame.width},
                    {"height", m.frame.height},
                    {"resolution", m.frame.resolution},

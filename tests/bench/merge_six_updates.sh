@@ -8,7 +8,7 @@
 # first second of a short drive) and each update is merged
 # into the current map with `adit merge` from the update's true start pose spoiled by up to
 # 1 m / 5 degrees. Prints the alignment errors, the merged map against the true final map,
-# and checks that the part of the zone no update saw (y < 70 m) is still A, cell for cell.
+# and checks that every cell of A outside the six updates' footprints is still A's, cell for cell.
 # usage: merge_six_updates.sh BUILD_DIR WORK_DIR
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
@@ -128,16 +128,21 @@ def origin(yaml):
 wa, ha, pa = pgm(f"{work}/zone/versions/v0001/map.pgm"); oa = origin(f"{work}/zone/versions/v0001/map.yaml")
 wc, hc, pc = pgm(f"{work}/zone/map.pgm"); oc = origin(f"{work}/zone/map.yaml")
 dx, dy = round((oa[0] - oc[0]) / 0.05), round((oa[1] - oc[1]) / 0.05)
-same = diff = 0
+boxes = [json.load(open(f"{work}/zone/versions/v{k:04d}/diff.json"))["update_footprint"] for k in range(2, 8)]
+same = diff = inside_diff = 0
 for y in range(ha):  # image row 0 is the top (highest y)
     wy = oa[1] + (ha - 1 - y + 0.5) * 0.05
-    if wy >= 70: continue
     cy = hc - 1 - ((ha - 1 - y) + dy)
+    row_boxes = [b for b in boxes if b["y_min"] <= wy <= b["y_max"]]
     for x in range(wa):
         a, c = pa[y * wa + x], pc[cy * wc + x + dx]
-        if a == c: same += 1
+        wx = oa[0] + (x + 0.5) * 0.05
+        if any(b["x_min"] <= wx <= b["x_max"] for b in row_boxes):
+            inside_diff += a != c
+        elif a == c: same += 1
         else: diff += 1
-print(f"unchanged part (y < 70 m): {same} cells identical to A, {diff} differing")
+print(f"outside the updates' footprints: {same} cells identical to A, {diff} differing "
+      f"(inside them {inside_diff} cells changed)")
 PY
 echo "versions: $(ls "$work/zone/versions" | tr '\n' ' ')"
 echo "done in $(( $(date +%s) - start )) s"

@@ -51,3 +51,5 @@ file(GLOB merge_tests RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS eng
 adit_gtest(adit_merge_tests merge DEPS adit_merge adit_sim adit_io_files nlohmann_json::nlohmann_json
            SOURCES ${merge_tests} engine/merge/test_zone.cpp)
 target_compile_definitions(adit_merge_tests PRIVATE ADIT_MERGE_CACHE_DIR="${PROJECT_BINARY_DIR}/sample_cache/merge_zone")
+target_include_directories(adit_merge_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(adit_merge_tests PRIVATE opencv_core opencv_imgproc)

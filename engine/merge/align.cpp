@@ -176,12 +176,13 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
         starts.insert(starts.end(), {d * kPi / 180, -d * kPi / 180});
     double bestRho = -2;
     cv::Mat best;
+    const bool sparse = l < levels - 1 && tA.total() > kDensePixels;
     std::string failure;
     for (double y0 : starts) {
       const double c = std::cos(yaw + y0), s = std::sin(yaw + y0);
       cv::Mat warp =
           y0 == 0 ? toPixels(yaw, tx, ty, r) : toPixels(yaw + y0, cx - (c * cx - s * cy), cy - (s * cx + c * cy), r);
-      if (l < levels - 1 && tA.total() > kDensePixels) {
+      if (sparse) {
         // Large images below the coarsest level, where the search starts within a pixel or
         // two: the same iteration on the pixels near walls only (a tenth of the image).
         const SparseEccResult e = sparseEcc(tA, iB, mask, nearWalls(tA, iB, warp), warp, p.iterations, p.epsilon);
@@ -206,9 +207,11 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
     }
     toMetric(best, r, yaw, tx, ty);
     if (l == 0) {
-      // The reported correlation, the same for every map size: over the pixels near walls.
+      // The reported correlation, the same for every map size: over the pixels near walls
+      // (what the sparse iteration measured already; the dense one measures the whole mask).
       cv::Mat w = best.clone();
-      out.correlation = sparseEcc(tA, iB, mask, nearWalls(tA, iB, best), w, 1, p.epsilon).correlation;
+      out.correlation =
+          sparse ? bestRho : sparseEcc(tA, iB, mask, nearWalls(tA, iB, best), w, 1, p.epsilon).correlation;
     }
     if (l == 0) {  // how much of what B observed A knows, at the result
       cv::Mat knownAinBNow;

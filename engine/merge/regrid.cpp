@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <opencv2/imgproc.hpp>
+
 #include "engine/core/error.hpp"
 
 namespace adit::merge {
@@ -117,6 +119,21 @@ core::GridMap resample(const core::GridMap& b, const core::Pose2& fFromB, const 
   const int tx1 = std::min(f.width, static_cast<int>(std::ceil((xmax - f.x0) / f.resolution)) + 1);
   const int ty1 = std::min(f.height, static_cast<int>(std::ceil((ymax - f.y0) / f.resolution)) + 1);
   const double c = std::cos(cellFromWorld.yaw), s = std::sin(cellFromWorld.yaw), inv = 1.0 / b.resolution;
+  if (k == 1 && tx1 > tx0 && ty1 > ty0) {
+    // One sample per target cell (B as fine or coarser): nearest B cell at the cell centre,
+    // which is OpenCV's nearest-neighbour warp (B pixel i has its centre at (i + 0.5) res_B).
+    const double r = f.resolution;
+    const double ox = f.x0 + (tx0 + 0.5) * r, oy = f.y0 + (ty0 + 0.5) * r;
+    const cv::Mat M =
+        (cv::Mat_<double>(2, 3) << c * r * inv, -s * r * inv, (c * ox - s * oy + cellFromWorld.x) * inv - 0.5,
+         s * r * inv, c * r * inv, (s * ox + c * oy + cellFromWorld.y) * inv - 0.5);
+    const cv::Mat src(b.height, b.width, CV_8U, const_cast<std::int8_t*>(b.cells.data()));
+    cv::Mat dst(f.height, f.width, CV_8U, out.cells.data());
+    cv::Mat roi = dst(cv::Rect(tx0, ty0, tx1 - tx0, ty1 - ty0));
+    cv::warpAffine(src, roi, M, roi.size(), cv::INTER_NEAREST | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT,
+                   cv::Scalar(255));  // 255 is -1 (unknown) as a byte
+    return out;
+  }
   const double step = f.resolution / k;
   for (int ty = ty0; ty < ty1; ++ty)
     for (int tx = tx0; tx < tx1; ++tx) {

@@ -21,6 +21,7 @@ int runCli(int argc, const char* const* argv, Streams io) {
   addMapcheckCommand(app, io);
   addLocalizeCommand(app, io);
   addCorrectCommand(app, io);
+  addMergeCommand(app, io);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version

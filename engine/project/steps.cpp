@@ -10,7 +10,7 @@
 namespace adit::project {
 
 const std::vector<Step>& steps() {
-  // merge joins here as its engine module lands.
+  // merge runs as `adit merge` (its versions live in their own folder); not a project step yet.
   static const std::vector<Step> registry = {makeSimulateStep(), makeSlamStep(), makeCorrectStep(), makeGridStep(),
                                              makeLocalizeStep()};
   return registry;

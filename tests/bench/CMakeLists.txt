@@ -39,3 +39,4 @@ adit_bench(adit_bench_amcl SOURCES amcl_bench.cpp DEPS adit_amcl adit_grid adit_
 adit_bench_pcl_library(adit_bench_pcl_two_step pcl_two_step.cpp)
 adit_bench(adit_bench_correct SOURCES correct_bench.cpp
   DEPS adit_correct adit_io_ros adit_io_pcl adit_io_files adit_test_sample_logs adit_bench_pcl_two_step)
+adit_bench(adit_bench_merge SOURCES merge_bench.cpp DEPS adit_merge)

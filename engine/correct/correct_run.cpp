@@ -185,8 +185,7 @@ CorrectionSummary runCorrection(const std::string& logPath, const std::string& m
       return;
     }
     CorrectionJob job{index, r.stamp, {}, r.imu_pose, timeline->current()};
-    if (params.rate_hz == 0) {  // every scan, synchronously
-      job.points = odo.lastScan();
+    if (params.rate_hz == 0) {  // every scan, synchronously (the job keeps no copy of the scan)
       const auto c0 = std::chrono::steady_clock::now();
       CorrectionDone d{std::move(job),
                        registerScan(map, odo.lastScan(), timeline->current() * r.imu_pose, params.registration), 0};

@@ -3,9 +3,10 @@
 // drone paper's Algorithm 1; engine/correct/correct_run.hpp says what DIR holds). With
 // --truth, also the paper's marker tables (accuracy.md).
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <ostream>
-#include <sstream>
 
 #include "app/adit/commands.hpp"
 #include "app/adit/progress_printer.hpp"
@@ -14,6 +15,7 @@
 #include "engine/correct/correct_report.hpp"
 #include "engine/eval/marker_file.hpp"
 #include "engine/eval/reference_source.hpp"
+#include "engine/io/text_lines.hpp"
 
 namespace adit::cli {
 namespace {
@@ -24,19 +26,10 @@ struct CorrectOptions {
 };
 
 std::vector<double> numbers(const std::string& text, const char* option, std::size_t count) {
-  std::vector<double> v;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
-    try {
-      std::size_t used = 0;
-      v.push_back(std::stod(item, &used));
-      if (used != item.size()) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw CLI::ValidationError(option, "'" + item + "' is not a number");
-    }
-  }
-  if (v.size() != count) throw CLI::ValidationError(option, "expected " + std::to_string(count) + " numbers: " + text);
-  return v;
+  const auto v = io::text::parseNumberList(text);
+  if (!v || v->size() != count || !std::all_of(v->begin(), v->end(), [](double d) { return std::isfinite(d); }))
+    throw CLI::ValidationError(option, "expected " + std::to_string(count) + " numbers: " + text);
+  return *v;
 }
 
 correct::InitialGuess guessOf(const CorrectOptions& o) {

@@ -9,13 +9,13 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <ostream>
-#include <sstream>
 
 #include "app/adit/commands.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/params.hpp"
 #include "engine/io/grid_map_file.hpp"
+#include "engine/io/text_lines.hpp"
 #include "engine/merge/map_merger.hpp"
 #include "engine/merge/merge_report.hpp"
 #include "engine/merge/versions.hpp"
@@ -24,21 +24,10 @@ namespace adit::cli {
 namespace {
 
 core::Pose2 parseInitial(const std::string& s) {
-  std::vector<double> v;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    try {
-      std::size_t used = 0;
-      v.push_back(std::stod(item, &used));
-      if (used != item.size()) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw CLI::ValidationError("--initial", "'" + s + "' is not x,y,yaw_deg (three numbers)");
-    }
-  }
-  if (v.size() != 3 || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
+  const auto v = io::text::parseNumberList(s);
+  if (!v || v->size() != 3 || !std::isfinite((*v)[0]) || !std::isfinite((*v)[1]) || !std::isfinite((*v)[2]))
     throw CLI::ValidationError("--initial", "'" + s + "' is not x,y,yaw_deg (three numbers)");
-  return core::Pose2(v[0], v[1], v[2] * M_PI / 180);
+  return core::Pose2((*v)[0], (*v)[1], (*v)[2] * M_PI / 180);
 }
 
 std::string inputJson(const std::string& path, const core::GridMap& m) {

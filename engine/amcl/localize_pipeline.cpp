@@ -18,6 +18,7 @@
 #include "engine/grid/scan_rays.hpp"
 #include "engine/io/bag_reader.hpp"
 #include "engine/io/grid_map_file.hpp"
+#include "engine/io/text_lines.hpp"
 #include "engine/io/trajectory_file.hpp"
 
 namespace fs = std::filesystem;
@@ -79,21 +80,10 @@ double median(std::vector<double> v, double q) {
 }  // namespace
 
 core::Pose2 parseInitialPose(const std::string& text, const std::string& source) {
-  std::vector<double> v;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    try {
-      std::size_t used = 0;
-      v.push_back(std::stod(item, &used));
-      if (item.find_first_not_of(" \t", used) != std::string::npos) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw core::Error(source, "initial pose", "'" + text + "' is not x,y,yaw_deg (three numbers)");
-    }
-  }
-  if (v.size() != 3 || !std::all_of(v.begin(), v.end(), [](double d) { return std::isfinite(d); }))
+  const auto v = io::text::parseNumberList(text);
+  if (!v || v->size() != 3 || !std::all_of(v->begin(), v->end(), [](double d) { return std::isfinite(d); }))
     throw core::Error(source, "initial pose", "'" + text + "' is not x,y,yaw_deg (three numbers)");
-  return {v[0], v[1], v[2] * kDeg};
+  return {(*v)[0], (*v)[1], (*v)[2] * kDeg};
 }
 
 LocalizeSummary runLocalize(const LocalizeInputs& in, const AmclParams& p, const std::string& outDir,

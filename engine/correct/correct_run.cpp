@@ -9,6 +9,7 @@
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
+#include "engine/core/percentile.hpp"
 #include "engine/correct/correction_worker.hpp"
 #include "engine/correct/drift_timeline.hpp"
 #include "engine/correct/jump_confirmation.hpp"
@@ -28,12 +29,6 @@ Json poseJson(const core::Pose3& T) {
   const core::RollPitchYaw r = core::rollPitchYaw(T.linear());
   return {{"xyz", vec(T.translation())},
           {"rpy_deg", Json::array({r.roll * 180 / M_PI, r.pitch * 180 / M_PI, r.yaw * 180 / M_PI})}};
-}
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(std::min<double>(v.size() - 1, std::floor(q * (v.size() - 1) + 0.5)))];
 }
 
 Json eventJson(const CorrectionEvent& e) {
@@ -92,7 +87,8 @@ Json summaryJson(const CorrectionSummary& s, const CorrectParams& p, const std::
   j["clock"] = p.rate_hz == 0 ? "every scan" : p.clock;
   j["corrections"] = {{"computed", s.events.size()}, {"accepted", s.accepted}, {"rejected", s.rejected}};
   j["corrections"]["rejected_by_test"] = tests;
-  j["timing_ms"] = {{"median", percentile(ms, 0.5)}, {"p95", percentile(ms, 0.95)}, {"max", percentile(ms, 1.0)}};
+  j["timing_ms"] = {
+      {"median", core::percentile(ms, 0.5)}, {"p95", core::percentile(ms, 0.95)}, {"max", core::percentile(ms, 1.0)}};
   j["output"] = {{"odometry_poses", s.odometry.size()},
                  {"live_poses", s.live.size()},
                  {"corrected_poses", s.corrected.size()},

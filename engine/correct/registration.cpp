@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "engine/lio/so3.hpp"
+#include "engine/lio/voxel_key.hpp"
 
 namespace adit::correct {
 namespace {
@@ -22,14 +23,10 @@ std::vector<Eigen::Vector3d> downsample(const std::vector<Eigen::Vector3d>& pts,
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     int n = 0;
   };
-  std::unordered_map<std::uint64_t, Acc> cells;
+  std::unordered_map<lio::VoxelKey, Acc, lio::VoxelKeyHash> cells;
   const double inv = 1.0 / voxel;
   for (const auto& q : pts) {
-    const auto ix = static_cast<std::int64_t>(std::floor(q.x() * inv)) & 0x1FFFFF;
-    const auto iy = static_cast<std::int64_t>(std::floor(q.y() * inv)) & 0x1FFFFF;
-    const auto iz = static_cast<std::int64_t>(std::floor(q.z() * inv)) & 0x1FFFFF;
-    Acc& a = cells[(static_cast<std::uint64_t>(ix) << 42) | (static_cast<std::uint64_t>(iy) << 21) |
-                   static_cast<std::uint64_t>(iz)];
+    Acc& a = cells[lio::voxelKeyOf(q, inv)];
     a.sum += q, ++a.n;
   }
   std::vector<Eigen::Vector3d> out;

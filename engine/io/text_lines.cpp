@@ -79,6 +79,21 @@ std::optional<double> parseDouble(std::string_view token) {
   return v;
 }
 
+std::optional<std::vector<double>> parseNumberList(std::string_view text) {
+  std::vector<double> out;
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    std::string_view item = text.substr(start, comma - start);
+    while (!item.empty() && (item.front() == ' ' || item.front() == '\t')) item.remove_prefix(1);
+    while (!item.empty() && (item.back() == ' ' || item.back() == '\t')) item.remove_suffix(1);
+    const auto v = parseDouble(item);
+    if (!v) return std::nullopt;
+    out.push_back(*v);
+    if (comma == text.size()) return out;
+    start = comma + 1;
+  }
+}
+
 std::optional<core::Stamp> parseSeconds(std::string_view token) {
   if (auto exact = parsePlainDecimal(token)) return exact;
   const auto v = parseDouble(token);

@@ -23,6 +23,10 @@ void forEachDataLine(std::string_view text,
 /// The whole token as a double ("1.5", "-2e-3", "+4", "nan", "inf"); nullopt if it is not a number.
 std::optional<double> parseDouble(std::string_view token);
 
+/// Comma-separated numbers ("1.5, -2,3e-1"), blanks around each allowed; nullopt if any item
+/// is not a number (callers check the count and finiteness they need).
+std::optional<std::vector<double>> parseNumberList(std::string_view text);
+
 /// Decimal seconds to nanoseconds. Plain decimals ("1700000000.123456789") are converted
 /// exactly (digits past the ninth decimal are rounded); exponent forms ("1.5e+09") go
 /// through double. nullopt if not a finite number within the int64 nanosecond range.

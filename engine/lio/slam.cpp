@@ -8,7 +8,7 @@
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
-#include "engine/io/bag_reader.hpp"
+#include "engine/core/percentile.hpp"
 #include "engine/io/point_cloud_file.hpp"
 #include "engine/io/trajectory_file.hpp"
 #include "engine/lio/log_odometry.hpp"
@@ -26,12 +26,6 @@ double peakRssMb() {
   for (std::string line; std::getline(in, line);)
     if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
   return 0;
-}
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(std::min<double>(v.size() - 1, std::floor(q * (v.size() - 1) + 0.5)))];
 }
 
 // Scan poses corrected by the keyframe corrections: each pose takes the correction of the
@@ -153,8 +147,8 @@ SlamSummary runSlam(const std::string& logPath, const SlamParams& params, const 
   const Odometry& odo = run.odometry();
   const SkipCounts& sk = odo.skipped();
   summary.skipped = sk.before_init + sk.time_backwards + sk.too_few_points;
-  summary.median_ms = percentile(times, 0.5);
-  summary.p95_ms = percentile(times, 0.95);
+  summary.median_ms = core::percentile(times, 0.5);
+  summary.p95_ms = core::percentile(times, 0.95);
   summary.peak_rss_mb = peakRssMb();
   summary.length_m = summary.odometry.length();
   nlohmann::json j;
@@ -170,7 +164,7 @@ SlamSummary runSlam(const std::string& logPath, const SlamParams& params, const 
                 {"imu_samples_out_of_order", sk.imu_backwards},
                 {"degenerate", summary.degenerate_scans}};
   j["degenerate_intervals"] = degenerate;
-  j["timing_ms"] = {{"median", summary.median_ms}, {"p95", summary.p95_ms}, {"max", percentile(times, 1.0)}};
+  j["timing_ms"] = {{"median", summary.median_ms}, {"p95", summary.p95_ms}, {"max", core::percentile(times, 1.0)}};
   j["loop_closure"] = {{"keyframes", keyframes.size()},        {"candidates", loopReport.candidates},
                        {"accepted", loopReport.accepted},      {"rejected", loopReport.rejected},
                        {"graph_iterations", graph.iterations}, {"initial_cost", graph.initial_cost},

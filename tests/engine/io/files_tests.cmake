@@ -5,4 +5,5 @@ adit_gtest(adit_io_files_tests io
     engine/io/trajectory_file_test.cpp
     engine/io/point_cloud_file_test.cpp
     engine/io/grid_map_file_test.cpp
-    engine/io/pgm_test.cpp)
+    engine/io/pgm_test.cpp
+    engine/io/text_lines_test.cpp)

@@ -45,7 +45,7 @@ if(ADIT_BUILD_GUI)
 endif()
 file(GLOB amcl_tests RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS engine/amcl/*_test.cpp)
 adit_gtest(adit_amcl_tests amcl DEPS adit_amcl SOURCES ${amcl_tests} engine/amcl/test_world.cpp)
-adit_gtest(adit_correct_tests correct DEPS adit_correct)
+adit_gtest(adit_correct_tests correct DEPS adit_correct adit_io_files)
 adit_gtest(adit_grid_tests grid DEPS adit_grid adit_io_ros adit_io_files adit_test_sample_logs)
 file(GLOB merge_tests RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS engine/merge/*_test.cpp)
 adit_gtest(adit_merge_tests merge DEPS adit_merge adit_sim adit_io_files nlohmann_json::nlohmann_json

@@ -22,7 +22,7 @@ namespace {
 
 struct CorrectOptions {
   std::string log, map, out, params, rate, initial_pose, initial_marker, markers, truth, takeoff, clock;
-  bool no_imu = false, print_params = false;
+  bool no_imu = false, no_map_cache = false, print_params = false;
 };
 
 std::vector<double> numbers(const std::string& text, const char* option, std::size_t count) {
@@ -59,6 +59,7 @@ void run(const CorrectOptions& o, Streams io) {
   correct::CorrectParams p =
       o.params.empty() ? correct::CorrectParams{} : core::loadParamsFile<correct::CorrectParams>(o.params);
   if (o.no_imu) p.odometry.use_imu = false;
+  if (o.no_map_cache) p.map_cache = false;
   if (!o.clock.empty()) p.clock = o.clock;
   if (o.rate == "scan") {
     p.rate_hz = 0;
@@ -83,9 +84,9 @@ void run(const CorrectOptions& o, Streams io) {
   const Eigen::Vector3d t = s.initial.pose.translation();
   std::snprintf(
       line, sizeof line,
-      "map %zu points (%zu non-finite dropped), index %.2f s; start by %s at (%.2f, %.2f, %.2f) yaw %.1f deg, "
-      "%.0f %% of the scan on map planes (%.2f s)\n",
-      s.map.points, s.map.non_finite, s.map_load_s, s.initial.method.c_str(), t.x(), t.y(), t.z(),
+      "map %zu points (%zu non-finite dropped), index %.2f s (cache %s); start by %s at (%.2f, %.2f, %.2f) yaw "
+      "%.1f deg, %.0f %% of the scan on map planes (%.2f s)\n",
+      s.map.points, s.map.non_finite, s.map_load_s, s.map_cache.c_str(), s.initial.method.c_str(), t.x(), t.y(), t.z(),
       core::yawOf(s.initial.pose) * 180 / M_PI, 100 * s.initial.score, s.initial.seconds);
   io.out << line;
   std::snprintf(line, sizeof line, "%zu poses out (odometry %zu), %zu corrections: %zu accepted, %zu rejected\n",
@@ -131,6 +132,7 @@ void addCorrectCommand(CLI::App& app, Streams io) {
                   "time; immediate: at the next scan")
       ->check(CLI::IsMember({"replay", "immediate"}));
   cmd->add_flag("--no-imu", o->no_imu, "LiDAR-only odometry");
+  cmd->add_flag("--no-map-cache", o->no_map_cache, "Neither read nor write the map's index cache (MAP.adit-index)");
   cmd->add_option("--params", o->params, "Parameter YAML (see --print-params)")->check(CLI::ExistingFile);
   cmd->add_flag("--print-params", o->print_params, "Print the parameters with their defaults as YAML and exit");
   cmd->callback([o, io] { run(*o, io); });

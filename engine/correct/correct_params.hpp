@@ -112,6 +112,8 @@ struct CorrectParams {
   /// odometry may have drifted farther than max_jump, and two agreeing registrations are not
   /// a fluke. 0: never.
   double confirm_distance = 0.2;
+  /// Read and write the map's index cache next to it (map_index_cache.hpp).
+  bool map_cache = true;
 
   template <class V>
   void visit(V& v) {
@@ -122,6 +124,7 @@ struct CorrectParams {
     v.field("clock", clock, {"", "when a correction lands", -1e300, 1e300, "replay|immediate"});
     v.field("confirm_distance", confirm_distance,
             {"m", "agreement of two consecutive too-large corrections that makes them accepted (0: never)", 0, 10});
+    v.field("map_cache", map_cache, {"", "read and write the map index cache next to the map"});
   }
 };
 

@@ -13,7 +13,7 @@
 #include "engine/correct/correction_worker.hpp"
 #include "engine/correct/drift_timeline.hpp"
 #include "engine/correct/jump_confirmation.hpp"
-#include "engine/io/point_cloud_file.hpp"
+#include "engine/correct/map_index_cache.hpp"
 #include "engine/io/trajectory_file.hpp"
 #include "engine/lio/log_odometry.hpp"
 #include "engine/lio/voxel_map.hpp"
@@ -76,6 +76,7 @@ Json summaryJson(const CorrectionSummary& s, const CorrectParams& p, const std::
               {"extent_max", vec(s.map.max)},
               {"load_s", s.map_load_s},
               {"index_build_s", s.map.build_s},
+              {"index_cache", s.map_cache},
               {"index_mb", static_cast<double>(s.map.memory_bytes) / (1 << 20)}};
   if (!s.map.warning.empty()) j["map"]["warning"] = s.map.warning;
   j["base_frame"] = s.base_frame;
@@ -111,12 +112,11 @@ CorrectionSummary runCorrection(const std::string& logPath, const std::string& m
   s.base_frame = run.extrinsics().base_frame;
 
   progress.begin("loading the global map " + mapPath);
-  const auto t0 = std::chrono::steady_clock::now();
-  std::size_t dropped = 0;
-  const core::PointCloud cloud = io::readPointCloud(mapPath, &dropped);
-  const MapIndex map(cloud, params.registration, mapPath, dropped);
-  s.map_load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const LoadedMapIndex loaded = loadMapIndex(mapPath, params.registration, params.map_cache);
+  const MapIndex& map = *loaded.index;
+  s.map_load_s = loaded.seconds;
   s.map = map.stats();
+  s.map_cache = loaded.cache;
   std::filesystem::create_directories(outDir);
 
   std::unique_ptr<DriftTimeline> timeline;

@@ -37,6 +37,7 @@ struct CorrectionSummary {
   std::size_t accepted = 0, rejected = 0;
   MapIndexStats map;
   double map_load_s = 0;
+  std::string map_cache;  ///< what happened to the index cache (see LoadedMapIndex::cache)
   std::string base_frame;
 };
 

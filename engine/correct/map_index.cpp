@@ -4,7 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
+#include <ostream>
+#include <type_traits>
 #include <unordered_map>
 
 #include "engine/core/error.hpp"
@@ -67,6 +70,118 @@ MapIndex::MapIndex(const core::PointCloud& map, const RegistrationParams& p, con
   }
   stats_.memory_bytes = coarse_->memoryBytes() + fine_->memoryBytes() + columns_.capacity() * sizeof(FloorColumn);
   stats_.build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+namespace {
+
+template <class T>
+void put(std::ostream& out, const T& v) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  out.write(reinterpret_cast<const char*>(&v), sizeof v);
+}
+
+// Bounds-checked reading of what put() wrote.
+class Reader {
+ public:
+  Reader(const std::string& bytes, const std::string& source) : bytes_(bytes), source_(source) {}
+  template <class T>
+  T get(const char* what) {
+    T v;
+    need(sizeof v, what);
+    std::memcpy(&v, bytes_.data() + at_, sizeof v);
+    at_ += sizeof v;
+    return v;
+  }
+  /// A count of records of `recordBytes` each that must fit in what is left.
+  std::size_t count(std::size_t recordBytes, const char* what) {
+    const auto n = get<std::uint64_t>(what);
+    if (recordBytes > 0 && n > (bytes_.size() - at_) / recordBytes) fail(what);
+    return static_cast<std::size_t>(n);
+  }
+  std::string text(const char* what) {
+    const std::size_t n = count(1, what);
+    std::string t = bytes_.substr(at_, n);
+    at_ += n;
+    return t;
+  }
+  bool done() const { return at_ == bytes_.size(); }
+
+ private:
+  void need(std::size_t n, const char* what) {
+    if (bytes_.size() - at_ < n) fail(what);
+  }
+  [[noreturn]] void fail(const char* what) {
+    throw core::Error(source_, std::string("byte ") + std::to_string(at_),
+                      std::string("the map index ends inside ") + what);
+  }
+  const std::string& bytes_;
+  const std::string& source_;
+  std::size_t at_ = 0;
+};
+
+constexpr std::size_t kCellBytes = 4 * sizeof(std::int32_t) + 12 * sizeof(double);
+
+void putPlanes(std::ostream& out, const lio::PlaneMap& planes) {
+  const auto cells = planes.moments();
+  put(out, static_cast<std::uint64_t>(cells.size()));
+  for (const auto& c : cells) {
+    put(out, c.key.x), put(out, c.key.y), put(out, c.key.z), put(out, static_cast<std::int32_t>(c.n));
+    for (int i = 0; i < 3; ++i) put(out, c.sum[i]);
+    for (int i = 0; i < 9; ++i) put(out, c.outer.data()[i]);
+  }
+}
+
+void getPlanes(Reader& in, lio::PlaneMap& planes, const char* what) {
+  const std::size_t n = in.count(kCellBytes, what);
+  for (std::size_t k = 0; k < n; ++k) {
+    lio::PlaneMap::CellMoments c;
+    c.key.x = in.get<std::int32_t>(what), c.key.y = in.get<std::int32_t>(what), c.key.z = in.get<std::int32_t>(what);
+    c.n = in.get<std::int32_t>(what);
+    for (int i = 0; i < 3; ++i) c.sum[i] = in.get<double>(what);
+    for (int i = 0; i < 9; ++i) c.outer.data()[i] = in.get<double>(what);
+    planes.restore(c);
+  }
+}
+
+}  // namespace
+
+void MapIndex::write(std::ostream& out) const {
+  const MapIndexStats& s = stats_;
+  for (std::size_t v : {s.points, s.non_finite, s.coarse_cells, s.fine_cells, s.fine_planes, s.memory_bytes})
+    put(out, static_cast<std::uint64_t>(v));
+  for (int i = 0; i < 3; ++i) put(out, s.min[i]), put(out, s.max[i]);
+  put(out, static_cast<std::uint64_t>(s.warning.size()));
+  out.write(s.warning.data(), static_cast<std::streamsize>(s.warning.size()));
+  put(out, static_cast<std::uint64_t>(columns_.size()));
+  for (const auto& c : columns_) put(out, c.centre.x()), put(out, c.centre.y()), put(out, c.floor_z);
+  putPlanes(out, *coarse_);
+  putPlanes(out, *fine_);
+}
+
+MapIndex MapIndex::read(const std::string& bytes, const RegistrationParams& p, const std::string& source) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Reader in(bytes, source);
+  MapIndex m;
+  MapIndexStats& s = m.stats_;
+  for (std::size_t* v : {&s.points, &s.non_finite, &s.coarse_cells, &s.fine_cells, &s.fine_planes, &s.memory_bytes})
+    *v = static_cast<std::size_t>(in.get<std::uint64_t>("the header"));
+  for (int i = 0; i < 3; ++i) s.min[i] = in.get<double>("the extent"), s.max[i] = in.get<double>("the extent");
+  s.warning = in.text("the warning");
+  m.columns_.resize(in.count(3 * sizeof(double), "the floor columns"));
+  for (auto& c : m.columns_) {
+    c.centre.x() = in.get<double>("the floor columns"), c.centre.y() = in.get<double>("the floor columns");
+    c.floor_z = in.get<double>("the floor columns");
+  }
+  const int all = std::numeric_limits<int>::max();
+  m.coarse_ = std::make_unique<lio::PlaneMap>(p.coarse.voxel, all, p.coarse.max_thickness);
+  m.fine_ = std::make_unique<lio::PlaneMap>(p.fine.voxel, all, p.fine.max_thickness);
+  getPlanes(in, *m.coarse_, "the coarse cells");
+  getPlanes(in, *m.fine_, "the fine cells");
+  if (!in.done()) throw core::Error(source, "", "the map index has bytes after its end");
+  if (m.coarse_->size() != s.coarse_cells || m.fine_->size() != s.fine_cells)
+    throw core::Error(source, "", "the map index's cell counts do not match its header");
+  s.build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return m;
 }
 
 bool MapIndex::covers(const Eigen::Vector3d& p, double margin) const {

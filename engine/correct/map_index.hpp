@@ -4,6 +4,7 @@
 // LIO's PlaneMap: a point is compared with the plane of the cell it falls in, which does
 // not slide along a rough roadway wall the way a plane re-fitted around each point does.
 
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
@@ -48,7 +49,14 @@ class MapIndex {
   /// Whether p lies within the map's bounding box grown by margin.
   bool covers(const Eigen::Vector3d& p, double margin) const;
 
+  /// The whole index as bytes in this build's layout (see map_index_cache.hpp), and back.
+  /// read() throws core::Error naming `source` when the bytes are not a complete index.
+  void write(std::ostream& out) const;
+  static MapIndex read(const std::string& bytes, const RegistrationParams& p, const std::string& source);
+
  private:
+  MapIndex() = default;
+
   std::unique_ptr<lio::PlaneMap> coarse_, fine_;
   MapIndexStats stats_;
   std::vector<FloorColumn> columns_;

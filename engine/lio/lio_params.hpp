@@ -41,6 +41,14 @@ struct OdometryParams {
   double accel_noise = 0.1;                 ///< [m/s^2] per-sample accelerometer noise
   double gyro_bias_noise = 1e-4;            ///< [rad/s^2]
   double accel_bias_noise = 1e-3;           ///< [m/s^3]
+  // At the start the levelling puts the accelerometer's horizontal bias into the attitude,
+  // where it is exact until the vehicle turns. A loose prior on bias and gravity lets the
+  // filter explain a few scans' along-roadway pull (a take-off, where the view of the rough
+  // floor changes fast) as an acceleration, which the LiDAR cannot take back along a
+  // degenerate roadway: 0.03 m/s^2 made a take-off at M200 drift 0.26 m in 5 s, 0.003 m/s^2
+  // 0.10 m. The bias still follows its random walk (accel_bias_noise) afterwards.
+  double initial_accel_bias_sigma = 0.003;  ///< [m/s^2] accelerometer bias uncertainty at the start
+  double initial_gravity_sigma = 0.003;     ///< [m/s^2] per axis of the levelled gravity vector at the start
   double init_time = 1.0;                   ///< [s] static period averaged for gravity and gyro bias
   std::string lidar_topic;                  ///< empty: the log's first PointCloud2 topic
   std::string imu_topic;                    ///< empty: the log's first Imu topic
@@ -81,6 +89,9 @@ struct OdometryParams {
     v.field("accel_noise", accel_noise, {"m/s^2", "accelerometer noise", 1e-6, 10});
     v.field("gyro_bias_noise", gyro_bias_noise, {"rad/s^2", "gyro bias random walk", 0, 1});
     v.field("accel_bias_noise", accel_bias_noise, {"m/s^3", "accelerometer bias random walk", 0, 1});
+    v.field("initial_accel_bias_sigma", initial_accel_bias_sigma,
+            {"m/s^2", "accelerometer bias uncertainty at the start", 1e-6, 10});
+    v.field("initial_gravity_sigma", initial_gravity_sigma, {"m/s^2", "gravity uncertainty at the start", 1e-6, 10});
     v.field("init_time", init_time, {"s", "static time for IMU initialisation", 0.1, 30});
     v.field("lidar_topic", lidar_topic, {"", "PointCloud2 topic (empty: find by type)"});
     v.field("imu_topic", imu_topic, {"", "Imu topic (empty: find by type)"});

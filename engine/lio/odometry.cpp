@@ -90,8 +90,9 @@ bool Odometry::initialise(core::Stamp scanEnd) {
   state_.P.block<3, 3>(3, 3).diagonal().setConstant(1e-6);
   state_.P.block<3, 3>(6, 6).diagonal().setConstant(1e-4);
   state_.P.block<3, 3>(9, 9).diagonal().setConstant(1e-6);
-  state_.P.block<3, 3>(12, 12).diagonal().setConstant(1e-3);
-  state_.P.block<3, 3>(15, 15).diagonal().setConstant(1e-4);
+  state_.P.block<3, 3>(12, 12).diagonal().setConstant(params_.initial_accel_bias_sigma *
+                                                      params_.initial_accel_bias_sigma);
+  state_.P.block<3, 3>(15, 15).diagonal().setConstant(params_.initial_gravity_sigma * params_.initial_gravity_sigma);
   // Propagate over the rest of the static period up to this scan.
   std::vector<MotionSample> unused;
   propagate(state_, imu_, scanEnd, params_, scanEnd, unused);

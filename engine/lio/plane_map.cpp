@@ -1,10 +1,11 @@
 #include "engine/lio/plane_map.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace adit::lio {
-namespace {}  // namespace
 
 PlaneMap::PlaneMap(double voxel, int maxPoints, double maxThickness)
     : inv_(1.0 / voxel), max_points_(maxPoints), max_thickness_(maxThickness) {
@@ -55,6 +56,24 @@ PlaneMap::Census PlaneMap::census() const {
     c.sparse += cell.n < kMinPoints;
   }
   return c;
+}
+
+std::vector<PlaneMap::CellMoments> PlaneMap::moments() const {
+  std::vector<CellMoments> out;
+  out.reserve(cells_.size());
+  for (const auto& [key, cell] : cells_) out.push_back({key, cell.n, cell.sum, cell.outer});
+  std::sort(out.begin(), out.end(), [](const CellMoments& a, const CellMoments& b) {
+    return std::tie(a.key.x, a.key.y, a.key.z) < std::tie(b.key.x, b.key.y, b.key.z);
+  });
+  return out;
+}
+
+void PlaneMap::restore(const CellMoments& m) {
+  Cell& c = cells_[m.key];
+  c = Cell{};
+  c.n = m.n;
+  c.sum = m.sum;
+  c.outer = m.outer;
 }
 
 std::size_t PlaneMap::removeFarFrom(const Eigen::Vector3d& centre, double radius) {

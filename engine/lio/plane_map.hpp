@@ -46,6 +46,19 @@ class PlaneMap {
   Census census() const;
   static constexpr int kMinPoints = 8;  ///< fewest points a cell fits a plane from
 
+  /// A cell's accumulated moments: all a cell is, so a map can be saved and restored
+  /// exactly (the correction's index cache).
+  struct CellMoments {
+    VoxelKey key{0, 0, 0};
+    int n = 0;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+  };
+  /// Every cell, ordered by key (a hash map's order is not reproducible).
+  std::vector<CellMoments> moments() const;
+  /// Adds a saved cell; replaces a cell with the same key.
+  void restore(const CellMoments& m);
+
  private:
   using Key = VoxelKey;
   struct Cell {

@@ -9,8 +9,10 @@
 // prediction and the share accepted. Argument 0: OS2-32 scans, 1: rosette scans.
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
 #include <random>
 
+#include "engine/correct/map_index_cache.hpp"
 #include "engine/correct/registration.hpp"
 #include "engine/io/bag_reader.hpp"
 #include "engine/io/point_cloud_file.hpp"
@@ -173,6 +175,29 @@ void BM_MapLoadAndIndex(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(correct::MapIndex(io::readPointCloud(file), p, file));
 }
 BENCHMARK(BM_MapLoadAndIndex)->Unit(benchmark::kMillisecond);
+
+// Loading a map file as `adit correct` does (arg 0: the survey, arg 1: the dense map of
+// BM_MapIndexBuild as a binary PCD), without (arg 2 = 0) and with (1) the index cache next
+// to it. With the cache the file is still read once, for its content hash.
+void BM_MapIndexLoad(benchmark::State& state) {
+  const auto dir = std::filesystem::temp_directory_path() / "adit_bench_map_cache";
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / (state.range(0) == 0 ? "survey.pcd" : "dense.pcd")).string();
+  if (!std::filesystem::exists(file)) io::writePointCloud(file, indexMap(state.range(0) == 0 ? 0 : 2));
+  std::filesystem::remove(correct::mapIndexCachePath(file));
+  const bool cache = state.range(1) != 0;
+  const correct::RegistrationParams p;
+  if (cache) correct::loadMapIndex(file, p, true);  // writes the cache
+  for (auto _ : state) {
+    const correct::LoadedMapIndex loaded = correct::loadMapIndex(file, p, cache);
+    if (cache && loaded.cache != "read") state.SkipWithError(("cache " + loaded.cache).c_str());
+  }
+  state.counters["map_mb"] = static_cast<double>(std::filesystem::file_size(file)) / (1 << 20);
+  if (cache)
+    state.counters["cache_mb"] =
+        static_cast<double>(std::filesystem::file_size(correct::mapIndexCachePath(file))) / (1 << 20);
+}
+BENCHMARK(BM_MapIndexLoad)->Args({0, 0})->Args({0, 1})->Args({1, 0})->Args({1, 1})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -1,0 +1,99 @@
+#include "engine/correct/map_index_cache.hpp"
+
+#include <chrono>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "engine/core/atomic_file.hpp"
+#include "engine/core/error.hpp"
+#include "engine/io/point_cloud_file.hpp"
+
+namespace adit::correct {
+namespace {
+
+constexpr char kMagic[8] = {'A', 'D', 'I', 'T', 'M', 'I', 'X', '\n'};
+constexpr std::uint32_t kLayout = 1;              // bump when MapIndex::write changes
+constexpr std::uint32_t kByteOrder = 0x01020304;  // a cache from another byte order is not ours
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// FNV-1a over 8-byte words (and the tail bytes): a change detector, not a signature.
+std::uint64_t contentHash(const std::string& bytes) {
+  std::uint64_t h = 14695981039346656037ull;
+  const std::size_t words = bytes.size() / 8;
+  for (std::size_t i = 0; i < words; ++i) {
+    std::uint64_t w;
+    std::memcpy(&w, bytes.data() + 8 * i, 8);
+    h = (h ^ w) * 1099511628211ull;
+  }
+  for (std::size_t i = 8 * words; i < bytes.size(); ++i)
+    h = (h ^ static_cast<unsigned char>(bytes[i])) * 1099511628211ull;
+  return h;
+}
+
+// What a cache must match: the map's bytes and the settings the planes depend on.
+std::string header(const std::string& mapBytes, const RegistrationParams& p) {
+  std::string h(kMagic, sizeof kMagic);
+  const auto add = [&h](const auto& v) { h.append(reinterpret_cast<const char*>(&v), sizeof v); };
+  add(kLayout), add(kByteOrder);
+  add(static_cast<std::uint64_t>(mapBytes.size())), add(contentHash(mapBytes));
+  add(p.coarse.voxel), add(p.coarse.max_thickness), add(p.fine.voxel), add(p.fine.max_thickness);
+  return h;
+}
+
+}  // namespace
+
+std::string mapIndexCachePath(const std::string& mapPath) { return mapPath + ".adit-index"; }
+
+LoadedMapIndex loadMapIndex(const std::string& mapPath, const RegistrationParams& p, bool useCache) {
+  const auto t0 = std::chrono::steady_clock::now();
+  LoadedMapIndex out;
+  out.cache_path = mapIndexCachePath(mapPath);
+  out.cache = "off";
+  std::string key;
+  if (useCache) {
+    const std::string mapBytes = readAll(mapPath);  // the reader below reports a missing map
+    key = header(mapBytes, p);
+    const std::string cached = readAll(out.cache_path);
+    if (cached.empty()) {
+      out.cache = "written";
+    } else if (cached.compare(0, key.size(), key) != 0) {
+      out.cache = "rebuilt (built from another map, other cell settings or another version)";
+    } else {
+      try {
+        out.index = std::make_unique<MapIndex>(MapIndex::read(cached.substr(key.size()), p, out.cache_path));
+        out.cache = "read";
+      } catch (const core::Error& e) {
+        out.cache = std::string("rebuilt (") + e.what() + ")";
+      }
+    }
+  }
+  if (!out.index) {
+    std::size_t dropped = 0;
+    const core::PointCloud cloud = io::readPointCloud(mapPath, &dropped);
+    out.index = std::make_unique<MapIndex>(cloud, p, mapPath, dropped);
+    if (useCache) {
+      try {
+        core::writeFileAtomic(out.cache_path, [&](std::ostream& s) {
+          s.write(key.data(), static_cast<std::streamsize>(key.size()));
+          out.index->write(s);
+        });
+        if (out.cache != "written") out.cache += ", written";
+      } catch (const core::Error& e) {
+        out.cache = std::string("not written (") + e.what() + ")";
+      }
+    }
+  }
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace adit::correct

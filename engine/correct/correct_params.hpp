@@ -78,6 +78,10 @@ struct SearchParams {
   /// and cross-cuts does not). 0: the first scan.
   double submap_distance = 30.0;
   double submap_voxel = 0.5;  ///< [m] downsampling of that submap
+  /// The refinement's accept.min_conditioning. 30 m of roadway hold far more information
+  /// across and up than one scan, so the end wall seen from M0 holds only ~2 % of it along
+  /// the roadway, against < 0.5 % for a plain stretch (take-off at M200): 1 % tells them apart.
+  double min_conditioning = 0.01;
 
   template <class V>
   void visit(V& v) {
@@ -93,6 +97,8 @@ struct SearchParams {
     v.field("submap_distance", submap_distance,
             {"m", "odometry travel matched by the search (0: first scan)", 0, 1000});
     v.field("submap_voxel", submap_voxel, {"m", "downsampling of the searched submap", 0.05, 5});
+    v.field("min_conditioning", min_conditioning,
+            {"", "information share of an observed direction in the refinement", 0, 1});
   }
 };
 

@@ -95,6 +95,7 @@ InitialAlignment alignInitial(const MapIndex& map, const std::vector<Eigen::Vect
   // Registration from a candidate: the coarse step may move every direction far.
   RegistrationParams refine = params.registration;
   refine.accept.max_jump = std::max(refine.accept.max_jump, 2 * s.spacing + 2.0);
+  refine.accept.min_conditioning = s.min_conditioning;
 
   std::vector<Candidate> best;
   if (guess.kind == InitialGuess::Kind::Pose) {

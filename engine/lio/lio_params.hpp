@@ -42,19 +42,17 @@ struct OdometryParams {
   double gyro_bias_noise = 1e-4;            ///< [rad/s^2]
   double accel_bias_noise = 1e-3;           ///< [m/s^3]
   // At the start the levelling puts the accelerometer's horizontal bias into the attitude,
-  // where it is exact until the vehicle turns. A loose prior on bias and gravity lets the
-  // filter explain a few scans' along-roadway pull (a take-off, where the view of the rough
-  // floor changes fast) as an acceleration, which the LiDAR cannot take back along a
-  // degenerate roadway: take-off at M200 of the 1000 m roadway gains 0.17 m along it with
-  // these defaults and 0.08 m with 0.003 for both (resources/params/correct_takeoff.yaml).
-  // Not the default yet: with it the start search on the roadway_200m sample ranks a place
-  // 3.5 m off first and refuses.
-  double initial_accel_bias_sigma = 0.0316;  ///< [m/s^2] accelerometer bias uncertainty at the start
-  double initial_gravity_sigma = 0.01;       ///< [m/s^2] per axis of the levelled gravity vector at the start
-  double init_time = 1.0;                    ///< [s] static period averaged for gravity and gyro bias
-  std::string lidar_topic;                   ///< empty: the log's first PointCloud2 topic
-  std::string imu_topic;                     ///< empty: the log's first Imu topic
-  std::string base_frame;                    ///< empty: the root of the LiDAR's /tf_static tree
+  // where it is exact until the vehicle turns. A loose prior on bias and gravity (0.03 and
+  // 0.01 m/s^2) let the filter explain a few scans' along-roadway pull at a take-off (the
+  // view of the rough floor changes fast near the ground) as an acceleration, which the LiDAR
+  // cannot take back along a degenerate roadway: take-off at M200 of the 1000 m roadway
+  // gained 0.17 m along it, 0.08 m with these. The bias still follows its random walk.
+  double initial_accel_bias_sigma = 0.003;  ///< [m/s^2] accelerometer bias uncertainty at the start
+  double initial_gravity_sigma = 0.003;     ///< [m/s^2] per axis of the levelled gravity vector at the start
+  double init_time = 1.0;                   ///< [s] static period averaged for gravity and gyro bias
+  std::string lidar_topic;                  ///< empty: the log's first PointCloud2 topic
+  std::string imu_topic;                    ///< empty: the log's first Imu topic
+  std::string base_frame;                   ///< empty: the root of the LiDAR's /tf_static tree
   std::vector<double>
       extrinsic;  ///< empty: from /tf_static; else x y z roll pitch yaw [m, deg] of the LiDAR in the IMU frame
 

@@ -1,10 +1,10 @@
 #include "engine/correct/correct_report.hpp"
 
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "engine/core/atomic_file.hpp"
+#include "engine/core/format.hpp"
 #include "engine/eval/evaluation.hpp"
 #include "engine/eval/marker_file.hpp"
 #include "engine/eval/reference_source.hpp"
@@ -14,12 +14,6 @@ namespace adit::correct {
 namespace {
 
 using Json = nlohmann::json;
-
-std::string fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
 
 TrajectoryError errorOf(const core::Trajectory& ref, const core::Trajectory& est, const std::string& refName,
                         const std::string& estName) {
@@ -76,10 +70,10 @@ void writeAccuracy(const std::string& dir, const AccuracyReport& a) {
   md << "# Prior-map correction against the ground truth\n\nTruth `" << a.truth_name
      << "`. Position errors in the map frame, nothing fitted.\n\n"
      << "| trajectory | RMSE [m] | max [m] |\n|---|---|---|\n"
-     << "| odometry only (initial alignment) | " << fmt("%.3f", a.odometry.rmse) << " | " << fmt("%.3f", a.odometry.max)
-     << " |\n| live output | " << fmt("%.3f", a.live.rmse) << " | " << fmt("%.3f", a.live.max)
-     << " |\n| corrected (re-composed) | " << fmt("%.3f", a.corrected.rmse) << " | " << fmt("%.3f", a.corrected.max)
-     << " |\n";
+     << "| odometry only (initial alignment) | " << core::formatf("%.3f", a.odometry.rmse) << " | "
+     << core::formatf("%.3f", a.odometry.max) << " |\n| live output | " << core::formatf("%.3f", a.live.rmse) << " | "
+     << core::formatf("%.3f", a.live.max) << " |\n| corrected (re-composed) | "
+     << core::formatf("%.3f", a.corrected.rmse) << " | " << core::formatf("%.3f", a.corrected.max) << " |\n";
   if (a.odometry_markers && a.corrected_markers) {
     const eval::MarkerTable &o = *a.odometry_markers, &c = *a.corrected_markers;
     j["markers"] = {
@@ -90,10 +84,10 @@ void writeAccuracy(const std::string& dir, const AccuracyReport& a) {
     for (std::size_t i = 0; i < o.rows.size() && i < c.rows.size(); ++i) {
       const eval::MarkerRow &ro = o.rows[i], &rc = c.rows[i];
       if (!ro.reached || !ro.estimated || !rc.estimated) continue;
-      md << "| " << ro.id << " | " << fmt("%.0f", ro.from_takeoff_m);
+      md << "| " << ro.id << " | " << core::formatf("%.0f", ro.from_takeoff_m);
       for (const eval::MarkerRow* r : {&ro, &rc})
-        md << " | " << fmt("%+.3f", r->along) << " | " << fmt("%+.3f", r->lateral) << " | " << fmt("%+.3f", r->vertical)
-           << " | " << fmt("%.3f", r->norm);
+        md << " | " << core::formatf("%+.3f", r->along) << " | " << core::formatf("%+.3f", r->lateral) << " | "
+           << core::formatf("%+.3f", r->vertical) << " | " << core::formatf("%.3f", r->norm);
       md << " |\n";
     }
     md << "\n## Table 2: marker coordinates [m]\n\n"
@@ -104,7 +98,7 @@ void writeAccuracy(const std::string& dir, const AccuracyReport& a) {
       if (!ro.reached || !ro.estimated || !rc.estimated) continue;
       md << "| " << ro.id;
       for (const Eigen::Vector3d* v : {&ro.marker_true, &ro.marker_estimated, &rc.marker_estimated})
-        for (int k = 0; k < 3; ++k) md << " | " << fmt("%.3f", (*v)(k));
+        for (int k = 0; k < 3; ++k) md << " | " << core::formatf("%.3f", (*v)(k));
       md << " |\n";
     }
   }

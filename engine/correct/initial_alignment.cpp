@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 
 #include "engine/core/error.hpp"
+#include "engine/core/format.hpp"
 
 namespace adit::correct {
 namespace {
@@ -15,16 +15,10 @@ struct Candidate {
   double score = 0;
 };
 
-std::string fmt(const char* f, double a = 0, double b = 0, double c = 0, double d = 0) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, f, a, b, c, d);
-  return buf;
-}
-
 std::string extentOf(const MapIndex& map) {
   const auto& s = map.stats();
-  return fmt("x %.1f..%.1f, y %.1f..%.1f", s.min.x(), s.max.x(), s.min.y(), s.max.y()) +
-         fmt(", z %.1f..%.1f m", s.min.z(), s.max.z());
+  return core::formatf("x %.1f..%.1f, y %.1f..%.1f", s.min.x(), s.max.x(), s.min.y(), s.max.y()) +
+         core::formatf(", z %.1f..%.1f m", s.min.z(), s.max.z());
 }
 
 // Share of the sample within maxDistance of a coarse plane (a quick test of a candidate).
@@ -88,8 +82,8 @@ InitialAlignment alignInitial(const MapIndex& map, const std::vector<Eigen::Vect
     const std::string what = guess.kind == InitialGuess::Kind::Pose ? "the initial pose" : "marker " + guess.marker;
     throw core::Error(mapName, "initial alignment",
                       what +
-                          fmt(" (%.2f, %.2f, %.2f) lies outside the map (", guess.position.x(), guess.position.y(),
-                              guess.position.z()) +
+                          core::formatf(" (%.2f, %.2f, %.2f) lies outside the map (", guess.position.x(),
+                                        guess.position.y(), guess.position.z()) +
                           extentOf(map) + "): is the map in another frame or unit?");
   }
   // Registration from a candidate: the coarse step may move every direction far.
@@ -110,10 +104,11 @@ InitialAlignment alignInitial(const MapIndex& map, const std::vector<Eigen::Vect
     out.method = guess.kind == InitialGuess::Kind::Marker ? "marker " + guess.marker : "search";
     out.candidates = all.size();
     if (all.empty())
-      throw core::Error(mapName, "initial alignment",
-                        guess.kind == InitialGuess::Kind::Marker
-                            ? "no map floor within " + fmt("%.1f m of marker ", s.marker_radius) + guess.marker
-                            : std::string("the map has no floor columns to search"));
+      throw core::Error(
+          mapName, "initial alignment",
+          guess.kind == InitialGuess::Kind::Marker
+              ? "no map floor within " + core::formatf("%.1f m of marker ", s.marker_radius) + guess.marker
+              : std::string("the map has no floor columns to search"));
     std::sort(all.begin(), all.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
     // The best few per place and heading: a plain stretch of roadway scores well all along,
     // and must not crowd out the other places.
@@ -171,34 +166,37 @@ InitialAlignment alignInitial(const MapIndex& map, const std::vector<Eigen::Vect
                           "): is the pose right, and the map in the same frame and unit? (map extent " + extentOf(map) +
                           sparse + ")");
   if (!top.r.accepted)
-    throw core::Error(mapName, "initial alignment",
-                      fmt("no start found: none of the %.0f best of %.0f candidates passes the acceptance test",
-                          static_cast<double>(refined.size()), static_cast<double>(out.candidates)) +
-                          " (best: " + top.r.reason +
-                          "); is the map in the same unit and does it cover the start? (map "
-                          "extent " +
-                          extentOf(map) + ")");
+    throw core::Error(
+        mapName, "initial alignment",
+        core::formatf("no start found: none of the %.0f best of %.0f candidates passes the acceptance test",
+                      static_cast<double>(refined.size()), static_cast<double>(out.candidates)) +
+            " (best: " + top.r.reason +
+            "); is the map in the same unit and does it cover the start? (map "
+            "extent " +
+            extentOf(map) + ")");
   if (out.score < s.min_score)
     throw core::Error(
         mapName, "initial alignment",
-        fmt("no start found: the best of %.0f candidates matches %.0f %% of the scan (need %.0f %%)",
-            static_cast<double>(std::max<std::size_t>(out.candidates, 1)), 100 * out.score, 100 * s.min_score) +
+        core::formatf("no start found: the best of %.0f candidates matches %.0f %% of the scan (need %.0f %%)",
+                      static_cast<double>(std::max<std::size_t>(out.candidates, 1)), 100 * out.score,
+                      100 * s.min_score) +
             "; is the map in the same unit and does it cover the start? (map extent " + extentOf(map) + ")");
   if (axisUnknown && guess.kind == InitialGuess::Kind::Search) {
     const Eigen::Vector3d d = top.r.weakest_direction;
-    throw core::Error(mapName, "initial alignment",
-                      fmt("the start is ambiguous along (%.2f, %.2f, %.2f): the map there has no feature that places "
-                          "the scan along it",
-                          d.x(), d.y(), d.z()) +
-                          fmt("; best guess (%.1f, %.1f); give --initial-pose or --initial-marker",
-                              top.pose.translation().x(), top.pose.translation().y()));
+    throw core::Error(
+        mapName, "initial alignment",
+        core::formatf("the start is ambiguous along (%.2f, %.2f, %.2f): the map there has no feature that places "
+                      "the scan along it",
+                      d.x(), d.y(), d.z()) +
+            core::formatf("; best guess (%.1f, %.1f); give --initial-pose or --initial-marker",
+                          top.pose.translation().x(), top.pose.translation().y()));
   }
   if (guess.kind != InitialGuess::Kind::Pose && out.runner_up > out.score - s.min_margin)
     throw core::Error(mapName, "initial alignment",
-                      fmt("the start is ambiguous: (%.1f, %.1f) matches %.1f %% of the scan",
-                          out.pose.translation().x(), out.pose.translation().y(), 100 * out.score) +
-                          fmt(" and (%.1f, %.1f) %.1f %%; give --initial-pose or --initial-marker",
-                              out.runner_up_position.x(), out.runner_up_position.y(), 100 * out.runner_up));
+                      core::formatf("the start is ambiguous: (%.1f, %.1f) matches %.1f %% of the scan",
+                                    out.pose.translation().x(), out.pose.translation().y(), 100 * out.score) +
+                          core::formatf(" and (%.1f, %.1f) %.1f %%; give --initial-pose or --initial-marker",
+                                        out.runner_up_position.x(), out.runner_up_position.y(), 100 * out.runner_up));
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <limits>
 #include <ostream>
+#include <string_view>
 #include <type_traits>
 #include <unordered_map>
 
@@ -50,10 +51,7 @@ MapIndex::MapIndex(const core::PointCloud& map, const RegistrationParams& p, con
   std::sort(columns_.begin(), columns_.end(), [](const FloorColumn& a, const FloorColumn& b) {
     return a.centre.x() != b.centre.x() ? a.centre.x() < b.centre.x() : a.centre.y() < b.centre.y();
   });
-  // Every point counts (no cap): the map is built once and its planes should settle.
-  const int all = std::numeric_limits<int>::max();
-  coarse_ = std::make_unique<lio::PlaneMap>(p.coarse.voxel, all, p.coarse.max_thickness);
-  fine_ = std::make_unique<lio::PlaneMap>(p.fine.voxel, all, p.fine.max_thickness);
+  makePlaneMaps(p);
   coarse_->insert(pts);
   fine_->insert(pts);
   stats_.coarse_cells = coarse_->size(), stats_.fine_cells = fine_->size();
@@ -83,7 +81,7 @@ void put(std::ostream& out, const T& v) {
 // Bounds-checked reading of what put() wrote.
 class Reader {
  public:
-  Reader(const std::string& bytes, const std::string& source) : bytes_(bytes), source_(source) {}
+  Reader(std::string_view bytes, const std::string& source) : bytes_(bytes), source_(source) {}
   template <class T>
   T get(const char* what) {
     T v;
@@ -100,7 +98,7 @@ class Reader {
   }
   std::string text(const char* what) {
     const std::size_t n = count(1, what);
-    std::string t = bytes_.substr(at_, n);
+    std::string t(bytes_.substr(at_, n));
     at_ += n;
     return t;
   }
@@ -114,7 +112,7 @@ class Reader {
     throw core::Error(source_, std::string("byte ") + std::to_string(at_),
                       std::string("the map index ends inside ") + what);
   }
-  const std::string& bytes_;
+  std::string_view bytes_;
   const std::string& source_;
   std::size_t at_ = 0;
 };
@@ -158,7 +156,7 @@ void MapIndex::write(std::ostream& out) const {
   putPlanes(out, *fine_);
 }
 
-MapIndex MapIndex::read(const std::string& bytes, const RegistrationParams& p, const std::string& source) {
+MapIndex MapIndex::read(std::string_view bytes, const RegistrationParams& p, const std::string& source) {
   const auto t0 = std::chrono::steady_clock::now();
   Reader in(bytes, source);
   MapIndex m;
@@ -172,9 +170,7 @@ MapIndex MapIndex::read(const std::string& bytes, const RegistrationParams& p, c
     c.centre.x() = in.get<double>("the floor columns"), c.centre.y() = in.get<double>("the floor columns");
     c.floor_z = in.get<double>("the floor columns");
   }
-  const int all = std::numeric_limits<int>::max();
-  m.coarse_ = std::make_unique<lio::PlaneMap>(p.coarse.voxel, all, p.coarse.max_thickness);
-  m.fine_ = std::make_unique<lio::PlaneMap>(p.fine.voxel, all, p.fine.max_thickness);
+  m.makePlaneMaps(p);
   getPlanes(in, *m.coarse_, "the coarse cells");
   getPlanes(in, *m.fine_, "the fine cells");
   if (!in.done()) throw core::Error(source, "", "the map index has bytes after its end");
@@ -182,6 +178,13 @@ MapIndex MapIndex::read(const std::string& bytes, const RegistrationParams& p, c
     throw core::Error(source, "", "the map index's cell counts do not match its header");
   s.build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return m;
+}
+
+void MapIndex::makePlaneMaps(const RegistrationParams& p) {
+  // Every point counts (no cap): the map is built once and its planes should settle.
+  const int all = std::numeric_limits<int>::max();
+  coarse_ = std::make_unique<lio::PlaneMap>(p.coarse.voxel, all, p.coarse.max_thickness);
+  fine_ = std::make_unique<lio::PlaneMap>(p.fine.voxel, all, p.fine.max_thickness);
 }
 
 bool MapIndex::covers(const Eigen::Vector3d& p, double margin) const {

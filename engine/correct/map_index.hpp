@@ -7,6 +7,7 @@
 #include <iosfwd>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/core/point_cloud.hpp"
@@ -52,10 +53,11 @@ class MapIndex {
   /// The whole index as bytes in this build's layout (see map_index_cache.hpp), and back.
   /// read() throws core::Error naming `source` when the bytes are not a complete index.
   void write(std::ostream& out) const;
-  static MapIndex read(const std::string& bytes, const RegistrationParams& p, const std::string& source);
+  static MapIndex read(std::string_view bytes, const RegistrationParams& p, const std::string& source);
 
  private:
   MapIndex() = default;
+  void makePlaneMaps(const RegistrationParams& p);  ///< empty coarse and fine plane maps
 
   std::unique_ptr<lio::PlaneMap> coarse_, fine_;
   MapIndexStats stats_;

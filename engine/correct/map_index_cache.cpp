@@ -3,8 +3,7 @@
 #include <chrono>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
-#include <sstream>
+#include <filesystem>
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
@@ -17,12 +16,14 @@ constexpr char kMagic[8] = {'A', 'D', 'I', 'T', 'M', 'I', 'X', '\n'};
 constexpr std::uint32_t kLayout = 1;              // bump when MapIndex::write changes
 constexpr std::uint32_t kByteOrder = 0x01020304;  // a cache from another byte order is not ours
 
-std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {};
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+// The cache's bytes, or nothing when there is none or it cannot be read (then it is rebuilt).
+std::string readCache(const std::string& path) {
+  if (!std::filesystem::exists(path)) return {};
+  try {
+    return core::readFile(path);
+  } catch (const core::Error&) {
+    return {};
+  }
 }
 
 // FNV-1a over 8-byte words (and the tail bytes): a change detector, not a signature.
@@ -60,16 +61,16 @@ LoadedMapIndex loadMapIndex(const std::string& mapPath, const RegistrationParams
   out.cache = "off";
   std::string key;
   if (useCache) {
-    const std::string mapBytes = readAll(mapPath);  // the reader below reports a missing map
-    key = header(mapBytes, p);
-    const std::string cached = readAll(out.cache_path);
+    key = header(core::readFile(mapPath), p);
+    const std::string cached = readCache(out.cache_path);
     if (cached.empty()) {
       out.cache = "written";
     } else if (cached.compare(0, key.size(), key) != 0) {
       out.cache = "rebuilt (built from another map, other cell settings or another version)";
     } else {
       try {
-        out.index = std::make_unique<MapIndex>(MapIndex::read(cached.substr(key.size()), p, out.cache_path));
+        out.index =
+            std::make_unique<MapIndex>(MapIndex::read(std::string_view(cached).substr(key.size()), p, out.cache_path));
         out.cache = "read";
       } catch (const core::Error& e) {
         out.cache = std::string("rebuilt (") + e.what() + ")";

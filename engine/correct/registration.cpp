@@ -3,9 +3,9 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <cmath>
-#include <cstdio>
 #include <unordered_map>
 
+#include "engine/core/format.hpp"
 #include "engine/lio/so3.hpp"
 #include "engine/lio/voxel_key.hpp"
 
@@ -111,12 +111,6 @@ core::Pose3 applyIncrement(const core::Pose3& T, const Vec6& d) {
   return out;
 }
 
-std::string fmt(const char* f, double a, double b) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, f, a, b);
-  return buf;
-}
-
 }  // namespace
 
 RegistrationResult registerScan(const MapIndex& map, const std::vector<Eigen::Vector3d>& scan,
@@ -166,17 +160,18 @@ RegistrationResult registerScan(const MapIndex& map, const std::vector<Eigen::Ve
   res.jump = (T.translation() - initial.translation()).norm();
   if (res.unobserved == 6 || n.inliers < 12)
     res.test = "observability",
-    res.reason = fmt("no direction is observed (%.0f %% of the points matched a map plane, weakest std %.2f m)",
-                     100 * res.inlier_share, res.weakest_std);
+    res.reason =
+        core::formatf("no direction is observed (%.0f %% of the points matched a map plane, weakest std %.2f m)",
+                      100 * res.inlier_share, res.weakest_std);
   else if (res.inlier_share < p.accept.min_inliers)
-    res.test = "inliers", res.reason = fmt("only %.0f %% of the points matched a map plane (need %.0f %%)",
-                                           100 * res.inlier_share, 100 * p.accept.min_inliers);
+    res.test = "inliers", res.reason = core::formatf("only %.0f %% of the points matched a map plane (need %.0f %%)",
+                                                     100 * res.inlier_share, 100 * p.accept.min_inliers);
   else if (res.rms_residual > p.accept.max_residual)
     res.test = "residual",
-    res.reason = fmt("RMS residual %.3f m is above %.3f m", res.rms_residual, p.accept.max_residual);
+    res.reason = core::formatf("RMS residual %.3f m is above %.3f m", res.rms_residual, p.accept.max_residual);
   else if (res.jump > p.accept.max_jump)
-    res.test = "jump",
-    res.reason = fmt("the correction would move the pose %.2f m (more than %.2f m)", res.jump, p.accept.max_jump);
+    res.test = "jump", res.reason = core::formatf("the correction would move the pose %.2f m (more than %.2f m)",
+                                                  res.jump, p.accept.max_jump);
   res.accepted = res.reason.empty();
   res.proposed = T;
   if (res.accepted) res.pose = T;

@@ -7,6 +7,7 @@
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
+#include "engine/core/format.hpp"
 
 namespace adit::eval {
 namespace {
@@ -21,16 +22,10 @@ json statsJson(const MetricResult& m, const char* unit) {
 
 json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
 std::string statsRow(const char* name, const char* unit, const Statistics& s) {
   std::ostringstream o;
   o << "| " << name << " | " << (*unit ? unit : "-");
-  for (double v : {s.rmse, s.mean, s.median, s.std, s.min, s.max}) o << " | " << fmt("%.6f", v);
+  for (double v : {s.rmse, s.mean, s.median, s.std, s.min, s.max}) o << " | " << core::formatf("%.6f", v);
   o << " | " << s.count << " |\n";
   return o.str();
 }
@@ -153,11 +148,13 @@ std::string reportMarkdown(const EvalReport& r) {
     << "* reference: `" << r.ref_name << "` (" << m.ref_poses << " poses)\n"
     << "* estimate: `" << r.est_name << "` (" << m.est_poses << " poses)\n"
     << "* associated: " << m.association.size() << " pairs within " << r.params.association.max_diff << " s"
-    << (r.params.association.offset != 0 ? " (estimate offset " + fmt("%g", r.params.association.offset) + " s)" : "")
-    << ", " << fmt("%.2f", m.stamps.back().seconds() - m.stamps.front().seconds()) << " s, "
-    << fmt("%.2f", m.ref_length_m) << " m of reference path\n"
+    << (r.params.association.offset != 0
+            ? " (estimate offset " + core::formatf("%g", r.params.association.offset) + " s)"
+            : "")
+    << ", " << core::formatf("%.2f", m.stamps.back().seconds() - m.stamps.front().seconds()) << " s, "
+    << core::formatf("%.2f", m.ref_length_m) << " m of reference path\n"
     << "* alignment: " << toString(m.align_mode);
-  if (m.align_mode == AlignMode::Sim3) o << " (scale " << fmt("%.6f", m.alignment.scale) << ")";
+  if (m.align_mode == AlignMode::Sim3) o << " (scale " << core::formatf("%.6f", m.alignment.scale) << ")";
   o << "\n\n## APE\n\n" << statsHeader;
   o << statsRow("translation part", "m", m.ape_translation.stats);
   o << statsRow("rotation angle", "deg", m.ape_rotation.stats);
@@ -168,7 +165,8 @@ std::string reportMarkdown(const EvalReport& r) {
 
   if (r.markers) {
     const MarkerTable& t = *r.markers;
-    o << "\n## Distance markers: take-off at " << t.takeoff_id << " (" << fmt("%g", t.takeoff_distance_m) << " m)\n\n"
+    o << "\n## Distance markers: take-off at " << t.takeoff_id << " (" << core::formatf("%g", t.takeoff_distance_m)
+      << " m)\n\n"
       << "Markers from `" << r.markers_name << "`. The estimate is "
       << (t.origin_aligned ? "placed on the reference at its first pose" : "taken as it is, in the reference's frame")
       << ", not fitted: errors are the drift accumulated since take-off. Along is positive when the estimate is "
@@ -176,18 +174,19 @@ std::string reportMarkdown(const EvalReport& r) {
       << "| marker | from take-off [m] | along [m] | lateral [m] | vertical [m] | 3D [m] |\n"
       << "|---|---:|---:|---:|---:|---:|\n";
     for (const auto& row : t.rows) {
-      o << "| " << row.id << " | " << fmt("%g", row.from_takeoff_m);
+      o << "| " << row.id << " | " << core::formatf("%g", row.from_takeoff_m);
       if (!row.reached)
         o << " | not reached | | | |\n";
       else if (!row.estimated)
         o << " | no estimate | | | |\n";
       else
-        o << " | " << fmt("%+.3f", row.along) << " | " << fmt("%+.3f", row.lateral) << " | "
-          << fmt("%+.3f", row.vertical) << " | " << fmt("%.3f", row.norm) << " |\n";
+        o << " | " << core::formatf("%+.3f", row.along) << " | " << core::formatf("%+.3f", row.lateral) << " | "
+          << core::formatf("%+.3f", row.vertical) << " | " << core::formatf("%.3f", row.norm) << " |\n";
     }
     if (const MarkerRow* last = t.last())
-      o << "\nAccumulated error at the last marker, " << last->id << " (" << fmt("%g", last->from_takeoff_m)
-        << " m from take-off): " << fmt("%+.3f", last->along) << " m along, " << fmt("%.3f", last->norm) << " m 3D.\n";
+      o << "\nAccumulated error at the last marker, " << last->id << " (" << core::formatf("%g", last->from_takeoff_m)
+        << " m from take-off): " << core::formatf("%+.3f", last->along) << " m along, "
+        << core::formatf("%.3f", last->norm) << " m 3D.\n";
     else
       o << "\nNo marker ahead of the take-off was reached with an estimate.\n";
     o << "\n### Marker coordinates, true and estimated\n\n"
@@ -196,9 +195,9 @@ std::string reportMarkdown(const EvalReport& r) {
     for (const auto& row : t.rows) {
       if (!row.estimated) continue;
       o << "| " << row.id;
-      for (int i = 0; i < 3; ++i) o << " | " << fmt("%.3f", row.marker_true(i));
-      for (int i = 0; i < 3; ++i) o << " | " << fmt("%.3f", row.marker_estimated(i));
-      o << " | " << fmt("%.3f", (row.marker_estimated - row.marker_true).norm()) << " |\n";
+      for (int i = 0; i < 3; ++i) o << " | " << core::formatf("%.3f", row.marker_true(i));
+      for (int i = 0; i < 3; ++i) o << " | " << core::formatf("%.3f", row.marker_estimated(i));
+      o << " | " << core::formatf("%.3f", (row.marker_estimated - row.marker_true).norm()) << " |\n";
     }
   }
   if (r.map) o << "\n## 3D map\n\n" << r.map_name << " against " << r.reference_cloud_name << ": " << mapLine(*r.map);
@@ -215,7 +214,7 @@ std::string reportSummary(const EvalReport& r) {
   };
   std::string out = "associated " + std::to_string(m.association.size()) + " of " + std::to_string(m.est_poses) +
                     " estimated poses; alignment " + toString(m.align_mode);
-  if (m.align_mode == AlignMode::Sim3) out += " (scale " + fmt("%.6f", m.alignment.scale) + ")";
+  if (m.align_mode == AlignMode::Sim3) out += " (scale " + core::formatf("%.6f", m.alignment.scale) + ")";
   out += "\n";
   out += line("APE translation", m.ape_translation.stats, "m");
   out += line("APE rotation", m.ape_rotation.stats, "deg");

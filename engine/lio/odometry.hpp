@@ -54,7 +54,6 @@ class Odometry {
   bool initialised() const { return initialised_; }
   const LioState& state() const { return state_; }
   const VoxelMap& map() const { return map_; }
-  const PlaneMap& planes() const { return planes_; }
   const SkipCounts& skipped() const { return skipped_; }
   /// The last scan's deskewed, downsampled points in the IMU frame at its end time.
   const std::vector<Eigen::Vector3d>& lastScan() const { return last_points_; }

@@ -101,32 +101,23 @@ done
 final_run=$run
 "$adit" mapcheck "$work/zone/map.yaml" --truth "$final_run/truth_map.yaml" --out "$work/check_final" >/dev/null
 "$adit" mapcheck "$work/zone/versions/v0001/map.yaml" --truth "$final_run/truth_map.yaml" --out "$work/check_base" >/dev/null
-/usr/bin/python3 - "$work" <<'PY'
+/usr/bin/python3 - "$work" "$root" <<'PY'
 import json, sys
 work = sys.argv[1]
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+sys.path.insert(0, f"{sys.argv[2]}/tests/support")
+from pgm_file import read_pgm
 for name in ("check_base", "check_final"):
     m = json.load(open(f"{work}/{name}/mapcheck.json"))
     w = m["wall_distance"]
     print(f"{'A (base)' if name == 'check_base' else 'C (after 6 merges)'} against the true final map: wall distance "
           f"mean {w['mean']:.4f} m = {w['mean'] / 0.05:.2f} cells, p95 {w['p95']:.3f} m; recall {m['recall']:.3f}, "
           f"omega {m['omega']['value']:.4f}")
-def pgm(path):
-    data = open(path, "rb").read()
-    fields, i = [], 0
-    while len(fields) < 4:
-        while data[i:i+1].isspace(): i += 1
-        if data[i:i+1] == b"#":
-            while data[i:i+1] != b"\n": i += 1
-            continue
-        j = i
-        while not data[j:j+1].isspace(): j += 1
-        fields.append(data[i:j]); i = j
-    return int(fields[1]), int(fields[2]), data[i+1:]
 def origin(yaml):
     for line in open(yaml):
         if line.startswith("origin:"): return [float(v) for v in line.split("[")[1].split("]")[0].split(",")]
-wa, ha, pa = pgm(f"{work}/zone/versions/v0001/map.pgm"); oa = origin(f"{work}/zone/versions/v0001/map.yaml")
-wc, hc, pc = pgm(f"{work}/zone/map.pgm"); oc = origin(f"{work}/zone/map.yaml")
+wa, ha, pa = read_pgm(f"{work}/zone/versions/v0001/map.pgm"); oa = origin(f"{work}/zone/versions/v0001/map.yaml")
+wc, hc, pc = read_pgm(f"{work}/zone/map.pgm"); oc = origin(f"{work}/zone/map.yaml")
 dx, dy = round((oa[0] - oc[0]) / 0.05), round((oa[1] - oc[1]) / 0.05)
 boxes = [json.load(open(f"{work}/zone/versions/v{k:04d}/diff.json"))["update_footprint"] for k in range(2, 8)]
 same = diff = inside_diff = 0

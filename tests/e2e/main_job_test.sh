@@ -11,6 +11,9 @@ bash "$root/packaging/main-job.sh" "$build" "$out"
 /usr/bin/python3 - "$out" "$root" <<'PY'
 import sys, math
 out, root = sys.argv[1], sys.argv[2]
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+sys.path.insert(0, f"{root}/tests/support")
+from pgm_file import read_pgm
 
 def tum(path):
     rows = []
@@ -39,22 +42,9 @@ def pcd_points(path):
 n1, n2 = pcd_points(f"{out}/scan.pcd"), pcd_points(f"{out}/scan-back.pcd")
 assert n1 == n2 and n1 > 1000, (n1, n2)
 
-def pgm_pixels(path):
-    data = open(path, 'rb').read()
-    fields, i = [], 0
-    while len(fields) < 4:
-        while data[i:i+1].isspace(): i += 1
-        if data[i:i+1] == b'#':
-            while data[i:i+1] != b'\n': i += 1
-            continue
-        j = i
-        while not data[j:j+1].isspace(): j += 1
-        fields.append(data[i:j]); i = j
-    return fields[1:3], data[i+1:]
-
 log = open(f"{out}/sample_log_dir").read().strip()
-size0, px0 = pgm_pixels(f"{log}/truth_map.pgm")
-size1, px1 = pgm_pixels(f"{out}/map-back.pgm")
+*size0, px0 = read_pgm(f"{log}/truth_map.pgm")
+*size1, px1 = read_pgm(f"{out}/map-back.pgm")
 assert size0 == size1, (size0, size1)
 assert px0 == px1, "trinary -> scale -> trinary changed pixels"
 import json
@@ -104,5 +94,5 @@ regions = d["diff"]["regions"]
 assert len(regions) >= 1 and max(r["bbox"]["y_max"] for r in regions) > 95, regions
 assert d["truth"]["wall_distance_mean_cells"] < 1.5, d["truth"]
 assert d["merge"]["kept_cells_differing_from_base"] == 0
-print("main job round trips: OK", len(a), "poses,", n1, "points,", size0[0].decode(), "x", size0[1].decode(), "map")
+print("main job round trips: OK", len(a), "poses,", n1, "points,", size0[0], "x", size0[1], "map")
 PY

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <vector>
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
@@ -26,26 +28,41 @@ std::string readCache(const std::string& path) {
   }
 }
 
-// FNV-1a over 8-byte words (and the tail bytes): a change detector, not a signature.
-std::uint64_t contentHash(const std::string& bytes) {
-  std::uint64_t h = 14695981039346656037ull;
-  const std::size_t words = bytes.size() / 8;
-  for (std::size_t i = 0; i < words; ++i) {
-    std::uint64_t w;
-    std::memcpy(&w, bytes.data() + 8 * i, 8);
-    h = (h ^ w) * 1099511628211ull;
+// The map file's size and FNV-1a hash over 8-byte words (and the tail bytes): a change
+// detector, not a signature. Read in blocks, so a large map is not held in memory for it.
+struct FileDigest {
+  std::uint64_t size = 0;
+  std::uint64_t hash = 14695981039346656037ull;
+};
+
+FileDigest digestOf(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw core::Error(path, "", std::filesystem::exists(path) ? "cannot be read" : "no such file");
+  constexpr std::uint64_t kPrime = 1099511628211ull;
+  FileDigest d;
+  std::vector<char> block(1 << 20);  // a multiple of 8: no word straddles two blocks
+  while (in) {
+    in.read(block.data(), static_cast<std::streamsize>(block.size()));
+    const auto n = static_cast<std::size_t>(in.gcount());
+    const std::size_t words = n / 8;
+    for (std::size_t i = 0; i < words; ++i) {
+      std::uint64_t w;
+      std::memcpy(&w, block.data() + 8 * i, 8);
+      d.hash = (d.hash ^ w) * kPrime;
+    }
+    for (std::size_t i = 8 * words; i < n; ++i) d.hash = (d.hash ^ static_cast<unsigned char>(block[i])) * kPrime;
+    d.size += n;
   }
-  for (std::size_t i = 8 * words; i < bytes.size(); ++i)
-    h = (h ^ static_cast<unsigned char>(bytes[i])) * 1099511628211ull;
-  return h;
+  if (in.bad()) throw core::Error(path, "byte " + std::to_string(d.size), "cannot be read");
+  return d;
 }
 
 // What a cache must match: the map's bytes and the settings the planes depend on.
-std::string header(const std::string& mapBytes, const RegistrationParams& p) {
+std::string header(const FileDigest& map, const RegistrationParams& p) {
   std::string h(kMagic, sizeof kMagic);
   const auto add = [&h](const auto& v) { h.append(reinterpret_cast<const char*>(&v), sizeof v); };
   add(kLayout), add(kByteOrder);
-  add(static_cast<std::uint64_t>(mapBytes.size())), add(contentHash(mapBytes));
+  add(map.size), add(map.hash);
   add(p.coarse.voxel), add(p.coarse.max_thickness), add(p.fine.voxel), add(p.fine.max_thickness);
   return h;
 }
@@ -61,7 +78,7 @@ LoadedMapIndex loadMapIndex(const std::string& mapPath, const RegistrationParams
   out.cache = "off";
   std::string key;
   if (useCache) {
-    key = header(core::readFile(mapPath), p);
+    key = header(digestOf(mapPath), p);
     const std::string cached = readCache(out.cache_path);
     if (cached.empty()) {
       out.cache = "written";

@@ -1,6 +1,7 @@
 #pragma once
 // printf-style formatting into a std::string, for messages and report tables. The
-// arguments go through C varargs: pass doubles for %f / %g (cast counts first).
+// arguments go through C varargs, so each must be the type its conversion names (%f a
+// double, %zu a size_t, %s a const char*).
 
 #include <cstdio>
 #include <string>

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <ostream>
@@ -12,6 +11,7 @@
 #include <unordered_map>
 
 #include "engine/core/error.hpp"
+#include "engine/core/format.hpp"
 
 namespace adit::correct {
 
@@ -58,13 +58,11 @@ MapIndex::MapIndex(const core::PointCloud& map, const RegistrationParams& p, con
   const lio::PlaneMap::Census fine = fine_->census();
   stats_.fine_planes = fine.planes;
   if (fine.sparse > fine_->size() / 2) {
-    char b[320];
-    std::snprintf(b, sizeof b,
-                  "the map is too sparse for %.2f m cells: %zu of %zu cells hold fewer than %d points (a plane needs "
-                  "them; %.1f points per cell on average); use larger fine.voxel",
-                  p.fine.voxel, fine.sparse, fine_->size(), lio::PlaneMap::kMinPoints,
-                  static_cast<double>(pts.size()) / static_cast<double>(fine_->size()));
-    stats_.warning = b;
+    stats_.warning = core::formatf(
+        "the map is too sparse for %.2f m cells: %zu of %zu cells hold fewer than %d points (a plane needs "
+        "them; %.1f points per cell on average); use larger fine.voxel",
+        p.fine.voxel, fine.sparse, fine_->size(), lio::PlaneMap::kMinPoints,
+        static_cast<double>(pts.size()) / static_cast<double>(fine_->size()));
   }
   stats_.memory_bytes = coarse_->memoryBytes() + fine_->memoryBytes() + columns_.capacity() * sizeof(FloorColumn);
   stats_.build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -1,6 +1,5 @@
 #include "engine/eval/eval_report.hpp"
 
-#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -42,12 +41,9 @@ std::string rpeDeltaText(const EvalParams& p) {
 }
 
 std::string mapLine(const MapAccuracy& a) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf,
-                "3D map against the true surface: mean %.4f m, median %.4f m, p95 %.4f m, %.1f %% within 0.10 m "
-                "(%zu points)\n",
-                a.distance.mean, a.distance.median, a.p95, 100.0 * a.within_10cm, a.map_points);
-  return buf;
+  return core::formatf(
+      "3D map against the true surface: mean %.4f m, median %.4f m, p95 %.4f m, %.1f %% within 0.10 m (%zu points)\n",
+      a.distance.mean, a.distance.median, a.p95, 100.0 * a.within_10cm, a.map_points);
 }
 }  // namespace
 
@@ -207,10 +203,8 @@ std::string reportMarkdown(const EvalReport& r) {
 std::string reportSummary(const EvalReport& r) {
   const TrajectoryMetrics& m = r.metrics;
   auto line = [](const std::string& what, const Statistics& s, const char* unit) {
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "%s: rmse %.4f %s, mean %.4f, median %.4f, std %.4f, min %.4f, max %.4f\n",
-                  what.c_str(), s.rmse, unit, s.mean, s.median, s.std, s.min, s.max);
-    return std::string(buf);
+    return core::formatf("%s: rmse %.4f %s, mean %.4f, median %.4f, std %.4f, min %.4f, max %.4f\n", what.c_str(),
+                         s.rmse, unit, s.mean, s.median, s.std, s.min, s.max);
   };
   std::string out = "associated " + std::to_string(m.association.size()) + " of " + std::to_string(m.est_poses) +
                     " estimated poses; alignment " + toString(m.align_mode);
@@ -222,13 +216,11 @@ std::string reportSummary(const EvalReport& r) {
   out += line("RPE rotation", m.rpe_rotation.stats, "deg");
   if (r.markers) {
     if (const MarkerRow* last = r.markers->last()) {
-      char buf[256];
-      std::snprintf(buf, sizeof buf,
-                    "markers: accumulated error at %s (%g m from take-off at %s): along %+.3f m, lateral %+.3f m, "
-                    "vertical %+.3f m, 3D %.3f m\n",
-                    last->id.c_str(), last->from_takeoff_m, r.markers->takeoff_id.c_str(), last->along, last->lateral,
-                    last->vertical, last->norm);
-      out += buf;
+      out += core::formatf(
+          "markers: accumulated error at %s (%g m from take-off at %s): along %+.3f m, lateral %+.3f m, "
+          "vertical %+.3f m, 3D %.3f m\n",
+          last->id.c_str(), last->from_takeoff_m, r.markers->takeoff_id.c_str(), last->along, last->lateral,
+          last->vertical, last->norm);
     } else {
       out += "markers: no marker ahead of take-off at " + r.markers->takeoff_id + " was reached with an estimate\n";
     }

@@ -4,9 +4,14 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(fmt 9 REQUIRED)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io)
 find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs video)
 find_package(Threads REQUIRED)
+# libsodium: SHA-256 of logs and artifacts (projects), Ed25519 (bundles). Its pkg-config
+# file is sound; Debian ships no CMake config for it.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 
 # ROS1 bag storage. Its pkg-config file is broken and its CMake config drags in ROS 2
 # ament machinery, so we locate the libraries and headers directly (BUILD-NOTES.md).

@@ -1,9 +1,10 @@
 #include "engine/amcl/localize_pipeline.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -12,8 +13,10 @@
 #include "engine/amcl/localize_report.hpp"
 #include "engine/amcl/localize_stats.hpp"
 #include "engine/amcl/localizer.hpp"
+#include "engine/core/angles.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
+#include "engine/core/percentile.hpp"
 #include "engine/grid/pose_chain.hpp"
 #include "engine/grid/scan_rays.hpp"
 #include "engine/io/bag_reader.hpp"
@@ -25,8 +28,6 @@ namespace fs = std::filesystem;
 
 namespace adit::amcl {
 namespace {
-
-constexpr double kDeg = M_PI / 180.0;
 
 // Wheel odometry of the body (flattened, as core::Trajectory interpolates it) and its gaps.
 struct Odometry {
@@ -71,19 +72,13 @@ struct LatestScan {
   bool valid = false;
 };
 
-double median(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
-}
-
 }  // namespace
 
 core::Pose2 parseInitialPose(const std::string& text, const std::string& source) {
   const auto v = io::text::parseNumberList(text);
   if (!v || v->size() != 3 || !std::all_of(v->begin(), v->end(), [](double d) { return std::isfinite(d); }))
     throw core::Error(source, "initial pose", "'" + text + "' is not x,y,yaw_deg (three numbers)");
-  return {(*v)[0], (*v)[1], (*v)[2] * kDeg};
+  return {(*v)[0], (*v)[1], (*v)[2] * core::kRadPerDeg};
 }
 
 LocalizeSummary runLocalize(const LocalizeInputs& in, const AmclParams& p, const std::string& outDir,
@@ -113,7 +108,7 @@ LocalizeSummary runLocalize(const LocalizeInputs& in, const AmclParams& p, const
   Localizer loc(map.map, p);
   if (!p.filter.initial_pose.empty())  // checked (free space) before the log is read
     loc.initialize(parseInitialPose(p.filter.initial_pose, in.map), p.filter.initial_std_xy,
-                   p.filter.initial_std_yaw_deg * kDeg, log.startTime(), in.map);
+                   p.filter.initial_std_yaw_deg * core::kRadPerDeg, log.startTime(), in.map);
   std::optional<core::Trajectory> initialFrom;
   if (!in.initial_pose_from.empty()) initialFrom = io::readTrajectory(truthFile(in.initial_pose_from, sum.body_frame));
 
@@ -181,7 +176,8 @@ LocalizeSummary runLocalize(const LocalizeInputs& in, const AmclParams& p, const
       if (initialFrom) {
         const auto s = initialFrom->at(t);
         if (!s) throw core::Error(in.initial_pose_from, "", "does not cover the first scan's time");
-        loc.initialize(core::toPose2(*s), p.filter.initial_std_xy, p.filter.initial_std_yaw_deg * kDeg, t, in.map);
+        loc.initialize(core::toPose2(*s), p.filter.initial_std_xy, p.filter.initial_std_yaw_deg * core::kRadPerDeg, t,
+                       in.map);
       }
     }
     beams.clear();
@@ -202,18 +198,16 @@ LocalizeSummary runLocalize(const LocalizeInputs& in, const AmclParams& p, const
     const double dt = lastStep ? (t - *lastStep).seconds() : 0.0;
     lastStep = t;
     stdPos.add(std::sqrt(std::max(0.0, 0.5 * (st.cov(0, 0) + st.cov(1, 1)))), dt);
-    stdYaw.add(std::sqrt(std::max(0.0, st.cov(2, 2))) / kDeg, dt);
+    stdYaw.add(std::sqrt(std::max(0.0, st.cov(2, 2))) / core::kRadPerDeg, dt);
     double minClear = -1;
     for (const auto& [topic, c] : clearanceOf)
       if (c >= 0 && (minClear < 0 || c < minClear)) minClear = c;
     if (minClear >= 0) clearance.add(minClear, dt);
-    char line[320];
-    std::snprintf(line, sizeof line, "%s,%.4f,%.4f,%.3f,%.4f,%.4f,%.3f,%.6f,%zu,%d,%.3f,%s\n",
-                  core::formatSeconds(t, 6).c_str(), st.pose.x, st.pose.y, st.pose.yaw / kDeg,
-                  std::sqrt(std::max(0.0, st.cov(0, 0))), std::sqrt(std::max(0.0, st.cov(1, 1))),
-                  std::sqrt(std::max(0.0, st.cov(2, 2))) / kDeg, st.cov(0, 1), st.particles, st.updated ? 1 : 0,
-                  st.agreement, st.state.c_str());
-    csv << line;
+    csv << fmt::format("{},{:.4f},{:.4f},{:.3f},{:.4f},{:.4f},{:.3f},{:.6f},{},{},{:.3f},{}\n",
+                       core::formatSeconds(t, 6), st.pose.x, st.pose.y, st.pose.yaw / core::kRadPerDeg,
+                       std::sqrt(std::max(0.0, st.cov(0, 0))), std::sqrt(std::max(0.0, st.cov(1, 1))),
+                       std::sqrt(std::max(0.0, st.cov(2, 2))) / core::kRadPerDeg, st.cov(0, 1), st.particles,
+                       st.updated ? 1 : 0, st.agreement, st.state);
   }
   progress.finish();
   if (poses.empty()) throw core::Error(log.path(), "", "no 2D scan with valid beams inside the odometry's time span");
@@ -228,7 +222,7 @@ LocalizeSummary runLocalize(const LocalizeInputs& in, const AmclParams& p, const
   rep.inputs = in;
   rep.params = p;
   sum.updates = loc.counts().updates;
-  sum.update_ms_median = median(updateMs, 0.5), sum.update_ms_p95 = median(updateMs, 0.95);
+  sum.update_ms_median = core::percentile(updateMs, 0.5), sum.update_ms_p95 = core::percentile(updateMs, 0.95);
   sum.log_s = (log.endTime() - log.startTime()).seconds();
   sum.events = loc.events().size();
   for (const auto& e : loc.events()) {

@@ -1,18 +1,17 @@
 #include "engine/amcl/localize_report.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
+
+#include "engine/core/angles.hpp"
 
 namespace adit::amcl {
 namespace {
 
-std::string num(double v, int digits) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
-}
+std::string num(double v, int digits) { return fmt::format("{:.{}f}", v, digits); }
 
 }  // namespace
 
@@ -23,10 +22,10 @@ nlohmann::json eventsJson(const LocalizeReport& r) {
                  {"t", (e.stamp - r.log_start).seconds()},
                  {"kind", e.kind},
                  {"reason", e.reason},
-                 {"pose", {e.pose.x, e.pose.y, e.pose.yaw * 180 / M_PI}},
+                 {"pose", {e.pose.x, e.pose.y, core::rad2deg(e.pose.yaw)}},
                  {"agreement", e.agreement},
                  {"std_xy", e.std_xy},
-                 {"std_yaw_deg", e.std_yaw * 180 / M_PI}});
+                 {"std_yaw_deg", core::rad2deg(e.std_yaw)}});
   return j;
 }
 

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "engine/core/angles.hpp"
+#include "engine/core/percentile.hpp"
+
 namespace adit::amcl {
 
 Histogram::Histogram(std::string q, std::string u, double lo_, double width_, int bins)
@@ -87,14 +90,13 @@ AccuracyReport measureAccuracy(const std::vector<core::StampedPose>& poses, cons
   r.poses = errs.size();
   if (errs.empty()) return r;
   const double n = static_cast<double>(errs.size());
-  r.position_rmse = std::sqrt(se / n), r.heading_rmse_deg = std::sqrt(sh / n) * 180 / M_PI;
+  r.position_rmse = std::sqrt(se / n), r.heading_rmse_deg = core::rad2deg(std::sqrt(sh / n));
   if (nIn > 0) {
     r.tracking_position_rmse = std::sqrt(seIn / static_cast<double>(nIn));
-    r.tracking_heading_rmse_deg = std::sqrt(shIn / static_cast<double>(nIn)) * 180 / M_PI;
+    r.tracking_heading_rmse_deg = core::rad2deg(std::sqrt(shIn / static_cast<double>(nIn)));
   }
-  std::sort(errs.begin(), errs.end());
-  r.position_max = errs.back();
-  r.position_p95 = errs[std::min(errs.size() - 1, static_cast<std::size_t>(0.95 * n))];
+  r.position_max = *std::max_element(errs.begin(), errs.end());
+  r.position_p95 = core::percentile(errs, 0.95);
   for (const auto& e : r.episodes) r.longest_episode = std::max(r.longest_episode, e.end - e.start);
   return r;
 }

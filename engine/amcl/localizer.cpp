@@ -7,12 +7,11 @@
 #include "engine/amcl/kld_sampling.hpp"
 #include "engine/amcl/laser_model.hpp"
 #include "engine/amcl/motion_model.hpp"
+#include "engine/core/angles.hpp"
 #include "engine/core/error.hpp"
 
 namespace adit::amcl {
 namespace {
-
-constexpr double kDeg = M_PI / 180.0;
 
 std::string fmt(double v, int digits = 2) {
   std::ostringstream s;
@@ -125,7 +124,7 @@ LocalizerStep Localizer::step(core::Stamp t, const core::Pose2& odom, const Beam
   if (reinit_pending_) {
     reinit_pending_ = false;
     const core::Pose2 here = carried_pose_ * core::between(last_step_odom_, odom);
-    seedAround({here}, p_.loading.reinit_std_xy, p_.loading.reinit_std_yaw_deg * kDeg,
+    seedAround({here}, p_.loading.reinit_std_xy, p_.loading.reinit_std_yaw_deg * core::kRadPerDeg,
                static_cast<std::size_t>(p_.filter.max_particles));
     // The particles now live at `odom`.
     last_update_odom_ = odom;
@@ -207,7 +206,7 @@ void Localizer::monitor(core::Stamp t, const BeamSet& beams) {
   const bool verifying = seeded_at_ && (t - *seeded_at_).seconds() < p_.monitor.verify_window;
   const bool disagree = a.share < (verifying ? p_.monitor.verify_agreement : p_.monitor.min_agreement);
   const bool uncertain =
-      estimate_.stdXy() > p_.monitor.max_std_xy || estimate_.stdYaw() > p_.monitor.max_std_yaw_deg * kDeg;
+      estimate_.stdXy() > p_.monitor.max_std_xy || estimate_.stdYaw() > p_.monitor.max_std_yaw_deg * core::kRadPerDeg;
   if (!disagree && !uncertain) {
     if (lost_since_) {
       emit(t, "recovered", "scan agrees with the map again after " + fmt((t - *lost_since_).seconds(), 1) + " s");
@@ -231,7 +230,7 @@ void Localizer::monitor(core::Stamp t, const BeamSet& beams) {
     const std::string why = disagree ? "only " + fmt(100 * a.share, 0) + " % of the beams end on walls and " +
                                            fmt(100 * through, 0) + " % pass through mapped walls"
                                      : "covariance too large (std " + fmt(estimate_.stdXy()) + " m, " +
-                                           fmt(estimate_.stdYaw() / kDeg, 1) + " deg)";
+                                           fmt(estimate_.stdYaw() / core::kRadPerDeg, 1) + " deg)";
     if (tryRelocalize(t, beams, why, false)) return;
   }
   if (lost_since_) return;  // still recovering from a delocalization
@@ -248,7 +247,7 @@ void Localizer::monitor(core::Stamp t, const BeamSet& beams) {
     if (!uncertain_event_sent_)
       emit(t, "uncertain",
            "covariance above the thresholds (std " + fmt(estimate_.stdXy()) + " m, " +
-               fmt(estimate_.stdYaw() / kDeg, 1) + " deg)");
+               fmt(estimate_.stdYaw() / core::kRadPerDeg, 1) + " deg)");
     uncertain_event_sent_ = true;
   }
 }
@@ -281,7 +280,7 @@ bool Localizer::tryRelocalize(core::Stamp t, const BeamSet& beams, const std::st
     if (share >= need && share >= best - 0.15) seeds.push_back(pose);
   const auto n = static_cast<std::size_t>(p_.filter.max_particles);
   const std::vector<Particle> old = set_.particles();
-  seedAround(seeds, p_.relocalizer.candidate_std_xy, p_.relocalizer.candidate_std_yaw_deg * kDeg, n);
+  seedAround(seeds, p_.relocalizer.candidate_std_xy, p_.relocalizer.candidate_std_yaw_deg * core::kRadPerDeg, n);
   if (!global && !old.empty()) {
     // Some particles stay where the filter was: if the alarm was false, they win again.
     auto& ps = set_.particles();

@@ -1,6 +1,7 @@
 #include "engine/core/stamp.hpp"
 
-#include <cstdio>
+#include <fmt/format.h>
+
 #include <cstdlib>
 
 namespace adit::core {
@@ -22,14 +23,9 @@ std::string formatSeconds(Stamp s, int decimals) {
     frac -= limit;
     ++whole;
   }
-  char buf[64];
-  if (decimals == 0) {
-    std::snprintf(buf, sizeof buf, "%s%llu", negative ? "-" : "", static_cast<unsigned long long>(whole));
-  } else {
-    std::snprintf(buf, sizeof buf, "%s%llu.%0*llu", negative ? "-" : "", static_cast<unsigned long long>(whole),
-                  decimals, static_cast<unsigned long long>(frac));
-  }
-  return buf;
+  const char* sign = negative ? "-" : "";
+  if (decimals == 0) return fmt::format("{}{}", sign, whole);
+  return fmt::format("{}{}.{:0{}}", sign, whole, frac, decimals);
 }
 
 }  // namespace adit::core

@@ -1,10 +1,11 @@
 #include "engine/correct/correct_report.hpp"
 
+#include <fmt/format.h>
+
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "engine/core/atomic_file.hpp"
-#include "engine/core/format.hpp"
 #include "engine/eval/evaluation.hpp"
 #include "engine/eval/marker_file.hpp"
 #include "engine/eval/reference_source.hpp"
@@ -70,10 +71,10 @@ void writeAccuracy(const std::string& dir, const AccuracyReport& a) {
   md << "# Prior-map correction against the ground truth\n\nTruth `" << a.truth_name
      << "`. Position errors in the map frame, nothing fitted.\n\n"
      << "| trajectory | RMSE [m] | max [m] |\n|---|---|---|\n"
-     << "| odometry only (initial alignment) | " << core::formatf("%.3f", a.odometry.rmse) << " | "
-     << core::formatf("%.3f", a.odometry.max) << " |\n| live output | " << core::formatf("%.3f", a.live.rmse) << " | "
-     << core::formatf("%.3f", a.live.max) << " |\n| corrected (re-composed) | "
-     << core::formatf("%.3f", a.corrected.rmse) << " | " << core::formatf("%.3f", a.corrected.max) << " |\n";
+     << "| odometry only (initial alignment) | " << fmt::format("{:.3f}", a.odometry.rmse) << " | "
+     << fmt::format("{:.3f}", a.odometry.max) << " |\n| live output | " << fmt::format("{:.3f}", a.live.rmse) << " | "
+     << fmt::format("{:.3f}", a.live.max) << " |\n| corrected (re-composed) | "
+     << fmt::format("{:.3f}", a.corrected.rmse) << " | " << fmt::format("{:.3f}", a.corrected.max) << " |\n";
   if (a.odometry_markers && a.corrected_markers) {
     const eval::MarkerTable &o = *a.odometry_markers, &c = *a.corrected_markers;
     j["markers"] = {
@@ -84,10 +85,10 @@ void writeAccuracy(const std::string& dir, const AccuracyReport& a) {
     for (std::size_t i = 0; i < o.rows.size() && i < c.rows.size(); ++i) {
       const eval::MarkerRow &ro = o.rows[i], &rc = c.rows[i];
       if (!ro.reached || !ro.estimated || !rc.estimated) continue;
-      md << "| " << ro.id << " | " << core::formatf("%.0f", ro.from_takeoff_m);
+      md << "| " << ro.id << " | " << fmt::format("{:.0f}", ro.from_takeoff_m);
       for (const eval::MarkerRow* r : {&ro, &rc})
-        md << " | " << core::formatf("%+.3f", r->along) << " | " << core::formatf("%+.3f", r->lateral) << " | "
-           << core::formatf("%+.3f", r->vertical) << " | " << core::formatf("%.3f", r->norm);
+        md << " | " << fmt::format("{:+.3f}", r->along) << " | " << fmt::format("{:+.3f}", r->lateral) << " | "
+           << fmt::format("{:+.3f}", r->vertical) << " | " << fmt::format("{:.3f}", r->norm);
       md << " |\n";
     }
     md << "\n## Table 2: marker coordinates [m]\n\n"
@@ -98,7 +99,7 @@ void writeAccuracy(const std::string& dir, const AccuracyReport& a) {
       if (!ro.reached || !ro.estimated || !rc.estimated) continue;
       md << "| " << ro.id;
       for (const Eigen::Vector3d* v : {&ro.marker_true, &ro.marker_estimated, &rc.marker_estimated})
-        for (int k = 0; k < 3; ++k) md << " | " << core::formatf("%.3f", (*v)(k));
+        for (int k = 0; k < 3; ++k) md << " | " << fmt::format("{:.3f}", (*v)(k));
       md << " |\n";
     }
   }

@@ -1,11 +1,12 @@
 #include "engine/correct/initial_alignment.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 
 #include "engine/core/error.hpp"
-#include "engine/core/format.hpp"
 
 namespace adit::correct {
 namespace {
@@ -17,8 +18,8 @@ struct Candidate {
 
 std::string extentOf(const MapIndex& map) {
   const auto& s = map.stats();
-  return core::formatf("x %.1f..%.1f, y %.1f..%.1f", s.min.x(), s.max.x(), s.min.y(), s.max.y()) +
-         core::formatf(", z %.1f..%.1f m", s.min.z(), s.max.z());
+  return fmt::format("x {:.1f}..{:.1f}, y {:.1f}..{:.1f}", s.min.x(), s.max.x(), s.min.y(), s.max.y()) +
+         fmt::format(", z {:.1f}..{:.1f} m", s.min.z(), s.max.z());
 }
 
 // Share of the sample within maxDistance of a coarse plane (a quick test of a candidate).
@@ -82,8 +83,8 @@ InitialAlignment alignInitial(const MapIndex& map, const std::vector<Eigen::Vect
     const std::string what = guess.kind == InitialGuess::Kind::Pose ? "the initial pose" : "marker " + guess.marker;
     throw core::Error(mapName, "initial alignment",
                       what +
-                          core::formatf(" (%.2f, %.2f, %.2f) lies outside the map (", guess.position.x(),
-                                        guess.position.y(), guess.position.z()) +
+                          fmt::format(" ({:.2f}, {:.2f}, {:.2f}) lies outside the map (", guess.position.x(),
+                                      guess.position.y(), guess.position.z()) +
                           extentOf(map) + "): is the map in another frame or unit?");
   }
   // Registration from a candidate: the coarse step may move every direction far.
@@ -107,7 +108,7 @@ InitialAlignment alignInitial(const MapIndex& map, const std::vector<Eigen::Vect
       throw core::Error(
           mapName, "initial alignment",
           guess.kind == InitialGuess::Kind::Marker
-              ? "no map floor within " + core::formatf("%.1f m of marker ", s.marker_radius) + guess.marker
+              ? "no map floor within " + fmt::format("{:.1f} m of marker ", s.marker_radius) + guess.marker
               : std::string("the map has no floor columns to search"));
     std::sort(all.begin(), all.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
     // The best few per place and heading: a plain stretch of roadway scores well all along,
@@ -168,8 +169,8 @@ InitialAlignment alignInitial(const MapIndex& map, const std::vector<Eigen::Vect
   if (!top.r.accepted)
     throw core::Error(
         mapName, "initial alignment",
-        core::formatf("no start found: none of the %.0f best of %.0f candidates passes the acceptance test",
-                      static_cast<double>(refined.size()), static_cast<double>(out.candidates)) +
+        fmt::format("no start found: none of the {:.0f} best of {:.0f} candidates passes the acceptance test",
+                    static_cast<double>(refined.size()), static_cast<double>(out.candidates)) +
             " (best: " + top.r.reason +
             "); is the map in the same unit and does it cover the start? (map "
             "extent " +
@@ -177,26 +178,25 @@ InitialAlignment alignInitial(const MapIndex& map, const std::vector<Eigen::Vect
   if (out.score < s.min_score)
     throw core::Error(
         mapName, "initial alignment",
-        core::formatf("no start found: the best of %.0f candidates matches %.0f %% of the scan (need %.0f %%)",
-                      static_cast<double>(std::max<std::size_t>(out.candidates, 1)), 100 * out.score,
-                      100 * s.min_score) +
+        fmt::format("no start found: the best of {:.0f} candidates matches {:.0f} % of the scan (need {:.0f} %)",
+                    static_cast<double>(std::max<std::size_t>(out.candidates, 1)), 100 * out.score, 100 * s.min_score) +
             "; is the map in the same unit and does it cover the start? (map extent " + extentOf(map) + ")");
   if (axisUnknown && guess.kind == InitialGuess::Kind::Search) {
     const Eigen::Vector3d d = top.r.weakest_direction;
     throw core::Error(
         mapName, "initial alignment",
-        core::formatf("the start is ambiguous along (%.2f, %.2f, %.2f): the map there has no feature that places "
-                      "the scan along it",
-                      d.x(), d.y(), d.z()) +
-            core::formatf("; best guess (%.1f, %.1f); give --initial-pose or --initial-marker",
-                          top.pose.translation().x(), top.pose.translation().y()));
+        fmt::format("the start is ambiguous along ({:.2f}, {:.2f}, {:.2f}): the map there has no feature that places "
+                    "the scan along it",
+                    d.x(), d.y(), d.z()) +
+            fmt::format("; best guess ({:.1f}, {:.1f}); give --initial-pose or --initial-marker",
+                        top.pose.translation().x(), top.pose.translation().y()));
   }
   if (guess.kind != InitialGuess::Kind::Pose && out.runner_up > out.score - s.min_margin)
     throw core::Error(mapName, "initial alignment",
-                      core::formatf("the start is ambiguous: (%.1f, %.1f) matches %.1f %% of the scan",
-                                    out.pose.translation().x(), out.pose.translation().y(), 100 * out.score) +
-                          core::formatf(" and (%.1f, %.1f) %.1f %%; give --initial-pose or --initial-marker",
-                                        out.runner_up_position.x(), out.runner_up_position.y(), 100 * out.runner_up));
+                      fmt::format("the start is ambiguous: ({:.1f}, {:.1f}) matches {:.1f} % of the scan",
+                                  out.pose.translation().x(), out.pose.translation().y(), 100 * out.score) +
+                          fmt::format(" and ({:.1f}, {:.1f}) {:.1f} %; give --initial-pose or --initial-marker",
+                                      out.runner_up_position.x(), out.runner_up_position.y(), 100 * out.runner_up));
   return out;
 }
 

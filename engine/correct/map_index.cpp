@@ -1,5 +1,7 @@
 #include "engine/correct/map_index.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,7 +13,6 @@
 #include <unordered_map>
 
 #include "engine/core/error.hpp"
-#include "engine/core/format.hpp"
 
 namespace adit::correct {
 
@@ -58,9 +59,9 @@ MapIndex::MapIndex(const core::PointCloud& map, const RegistrationParams& p, con
   const lio::PlaneMap::Census fine = fine_->census();
   stats_.fine_planes = fine.planes;
   if (fine.sparse > fine_->size() / 2) {
-    stats_.warning = core::formatf(
-        "the map is too sparse for %.2f m cells: %zu of %zu cells hold fewer than %d points (a plane needs "
-        "them; %.1f points per cell on average); use larger fine.voxel",
+    stats_.warning = fmt::format(
+        "the map is too sparse for {:.2f} m cells: {} of {} cells hold fewer than {} points (a plane needs "
+        "them; {:.1f} points per cell on average); use larger fine.voxel",
         p.fine.voxel, fine.sparse, fine_->size(), lio::PlaneMap::kMinPoints,
         static_cast<double>(pts.size()) / static_cast<double>(fine_->size()));
   }

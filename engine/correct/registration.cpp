@@ -1,11 +1,12 @@
 #include "engine/correct/registration.hpp"
 
+#include <fmt/format.h>
+
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <unordered_map>
 
-#include "engine/core/format.hpp"
 #include "engine/lio/so3.hpp"
 #include "engine/lio/voxel_key.hpp"
 
@@ -161,17 +162,17 @@ RegistrationResult registerScan(const MapIndex& map, const std::vector<Eigen::Ve
   if (res.unobserved == 6 || n.inliers < 12)
     res.test = "observability",
     res.reason =
-        core::formatf("no direction is observed (%.0f %% of the points matched a map plane, weakest std %.2f m)",
-                      100 * res.inlier_share, res.weakest_std);
+        fmt::format("no direction is observed ({:.0f} % of the points matched a map plane, weakest std {:.2f} m)",
+                    100 * res.inlier_share, res.weakest_std);
   else if (res.inlier_share < p.accept.min_inliers)
-    res.test = "inliers", res.reason = core::formatf("only %.0f %% of the points matched a map plane (need %.0f %%)",
-                                                     100 * res.inlier_share, 100 * p.accept.min_inliers);
+    res.test = "inliers", res.reason = fmt::format("only {:.0f} % of the points matched a map plane (need {:.0f} %)",
+                                                   100 * res.inlier_share, 100 * p.accept.min_inliers);
   else if (res.rms_residual > p.accept.max_residual)
     res.test = "residual",
-    res.reason = core::formatf("RMS residual %.3f m is above %.3f m", res.rms_residual, p.accept.max_residual);
+    res.reason = fmt::format("RMS residual {:.3f} m is above {:.3f} m", res.rms_residual, p.accept.max_residual);
   else if (res.jump > p.accept.max_jump)
-    res.test = "jump", res.reason = core::formatf("the correction would move the pose %.2f m (more than %.2f m)",
-                                                  res.jump, p.accept.max_jump);
+    res.test = "jump", res.reason = fmt::format("the correction would move the pose {:.2f} m (more than {:.2f} m)",
+                                                res.jump, p.accept.max_jump);
   res.accepted = res.reason.empty();
   res.proposed = T;
   if (res.accepted) res.pose = T;

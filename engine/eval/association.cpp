@@ -1,9 +1,10 @@
 #include "engine/eval/association.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 
 #include "engine/core/error.hpp"
 
@@ -11,10 +12,8 @@ namespace adit::eval {
 namespace {
 
 std::string span(const std::vector<std::int64_t>& ns) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%.3f .. %.3f s", static_cast<double>(ns.front()) * 1e-9,
-                static_cast<double>(ns.back()) * 1e-9);
-  return buf;
+  return fmt::format("{:.3f} .. {:.3f} s", static_cast<double>(ns.front()) * 1e-9,
+                     static_cast<double>(ns.back()) * 1e-9);
 }
 
 std::int64_t absDiff(std::int64_t a, std::int64_t b) { return a > b ? a - b : b - a; }
@@ -66,12 +65,10 @@ Association associate(const core::Trajectory& ref, const core::Trajectory& est, 
   out.ref_index = est_longer ? ia : ib;
   out.est_index = est_longer ? ib : ia;
   if (out.size() < static_cast<std::size_t>(std::max(params.min_pairs, 1))) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "only %zu of its poses match a reference stamp within %g s (at least %d needed); ",
-                  out.size(), params.max_diff, std::max(params.min_pairs, 1));
-    throw core::Error(
-        est_name, "",
-        buf + std::string("the estimate spans ") + span(e) + ", the reference " + ref_name + " spans " + span(r));
+    throw core::Error(est_name, "",
+                      fmt::format("only {} of its poses match a reference stamp within {:g} s (at least {} needed); ",
+                                  out.size(), params.max_diff, std::max(params.min_pairs, 1)) +
+                          "the estimate spans " + span(e) + ", the reference " + ref_name + " spans " + span(r));
   }
   return out;
 }

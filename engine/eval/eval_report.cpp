@@ -1,12 +1,13 @@
 #include "engine/eval/eval_report.hpp"
 
+#include <fmt/format.h>
+
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
-#include "engine/core/format.hpp"
 
 namespace adit::eval {
 namespace {
@@ -24,7 +25,7 @@ json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 std::string statsRow(const char* name, const char* unit, const Statistics& s) {
   std::ostringstream o;
   o << "| " << name << " | " << (*unit ? unit : "-");
-  for (double v : {s.rmse, s.mean, s.median, s.std, s.min, s.max}) o << " | " << core::formatf("%.6f", v);
+  for (double v : {s.rmse, s.mean, s.median, s.std, s.min, s.max}) o << " | " << fmt::format("{:.6f}", v);
   o << " | " << s.count << " |\n";
   return o.str();
 }
@@ -41,8 +42,9 @@ std::string rpeDeltaText(const EvalParams& p) {
 }
 
 std::string mapLine(const MapAccuracy& a) {
-  return core::formatf(
-      "3D map against the true surface: mean %.4f m, median %.4f m, p95 %.4f m, %.1f %% within 0.10 m (%zu points)\n",
+  return fmt::format(
+      "3D map against the true surface: mean {:.4f} m, median {:.4f} m, p95 {:.4f} m, {:.1f} % within 0.10 m ({} "
+      "points)\n",
       a.distance.mean, a.distance.median, a.p95, 100.0 * a.within_10cm, a.map_points);
 }
 }  // namespace
@@ -145,12 +147,12 @@ std::string reportMarkdown(const EvalReport& r) {
     << "* estimate: `" << r.est_name << "` (" << m.est_poses << " poses)\n"
     << "* associated: " << m.association.size() << " pairs within " << r.params.association.max_diff << " s"
     << (r.params.association.offset != 0
-            ? " (estimate offset " + core::formatf("%g", r.params.association.offset) + " s)"
+            ? " (estimate offset " + fmt::format("{:g}", r.params.association.offset) + " s)"
             : "")
-    << ", " << core::formatf("%.2f", m.stamps.back().seconds() - m.stamps.front().seconds()) << " s, "
-    << core::formatf("%.2f", m.ref_length_m) << " m of reference path\n"
+    << ", " << fmt::format("{:.2f}", m.stamps.back().seconds() - m.stamps.front().seconds()) << " s, "
+    << fmt::format("{:.2f}", m.ref_length_m) << " m of reference path\n"
     << "* alignment: " << toString(m.align_mode);
-  if (m.align_mode == AlignMode::Sim3) o << " (scale " << core::formatf("%.6f", m.alignment.scale) << ")";
+  if (m.align_mode == AlignMode::Sim3) o << " (scale " << fmt::format("{:.6f}", m.alignment.scale) << ")";
   o << "\n\n## APE\n\n" << statsHeader;
   o << statsRow("translation part", "m", m.ape_translation.stats);
   o << statsRow("rotation angle", "deg", m.ape_rotation.stats);
@@ -161,7 +163,7 @@ std::string reportMarkdown(const EvalReport& r) {
 
   if (r.markers) {
     const MarkerTable& t = *r.markers;
-    o << "\n## Distance markers: take-off at " << t.takeoff_id << " (" << core::formatf("%g", t.takeoff_distance_m)
+    o << "\n## Distance markers: take-off at " << t.takeoff_id << " (" << fmt::format("{:g}", t.takeoff_distance_m)
       << " m)\n\n"
       << "Markers from `" << r.markers_name << "`. The estimate is "
       << (t.origin_aligned ? "placed on the reference at its first pose" : "taken as it is, in the reference's frame")
@@ -170,19 +172,19 @@ std::string reportMarkdown(const EvalReport& r) {
       << "| marker | from take-off [m] | along [m] | lateral [m] | vertical [m] | 3D [m] |\n"
       << "|---|---:|---:|---:|---:|---:|\n";
     for (const auto& row : t.rows) {
-      o << "| " << row.id << " | " << core::formatf("%g", row.from_takeoff_m);
+      o << "| " << row.id << " | " << fmt::format("{:g}", row.from_takeoff_m);
       if (!row.reached)
         o << " | not reached | | | |\n";
       else if (!row.estimated)
         o << " | no estimate | | | |\n";
       else
-        o << " | " << core::formatf("%+.3f", row.along) << " | " << core::formatf("%+.3f", row.lateral) << " | "
-          << core::formatf("%+.3f", row.vertical) << " | " << core::formatf("%.3f", row.norm) << " |\n";
+        o << " | " << fmt::format("{:+.3f}", row.along) << " | " << fmt::format("{:+.3f}", row.lateral) << " | "
+          << fmt::format("{:+.3f}", row.vertical) << " | " << fmt::format("{:.3f}", row.norm) << " |\n";
     }
     if (const MarkerRow* last = t.last())
-      o << "\nAccumulated error at the last marker, " << last->id << " (" << core::formatf("%g", last->from_takeoff_m)
-        << " m from take-off): " << core::formatf("%+.3f", last->along) << " m along, "
-        << core::formatf("%.3f", last->norm) << " m 3D.\n";
+      o << "\nAccumulated error at the last marker, " << last->id << " (" << fmt::format("{:g}", last->from_takeoff_m)
+        << " m from take-off): " << fmt::format("{:+.3f}", last->along) << " m along, "
+        << fmt::format("{:.3f}", last->norm) << " m 3D.\n";
     else
       o << "\nNo marker ahead of the take-off was reached with an estimate.\n";
     o << "\n### Marker coordinates, true and estimated\n\n"
@@ -191,9 +193,9 @@ std::string reportMarkdown(const EvalReport& r) {
     for (const auto& row : t.rows) {
       if (!row.estimated) continue;
       o << "| " << row.id;
-      for (int i = 0; i < 3; ++i) o << " | " << core::formatf("%.3f", row.marker_true(i));
-      for (int i = 0; i < 3; ++i) o << " | " << core::formatf("%.3f", row.marker_estimated(i));
-      o << " | " << core::formatf("%.3f", (row.marker_estimated - row.marker_true).norm()) << " |\n";
+      for (int i = 0; i < 3; ++i) o << " | " << fmt::format("{:.3f}", row.marker_true(i));
+      for (int i = 0; i < 3; ++i) o << " | " << fmt::format("{:.3f}", row.marker_estimated(i));
+      o << " | " << fmt::format("{:.3f}", (row.marker_estimated - row.marker_true).norm()) << " |\n";
     }
   }
   if (r.map) o << "\n## 3D map\n\n" << r.map_name << " against " << r.reference_cloud_name << ": " << mapLine(*r.map);
@@ -203,12 +205,12 @@ std::string reportMarkdown(const EvalReport& r) {
 std::string reportSummary(const EvalReport& r) {
   const TrajectoryMetrics& m = r.metrics;
   auto line = [](const std::string& what, const Statistics& s, const char* unit) {
-    return core::formatf("%s: rmse %.4f %s, mean %.4f, median %.4f, std %.4f, min %.4f, max %.4f\n", what.c_str(),
-                         s.rmse, unit, s.mean, s.median, s.std, s.min, s.max);
+    return fmt::format("{}: rmse {:.4f} {}, mean {:.4f}, median {:.4f}, std {:.4f}, min {:.4f}, max {:.4f}\n", what,
+                       s.rmse, unit, s.mean, s.median, s.std, s.min, s.max);
   };
   std::string out = "associated " + std::to_string(m.association.size()) + " of " + std::to_string(m.est_poses) +
                     " estimated poses; alignment " + toString(m.align_mode);
-  if (m.align_mode == AlignMode::Sim3) out += " (scale " + core::formatf("%.6f", m.alignment.scale) + ")";
+  if (m.align_mode == AlignMode::Sim3) out += " (scale " + fmt::format("{:.6f}", m.alignment.scale) + ")";
   out += "\n";
   out += line("APE translation", m.ape_translation.stats, "m");
   out += line("APE rotation", m.ape_rotation.stats, "deg");
@@ -216,11 +218,11 @@ std::string reportSummary(const EvalReport& r) {
   out += line("RPE rotation", m.rpe_rotation.stats, "deg");
   if (r.markers) {
     if (const MarkerRow* last = r.markers->last()) {
-      out += core::formatf(
-          "markers: accumulated error at %s (%g m from take-off at %s): along %+.3f m, lateral %+.3f m, "
-          "vertical %+.3f m, 3D %.3f m\n",
-          last->id.c_str(), last->from_takeoff_m, r.markers->takeoff_id.c_str(), last->along, last->lateral,
-          last->vertical, last->norm);
+      out += fmt::format(
+          "markers: accumulated error at {} ({:g} m from take-off at {}): along {:+.3f} m, lateral {:+.3f} m, "
+          "vertical {:+.3f} m, 3D {:.3f} m\n",
+          last->id, last->from_takeoff_m, r.markers->takeoff_id, last->along, last->lateral, last->vertical,
+          last->norm);
     } else {
       out += "markers: no marker ahead of take-off at " + r.markers->takeoff_id + " was reached with an estimate\n";
     }

@@ -1,7 +1,8 @@
 #include "engine/eval/evaluation.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include "engine/core/error.hpp"
@@ -49,13 +50,11 @@ TrajectoryMetrics evaluateTrajectories(const core::Trajectory& ref, const core::
 
   m.rpe_pairs = rpePairs(params.rpe_pairs_from_reference ? m.ref : m.est, params.rpe_delta, unit);
   if (m.rpe_pairs.empty()) {
-    char buf[200];
-    std::snprintf(
-        buf, sizeof buf,
-        "an RPE delta of %g %s leaves no pose pair among its %zu associated poses (%.1f m of reference path); "
-        "use a smaller delta",
-        params.rpe_delta, params.rpe_unit.c_str(), n, m.ref_length_m);
-    throw core::Error(est_name, "", buf);
+    throw core::Error(
+        est_name, "",
+        fmt::format("an RPE delta of {:g} {} leaves no pose pair among its {} associated poses ({:.1f} m of reference "
+                    "path); use a smaller delta",
+                    params.rpe_delta, params.rpe_unit, n, m.ref_length_m));
   }
   m.rpe_translation = rpe(m.ref, m.est, m.rpe_pairs, PoseRelation::TranslationPart);
   m.rpe_rotation = rpe(m.ref, m.est, m.rpe_pairs, PoseRelation::RotationAngleDeg);

@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "engine/core/error.hpp"
+#include "engine/core/percentile.hpp"
 
 namespace adit::eval {
 namespace {
@@ -91,9 +92,7 @@ MapAccuracy mapAccuracy(const core::PointCloud& map, const core::PointCloud& ref
   }
   MapAccuracy a;
   a.distance = computeStatistics(d);
-  std::vector<double> sorted = d;
-  std::sort(sorted.begin(), sorted.end());
-  a.p95 = sorted[static_cast<std::size_t>(0.95 * static_cast<double>(sorted.size() - 1))];
+  a.p95 = core::percentile(d, 0.95);
   a.within_10cm = static_cast<double>(std::count_if(d.begin(), d.end(), [](double x) { return x <= 0.10; })) /
                   static_cast<double>(d.size());
   a.max_distance = maxDistance;

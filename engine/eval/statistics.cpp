@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/core/percentile.hpp"
+
 namespace adit::eval {
 
 Statistics computeStatistics(const std::vector<double>& errors) {
@@ -26,12 +28,7 @@ Statistics computeStatistics(const std::vector<double>& errors) {
   for (double e : errors) var += (e - s.mean) * (e - s.mean);
   s.std = std::sqrt(var / n);
 
-  std::vector<double> sorted = errors;
-  const std::size_t mid = sorted.size() / 2;
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(mid), sorted.end());
-  s.median = sorted[mid];
-  if (sorted.size() % 2 == 0)
-    s.median = 0.5 * (s.median + *std::max_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(mid)));
+  s.median = core::percentile(errors, 0.5);
   return s;
 }
 

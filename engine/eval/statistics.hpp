@@ -1,7 +1,7 @@
 #pragma once
 // Summary statistics of a list of errors, as evo reports them: rmse, mean, median
-// (mean of the two middle values for an even count, as numpy.median), std (population,
-// as numpy.std), min, max and sse (sum of squares).
+// (core::percentile at 0.5: the mean of the two middle values for an even count, as
+// numpy.median), std (population, as numpy.std), min, max and sse (sum of squares).
 
 #include <cstddef>
 #include <vector>

@@ -3,14 +3,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/core/angles.hpp"
+
 namespace adit::eval {
 namespace {
 
-constexpr double kDegPerRad = 180.0 / M_PI;
-
 /// The angle of a rotation via its quaternion (as scipy's rotvec norm): exact near 0 and pi.
 double rotationAngleDeg(const Eigen::Matrix3d& R) {
-  return std::abs(Eigen::AngleAxisd(Eigen::Quaterniond(R).normalized()).angle()) * kDegPerRad;
+  return std::abs(Eigen::AngleAxisd(Eigen::Quaterniond(R).normalized()).angle()) * core::kDegPerRad;
 }
 
 double errorOf(const core::Pose3& E, PoseRelation relation) {

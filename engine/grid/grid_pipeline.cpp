@@ -1,5 +1,7 @@
 #include "engine/grid/grid_pipeline.hpp"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -40,14 +42,12 @@ void checkCoverage(const io::LogReader& log, const std::vector<std::string>& top
   const double covered = std::max(0.0, b - a);
   const double share = span > 0 ? covered / span : 1.0;
   if (share + 1e-9 >= minCoverage) return;
-  char buf[400];
-  std::snprintf(buf, sizeof buf,
-                "covers %.1f s of the log's %.1f s of 2D scans (%.0f %%; trajectory %s - %s, scans %s - %s); "
-                "allow a partial map with --partial (chain.min_coverage)",
-                covered, span, 100 * share, core::formatSeconds(t.startTime(), 3).c_str(),
-                core::formatSeconds(t.endTime(), 3).c_str(), core::formatSeconds(first, 3).c_str(),
-                core::formatSeconds(last, 3).c_str());
-  throw core::Error(trajName, "", buf);
+  throw core::Error(
+      trajName, "",
+      fmt::format("covers {:.1f} s of the log's {:.1f} s of 2D scans ({:.0f} %; trajectory {} - {}, scans {} - {}); "
+                  "allow a partial map with --partial (chain.min_coverage)",
+                  covered, span, 100 * share, core::formatSeconds(t.startTime(), 3),
+                  core::formatSeconds(t.endTime(), 3), core::formatSeconds(first, 3), core::formatSeconds(last, 3)));
 }
 
 std::vector<Eigen::Vector2d> pathOf(const core::Trajectory& t) {
@@ -136,11 +136,9 @@ GridSummary runGrid(const GridInputs& in, const GridParams& p, const std::string
     sum.beams_per_s = mappingS > 0 ? static_cast<double>(sum.beams.hits + sum.beams.max_range) / mappingS : 0.0;
     sum.coverage = sum.scans_total ? static_cast<double>(sum.scans_mapped) / static_cast<double>(sum.scans_total) : 0;
     if (sum.scans_mapped == 0 || sum.coverage + 1e-9 < p.chain.min_coverage) {
-      char buf[200];
-      std::snprintf(buf, sizeof buf,
-                    "covers %zu of the log's %zu 2D scans (%.0f %%); allow a partial map with --partial",
-                    sum.scans_mapped, sum.scans_total, 100 * sum.coverage);
-      throw core::Error(trajName, "", buf);
+      throw core::Error(trajName, "",
+                        fmt::format("covers {} of the log's {} 2D scans ({:.0f} %); allow a partial map with --partial",
+                                    sum.scans_mapped, sum.scans_total, 100 * sum.coverage));
     }
     map = mapper.occupancy();
   }

@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "engine/core/error.hpp"
+#include "engine/core/percentile.hpp"
 
 namespace adit::grid {
 namespace {
@@ -122,9 +123,7 @@ MapMetrics compareMaps(const core::GridMap& map, const core::GridMap& truth, con
     double sum = 0;
     for (float v : d) sum += v;
     m.wall_mean = sum / static_cast<double>(d.size());
-    const auto k = static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(d.size()))) - 1;
-    std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(k), d.end());
-    m.wall_p95 = d[k];
+    m.wall_p95 = core::percentile(std::vector<double>(d.begin(), d.end()), 0.95);
     m.wall_max = *std::max_element(d.begin(), d.end());
   }
 

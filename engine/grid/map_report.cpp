@@ -1,6 +1,7 @@
 #include "engine/grid/map_report.hpp"
 
-#include <cstdio>
+#include <fmt/format.h>
+
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -41,30 +42,25 @@ std::string mapCheckJson(const MapCheckReport& r) {
 
 std::string mapCheckMarkdown(const MapCheckReport& r) {
   const MapMetrics& m = r.metrics;
-  char buf[2048];
-  std::snprintf(buf, sizeof buf,
-                "# Map check\n\n* map: `%s`\n* truth: `%s`\n* region: %s (truth walls evaluated: %zu), tolerance %d "
-                "cell(s), resolution %.3f m\n\n"
-                "| metric | value |\n|---|---:|\n"
-                "| occupied-cell precision | %.4f |\n| occupied-cell recall | %.4f |\n"
-                "| wall distance mean | %.4f m (%.2f cells) |\n| wall distance p95 | %.4f m (%.2f cells) |\n"
-                "| wall distance max | %.3f m |\n| double walls | %zu (%.1f m) |\n"
-                "| Birk-Carpin omega | %.4f (%zu agree, %zu disagree) |\n",
-                r.map_name.c_str(), r.truth_name.c_str(), m.region.c_str(), m.truth_walls, r.params.tolerance,
-                m.resolution, m.precision, m.recall, m.wall_mean, m.wall_mean / m.resolution, m.wall_p95,
-                m.wall_p95 / m.resolution, m.wall_max, m.double_walls.size(), m.double_wall_length, m.omega, m.agree,
-                m.disagree);
-  return buf;
+  return fmt::format(
+      "# Map check\n\n* map: `{}`\n* truth: `{}`\n* region: {} (truth walls evaluated: {}), tolerance {} "
+      "cell(s), resolution {:.3f} m\n\n"
+      "| metric | value |\n|---|---:|\n"
+      "| occupied-cell precision | {:.4f} |\n| occupied-cell recall | {:.4f} |\n"
+      "| wall distance mean | {:.4f} m ({:.2f} cells) |\n| wall distance p95 | {:.4f} m ({:.2f} cells) |\n"
+      "| wall distance max | {:.3f} m |\n| double walls | {} ({:.1f} m) |\n"
+      "| Birk-Carpin omega | {:.4f} ({} agree, {} disagree) |\n",
+      r.map_name, r.truth_name, m.region, m.truth_walls, r.params.tolerance, m.resolution, m.precision, m.recall,
+      m.wall_mean, m.wall_mean / m.resolution, m.wall_p95, m.wall_p95 / m.resolution, m.wall_max, m.double_walls.size(),
+      m.double_wall_length, m.omega, m.agree, m.disagree);
 }
 
 std::string mapCheckSummary(const MapCheckReport& r) {
   const MapMetrics& m = r.metrics;
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "precision %.3f, recall %.3f (1 cell)\nwall distance mean %.3f m, p95 %.3f m\n"
-                "double walls %zu (%.1f m)\nomega %.4f\n",
-                m.precision, m.recall, m.wall_mean, m.wall_p95, m.double_walls.size(), m.double_wall_length, m.omega);
-  return buf;
+  return fmt::format(
+      "precision {:.3f}, recall {:.3f} (1 cell)\nwall distance mean {:.3f} m, p95 {:.3f} m\n"
+      "double walls {} ({:.1f} m)\nomega {:.4f}\n",
+      m.precision, m.recall, m.wall_mean, m.wall_p95, m.double_walls.size(), m.double_wall_length, m.omega);
 }
 
 void writeMapCheck(const std::string& dir, const MapCheckReport& r, const core::GridMap& map,

@@ -1,5 +1,6 @@
 #include "engine/io/bag_topic_info.hpp"
 
+#include <fmt/format.h>
 #include <rosbag/query.h>
 #include <rosbag/view.h>
 
@@ -8,8 +9,8 @@
 #include <map>
 #include <set>
 
+#include "engine/core/angles.hpp"
 #include "engine/core/error.hpp"
-#include "engine/core/format.hpp"
 #include "engine/io/bag_errors.hpp"
 #include "engine/io/ros_decode.hpp"
 #include "engine/io/ros_time.hpp"
@@ -18,7 +19,6 @@ namespace adit::io::detail {
 namespace {
 
 constexpr std::size_t kSampledMessages = 100;  // for topics whose description needs more than one message
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
 
 std::string joinList(const std::vector<std::string>& items, std::size_t max_items = 6) {
   std::string s;
@@ -34,16 +34,16 @@ std::string describe(const core::LidarScan& s) {
   if (s.layout != core::LidarLayout::Unknown) {
     float sweep = 0;
     for (const auto& p : s.points) sweep = std::max(sweep, p.time_offset);
-    d += ", " + core::formatf("%.4f", sweep) + " s sweep";
+    d += ", " + fmt::format("{:.4f}", sweep) + " s sweep";
   }
   return d;
 }
 
 std::string describe(const core::LaserScan2D& s) {
   return "2D LiDAR " + std::to_string(s.ranges.size()) + " beams, " +
-         core::formatf("%.1f", std::abs(s.angle_max - s.angle_min) * kDeg) + " deg, " +
-         core::formatf("%.2f", std::abs(s.angle_increment) * kDeg) + " deg step, range " +
-         core::formatf("%g", s.range_min) + "-" + core::formatf("%g", s.range_max) + " m";
+         fmt::format("{:.1f}", std::abs(s.angle_max - s.angle_min) * core::kDegPerRad) + " deg, " +
+         fmt::format("{:.2f}", std::abs(s.angle_increment) * core::kDegPerRad) + " deg step, range " +
+         fmt::format("{:g}", s.range_min) + "-" + fmt::format("{:g}", s.range_max) + " m";
 }
 
 std::string describeTf(const std::string& topic, const std::vector<Message>& msgs) {

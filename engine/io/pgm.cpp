@@ -1,8 +1,9 @@
 #include "engine/io/pgm.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cctype>
-#include <cstdio>
 #include <limits>
 #include <ostream>
 
@@ -77,9 +78,7 @@ std::string printableMagic(const std::string& bytes) {
     if (std::isprint(c)) {
       m += static_cast<char>(c);
     } else {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", c);
-      m += hex;
+      m += fmt::format("\\x{:02x}", c);
     }
   }
   return m;

@@ -1,20 +1,20 @@
 #include "engine/merge/align.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
+#include "engine/core/angles.hpp"
 #include "engine/core/error.hpp"
 #include "engine/merge/regrid.hpp"
 #include "engine/merge/sparse_ecc.hpp"
 
 namespace adit::merge {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 struct Images {
   cv::Mat wallsA, wallsB, knownA, knownB;  // CV_32F 0/1 walls, CV_8U 0/255 known, on the window at the finest cell
@@ -116,12 +116,12 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
   const double ax0 = a.origin.x, ay0 = a.origin.y, ax1 = ax0 + a.width * a.resolution,
                ay1 = ay0 + a.height * a.resolution;
   if (bx0 >= ax1 || bx1 <= ax0 || by0 >= ay1 || by1 <= ay0) {
-    char why[256];
-    std::snprintf(why, sizeof why,
-                  "the update map placed by the initial guess (x %.1f..%.1f, y %.1f..%.1f m) lies entirely outside "
-                  "this map (x %.1f..%.1f, y %.1f..%.1f m): nothing to align on",
-                  bx0, bx1, by0, by1, ax0, ax1, ay0, ay1);
-    throw core::Error(aName, "", why);
+    throw core::Error(
+        aName, "",
+        fmt::format(
+            "the update map placed by the initial guess (x {:.1f}..{:.1f}, y {:.1f}..{:.1f} m) lies entirely outside "
+            "this map (x {:.1f}..{:.1f}, y {:.1f}..{:.1f} m): nothing to align on",
+            bx0, bx1, by0, by1, ax0, ax1, ay0, ay1));
   }
   const double rf = std::max(p.finest_cell, a.resolution);
   const int levels = 1 + std::max(0, static_cast<int>(std::lround(std::log2(std::max(1.0, p.coarsest_cell / rf)))));
@@ -173,7 +173,7 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
     std::vector<double> starts = {0.0};
     if (l == levels - 1 && p.yaw_step_deg > 0)
       for (double d = p.yaw_step_deg; d <= p.max_correction_deg + 1e-9; d += p.yaw_step_deg)
-        starts.insert(starts.end(), {d * kPi / 180, -d * kPi / 180});
+        starts.insert(starts.end(), {core::deg2rad(d), -core::deg2rad(d)});
     double bestRho = -2;
     cv::Mat best;
     const bool sparse = l < levels - 1 && tA.total() > kDensePixels;
@@ -199,10 +199,7 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
     }
     if (best.empty()) {
       out.refused = true;
-      char why[300];
-      std::snprintf(why, sizeof why, "the correlation search did not converge at the %.2f m level (%s)", r,
-                    failure.c_str());
-      out.reason = why;
+      out.reason = fmt::format("the correlation search did not converge at the {:.2f} m level ({})", r, failure);
       break;
     }
     toMetric(best, r, yaw, tx, ty);
@@ -229,29 +226,23 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
   const Eigen::Vector2d centre(0.5 * (bx0 + bx1), 0.5 * (by0 + by1));  // placed by the guess
   const Eigen::Vector2d moved = out.a_from_b * (initial.inverse() * centre);
   out.shift = (moved - centre).norm();
-  out.turn_deg = wrap(out.a_from_b.yaw - initial.yaw) * 180 / kPi;
+  out.turn_deg = core::rad2deg(wrap(out.a_from_b.yaw - initial.yaw));
   if (!out.refused && out.correlation < p.min_correlation) {
     out.refused = true;
-    char why[200];
-    std::snprintf(why, sizeof why, "the wall correlation %.3f is below the %.3f required (the maps do not match here)",
-                  out.correlation, p.min_correlation);
-    out.reason = why;
+    out.reason = fmt::format("the wall correlation {:.3f} is below the {:.3f} required (the maps do not match here)",
+                             out.correlation, p.min_correlation);
   } else if (!out.refused && out.overlap < p.min_overlap) {
     out.refused = true;
-    char why[240];
-    std::snprintf(why, sizeof why,
-                  "only %.0f%% of what B observed falls on ground A knows (%.0f%% required): B is not where the "
-                  "guess puts it",
-                  100 * out.overlap, 100 * p.min_overlap);
-    out.reason = why;
+    out.reason = fmt::format(
+        "only {:.0f}% of what B observed falls on ground A knows ({:.0f}% required): B is not where the "
+        "guess puts it",
+        100 * out.overlap, 100 * p.min_overlap);
   } else if (!out.refused && (out.shift > p.max_correction || std::abs(out.turn_deg) > p.max_correction_deg)) {
     out.refused = true;
-    char why[240];
-    std::snprintf(why, sizeof why,
-                  "the best match moved B %.2f m and %.2f deg from the initial guess, more than the %.2f m / %.1f deg "
-                  "allowed (a look-alike place, not a correction of the localization)",
-                  out.shift, out.turn_deg, p.max_correction, p.max_correction_deg);
-    out.reason = why;
+    out.reason = fmt::format(
+        "the best match moved B {:.2f} m and {:.2f} deg from the initial guess, more than the {:.2f} m / {:.1f} deg "
+        "allowed (a look-alike place, not a correction of the localization)",
+        out.shift, out.turn_deg, p.max_correction, p.max_correction_deg);
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;

@@ -1,7 +1,8 @@
 #include "engine/merge/map_merger.hpp"
 
+#include <fmt/format.h>
+
 #include <chrono>
-#include <cstdio>
 
 #include "engine/core/error.hpp"
 
@@ -52,12 +53,10 @@ MergeResult MapMerger::merge(const core::GridMap& a, const core::GridMap& b, con
     r.reason = "A and B share no known cells outside the change: nothing confirms the alignment";
   } else if (r.diff.wall_omega < p_.align.min_wall_omega) {
     r.refused = true;
-    char why[300];
-    std::snprintf(why, sizeof why,
-                  "A's and B's walls agree on only %.3f of their overlap outside the change (wall omega; %.3f "
-                  "required; omega of all cells %.4f): a bad alignment, not a blast",
-                  r.diff.wall_omega, p_.align.min_wall_omega, r.diff.overlap_omega);
-    r.reason = why;
+    r.reason = fmt::format(
+        "A's and B's walls agree on only {:.3f} of their overlap outside the change (wall omega; {:.3f} "
+        "required; omega of all cells {:.4f}): a bad alignment, not a blast",
+        r.diff.wall_omega, p_.align.min_wall_omega, r.diff.overlap_omega);
   }
   if (r.refused) r.c = core::GridMap();
   if (progress) progress->finish();

@@ -1,11 +1,13 @@
 #include "engine/merge/merge_report.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "engine/core/angles.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
 
@@ -13,11 +15,12 @@ namespace adit::merge {
 namespace {
 
 using nlohmann::json;
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
 
 double r6(double v) { return std::round(v * 1e6) / 1e6; }
 
-json poseJson(const core::Pose2& p) { return {{"x", r6(p.x)}, {"y", r6(p.y)}, {"yaw_deg", r6(p.yaw * kDeg)}}; }
+json poseJson(const core::Pose2& p) {
+  return {{"x", r6(p.x)}, {"y", r6(p.y)}, {"yaw_deg", r6(p.yaw * core::kDegPerRad)}};
+}
 
 json mapJson(const std::string& name, const core::GridMap* m) {
   json j = {{"path", name}};
@@ -139,26 +142,21 @@ std::string mergeJson(const MergeReport& r) {
 std::string mergeSummary(const MergeReport& r) {
   const MergeResult& m = *r.result;
   const Alignment& al = m.alignment;
-  char line[600];
-  std::string s;
-  std::snprintf(line, sizeof line,
-                "alignment: x %.3f m, y %.3f m, yaw %.3f deg (moved %.3f m / %.3f deg from the initial guess), "
-                "correlation %.3f, %.0f%% of B on ground A knows, %.2f s\n",
-                al.a_from_b.x, al.a_from_b.y, al.a_from_b.yaw * kDeg, al.shift, al.turn_deg, al.correlation,
-                100 * al.overlap, al.seconds);
-  s += line;
+  std::string s = fmt::format(
+      "alignment: x {:.3f} m, y {:.3f} m, yaw {:.3f} deg (moved {:.3f} m / {:.3f} deg from the initial guess), "
+      "correlation {:.3f}, {:.0f}% of B on ground A knows, {:.2f} s\n",
+      al.a_from_b.x, al.a_from_b.y, al.a_from_b.yaw * core::kDegPerRad, al.shift, al.turn_deg, al.correlation,
+      100 * al.overlap, al.seconds);
   for (const auto& n : m.notes) s += "note: " + n + "\n";
   if (m.refused) return s + "refused: " + m.reason + "\n";
-  std::snprintf(line, sizeof line,
-                "merged: %zu change region(s), %.1f m^2 changed; on the overlap outside the change omega %.4f, "
-                "wall omega %.3f; %zu cells replaced, %zu added, %zu kept from the base\n",
-                m.diff.regions.size(), m.diff.changed_area, m.diff.overlap_omega, m.diff.wall_omega, m.merge.replaced,
-                m.merge.added, m.merge.kept);
-  s += line;
+  s += fmt::format(
+      "merged: {} change region(s), {:.1f} m^2 changed; on the overlap outside the change omega {:.4f}, "
+      "wall omega {:.3f}; {} cells replaced, {} added, {} kept from the base\n",
+      m.diff.regions.size(), m.diff.changed_area, m.diff.overlap_omega, m.diff.wall_omega, m.merge.replaced,
+      m.merge.added, m.merge.kept);
   if (r.truth) {
-    std::snprintf(line, sizeof line, "against the truth: wall distance mean %.3f m (%.2f cells), p95 %.3f m\n",
-                  r.truth->wall_mean, r.truth->wall_mean / r.truth->resolution, r.truth->wall_p95);
-    s += line;
+    s += fmt::format("against the truth: wall distance mean {:.3f} m ({:.2f} cells), p95 {:.3f} m\n",
+                     r.truth->wall_mean, r.truth->wall_mean / r.truth->resolution, r.truth->wall_p95);
   }
   if (!r.version.empty()) s += "new version " + r.version + " (parent " + r.parent + ")\n";
   return s;

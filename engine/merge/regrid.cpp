@@ -1,8 +1,9 @@
 #include "engine/merge/regrid.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include <opencv2/imgproc.hpp>
 
@@ -158,12 +159,10 @@ core::GridMap resample(const core::GridMap& b, const core::Pose2& fFromB, const 
 std::string resolutionNote(double aRes, double bRes) {
   const double ratio = aRes > bRes ? aRes / bRes : bRes / aRes;
   if (std::abs(ratio - std::round(ratio)) < 1e-6) return "";
-  char line[256];
-  std::snprintf(line, sizeof line,
-                "B's %.4g m cells do not divide A's %.4g m cells: B was re-gridded onto A's cells (each cell takes "
-                "the most informative B cell under it; walls may move by up to half a cell)",
-                bRes, aRes);
-  return line;
+  return fmt::format(
+      "B's {:.4g} m cells do not divide A's {:.4g} m cells: B was re-gridded onto A's cells (each cell takes "
+      "the most informative B cell under it; walls may move by up to half a cell)",
+      bRes, aRes);
 }
 
 }  // namespace adit::merge

@@ -1,6 +1,7 @@
 #include "engine/merge/versions.hpp"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <stdio.h>
 #include <unistd.h>
 
@@ -21,11 +22,7 @@ using nlohmann::json;
 
 namespace {
 
-std::string idOf(int n) {
-  char s[16];
-  std::snprintf(s, sizeof s, "v%04d", n);
-  return s;
-}
+std::string idOf(int n) { return fmt::format("v{:04d}", n); }
 
 std::string nowUtc() {
   const std::time_t t = std::time(nullptr);
@@ -74,9 +71,7 @@ std::string mapHash(const core::GridMap& m) {
                           std::llround(m.origin.y * 1e6)};
   mix(g, sizeof g);
   mix(m.cells.data(), m.cells.size());
-  char s[20];
-  std::snprintf(s, sizeof s, "%016llx", static_cast<unsigned long long>(h));
-  return s;
+  return fmt::format("{:016x}", h);
 }
 
 std::vector<VersionInfo> VersionStore::list() const {

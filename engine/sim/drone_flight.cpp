@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/core/angles.hpp"
 #include "engine/core/pose.hpp"
 #include "engine/sim/roadway_waves.hpp"
 
@@ -18,7 +19,6 @@ constexpr double kDt = 1e-3;               // [s] 1 kHz
 constexpr double kWallMargin = 1.5;        // [m] take-off and stop at least this far from an end wall
 constexpr double kDroneRadius = 0.4;       // [m] rotor tips
 constexpr double kPeakAcceleration = 0.5;  // [m/s^2] of the quintic speed ramps
-constexpr double kDeg = M_PI / 180.0;
 
 [[noreturn]] void fail(const std::string& what) { throw std::invalid_argument("drone flight: " + what); }
 
@@ -67,7 +67,7 @@ class Flight {
     heightMid_ = 0.5 * (spec.height_min + spec.height_max);
     height_ =
         WaveSum(3, 20, 60, 0, std::max(0.0, 0.5 * (spec.height_max - spec.height_min) - margin), hashCombine(seed, 5));
-    const double wobble = spec.wobble_deg * kDeg;
+    const double wobble = spec.wobble_deg * core::kRadPerDeg;
     roll_ = WaveSum(3, 0.5, 2.0, 0, wobble, hashCombine(seed, 6));
     pitch_ = WaveSum(3, 0.5, 2.0, 0, wobble, hashCombine(seed, 7));
     yaw_ = WaveSum(3, 0.5, 2.0, 0, 2.0 / 3.0 * wobble, hashCombine(seed, 8));

@@ -1,27 +1,24 @@
 #include "engine/sim/lhd_motion.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
+#include "engine/core/angles.hpp"
 #include "engine/core/error.hpp"
 
 namespace adit::sim {
 namespace {
 
-constexpr double kDt = 1e-3;  // [s] integration and sample period
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDt = 1e-3;                                          // [s] integration and sample period
 constexpr double kStraightSpeed = 8.5 / 3.6, kTurnSpeed = 4.0 / 3.6;  // the paper's speeds [m/s]
 constexpr double kAccel = 0.5, kDecel = 0.6;                          // [m/s^2]
 constexpr double kSteerLag = 0.4;                                     // [s] articulation actuator
 
 Eigen::Vector2d unit(double a) { return {std::cos(a), std::sin(a)}; }
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
-}
+std::string num(double v) { return fmt::format("{:.2f}", v); }
 
 std::string where(const Eigen::Vector2d& p) { return "(" + num(p.x()) + ", " + num(p.y()) + ")"; }
 
@@ -160,8 +157,9 @@ class Driver {
     for (std::size_t i = 1; i < path.p.size(); ++i)
       path.s.push_back(path.s.back() + (path.p[i] - path.p[i - 1]).norm());
 
-    const double kappaMax = std::sin(g_.max_articulation_deg * kDeg * 0.95) /
-                            (g_.front_length * std::cos(g_.max_articulation_deg * kDeg * 0.95) + g_.rear_length);
+    const double kappaMax =
+        std::sin(g_.max_articulation_deg * core::kRadPerDeg * 0.95) /
+        (g_.front_length * std::cos(g_.max_articulation_deg * core::kRadPerDeg * 0.95) + g_.rear_length);
     double v = 0, kappa = 0, progress = 0;
     double phi = leg.reverse ? thetaR_ + M_PI : thetaF_;  // direction of motion of the leading axle
     const double limit =
@@ -189,7 +187,8 @@ class Driver {
       kappa += (kappaCmd - kappa) * kDt / kSteerLag;
 
       double vTarget = leg.speed_kmh > 0 ? leg.speed_kmh / 3.6 : kStraightSpeed;
-      if (leg.speed_kmh <= 0 && (std::abs(kappaCmd) > 1.0 / 40.0 || path.bendAhead(progress, 12.0) > 15 * kDeg))
+      if (leg.speed_kmh <= 0 &&
+          (std::abs(kappaCmd) > 1.0 / 40.0 || path.bendAhead(progress, 12.0) > 15 * core::kRadPerDeg))
         vTarget = kTurnSpeed;
       vTarget = std::min(vTarget, std::sqrt(2.0 * kDecel * std::max(remaining - 0.03, 0.0)));
       v = vTarget > v ? std::min(vTarget, v + kAccel * kDt) : std::max(vTarget, v - kDecel * kDt);
@@ -255,7 +254,7 @@ class Driver {
   void record(double wheelSpeed) {
     const Eigen::Vector2d J = F_ - g_.front_length * unit(thetaF_);
     const double q = core::wrapAngle(thetaR_ - thetaF_);
-    if (std::abs(q) > g_.max_articulation_deg * kDeg + 1e-6)
+    if (std::abs(q) > g_.max_articulation_deg * core::kRadPerDeg + 1e-6)
       throw core::Error(source_, legName_,
                         "the route turns more sharply than the articulation allows near " + where(F_));
     if (front_.size() % 50 == 0) checkClearance("the route leaves free space");
@@ -299,7 +298,7 @@ LhdMotion simulateLhd(const LhdGeometry& geometry, const MissionSpec& mission, c
                       const std::string& source) {
   if (mission.start.size() != 3) throw core::Error(source, "key 'vehicle.mission.start'", "expected [x, y, yaw_deg]");
   Driver d(geometry, world, ground, source, start);
-  d.place(mission.start[0], mission.start[1], mission.start[2] * kDeg);
+  d.place(mission.start[0], mission.start[1], mission.start[2] * core::kRadPerDeg);
   d.stand(std::max(mission.initial_dwell, 3 * kDt), mission.legs.empty() ? "navigating" : mission.legs.front().mode);
   for (std::size_t i = 0; i < mission.legs.size(); ++i) d.drive(mission.legs[i], i);
   d.stand(0.5, mission.legs.empty() ? "navigating" : mission.legs.back().mode);

@@ -3,12 +3,11 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/core/angles.hpp"
 #include "engine/sim/noise.hpp"
 
 namespace adit::sim {
 namespace {
-
-constexpr double kDeg = M_PI / 180.0;
 
 float albedo(Material m) {
   switch (m) {
@@ -32,7 +31,7 @@ float intensityOf(const RayHit& h, const Eigen::Vector3f& dir) {
 
 core::Pose3 mountPose(const std::vector<double>& m) {
   if (m.size() != 6) throw std::invalid_argument("a mount needs 6 numbers: x y z roll pitch yaw");
-  return core::makePose3(m[0], m[1], m[2], m[3] * kDeg, m[4] * kDeg, m[5] * kDeg);
+  return core::makePose3(m[0], m[1], m[2], m[3] * core::kRadPerDeg, m[4] * core::kRadPerDeg, m[5] * core::kRadPerDeg);
 }
 
 LidarSimulator::LidarSimulator(const Lidar3DSpec& spec, const RayCaster& rays, std::uint64_t seed)
@@ -42,7 +41,7 @@ LidarSimulator::LidarSimulator(const Lidar3DSpec& spec, const RayCaster& rays, s
     const double sweep = 1.0 / spec_.rate_hz;
     for (int r = 0; r < spec_.rings; ++r) {
       const double t = spec_.rings == 1 ? 0.0 : static_cast<double>(r) / (spec_.rings - 1);
-      const double el = (spec_.vfov_max_deg + t * (spec_.vfov_min_deg - spec_.vfov_max_deg)) * kDeg;
+      const double el = (spec_.vfov_max_deg + t * (spec_.vfov_min_deg - spec_.vfov_max_deg)) * core::kRadPerDeg;
       for (int c = 0; c < spec_.columns; ++c) {
         const double az = -2.0 * M_PI * c / spec_.columns;  // clockwise seen from above
         directions_.emplace_back(static_cast<float>(std::cos(el) * std::cos(az)),
@@ -65,7 +64,7 @@ core::LidarScan LidarSimulator::scan(const MotionTrack& body, core::Stamp start,
     // so the pattern never repeats.
     const auto n = static_cast<std::size_t>(spec_.rosette_points_per_second * sweep);
     const double w1 = 7294.0 / 60.0 * 2 * M_PI, w2 = -4664.0 / 60.0 * 2 * M_PI;
-    const double half = 0.5 * spec_.rosette_fov_deg * kDeg;
+    const double half = 0.5 * spec_.rosette_fov_deg * core::kRadPerDeg;
     dirs.resize(n);
     offsets.resize(n);
     rings.assign(n, 0);
@@ -138,8 +137,8 @@ core::LaserScan2D Laser2DSimulator::scan(const MotionTrack& body, core::Stamp st
   core::LaserScan2D s;
   s.stamp = start;
   s.frame_id = spec_.frame_id;
-  s.angle_min = static_cast<float>(-0.5 * spec_.fov_deg * kDeg);
-  s.angle_increment = static_cast<float>(spec_.step_deg * kDeg);
+  s.angle_min = static_cast<float>(-0.5 * spec_.fov_deg * core::kRadPerDeg);
+  s.angle_increment = static_cast<float>(spec_.step_deg * core::kRadPerDeg);
   s.angle_max = s.angle_min + static_cast<float>(beams_ - 1) * s.angle_increment;
   s.scan_time = static_cast<float>(1.0 / spec_.rate_hz);
   // A rotating mirror: a full turn per scan, of which the field of view is a part.

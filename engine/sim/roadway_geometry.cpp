@@ -4,11 +4,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/core/angles.hpp"
 #include "engine/sim/noise.hpp"
 
 namespace adit::sim {
 namespace {
-constexpr double kDeg = M_PI / 180.0;
 
 void require(bool ok, const std::string& message) {
   if (!ok) throw std::invalid_argument("coal roadway: " + message);
@@ -40,8 +40,8 @@ const CoalRoadwaySpec& validated(const CoalRoadwaySpec& s) {
 }  // namespace
 
 RoadwayGeometry::RoadwayGeometry(const CoalRoadwaySpec& spec, std::uint64_t seed)
-    : axis_(-validated(spec).end_run, spec.length + spec.end_run, spec.curve_amplitude_deg * kDeg,
-            spec.grade_max_deg * kDeg, seed),
+    : axis_(-validated(spec).end_run, spec.length + spec.end_run, spec.curve_amplitude_deg * core::kRadPerDeg,
+            spec.grade_max_deg * core::kRadPerDeg, seed),
       section_(spec.section == "arched", spec.width, spec.height),
       roughness_(spec.roughness),
       seed_(seed) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "engine/core/angles.hpp"
 #include "engine/core/error.hpp"
 #include "engine/sim/noise.hpp"
 
@@ -14,8 +15,6 @@ double smoothstep01(double t) {
   t = std::clamp(t, 0.0, 1.0);
   return t * t * (3.0 - 2.0 * t);
 }
-
-constexpr double kDegToRad = M_PI / 180.0;
 
 }  // namespace
 
@@ -209,7 +208,7 @@ void RoomAndPillarWorld::buildWalls() {
   // boundary carries one column of vertices from below the floor to above the ceiling,
   // shared by the wall pieces that meet there, so that the walls are watertight. A
   // column leans by the local tilt and is displaced by roughness along its mitred normal.
-  const double tanMax = std::tan(spec_.wall_tilt_max_deg * kDegToRad);
+  const double tanMax = std::tan(spec_.wall_tilt_max_deg * core::kRadPerDeg);
   const int levels = static_cast<int>(std::ceil((spec_.ceiling_max + 1.2) / 0.5));
   struct Column {
     std::vector<Eigen::Vector2d> normals;

@@ -4,7 +4,8 @@
 #include <sys/file.h>
 #include <unistd.h>
 
-#include <cstdio>
+#include <fmt/format.h>
+
 #include <filesystem>
 
 #include "engine/core/error.hpp"
@@ -22,9 +23,7 @@ std::string cacheKey(const Scenario& s) {
   feed(s.text);
   feed(std::to_string(s.seed));  // `adit simulate --seed` overrides the text's seed
   feed(kSimulatorVersion);
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return s.name + "-" + hex;
+  return s.name + "-" + fmt::format("{:016x}", h);
 }
 
 std::string cachedSimulation(const Scenario& s, const std::string& cacheDir, core::Progress& progress) {

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "engine/core/percentile.hpp"
 #include "engine/lio/odometry.hpp"
 #include "engine/sim/coal_roadway.hpp"
 #include "engine/sim/drone_flight.hpp"
@@ -68,10 +69,9 @@ Sequence livoxSequence() {
   return s;
 }
 
-void report(benchmark::State& state, std::vector<double> ms, double drift) {
-  std::sort(ms.begin(), ms.end());
-  state.counters["median_ms"] = ms[ms.size() / 2];
-  state.counters["p95_ms"] = ms[static_cast<std::size_t>(0.95 * (ms.size() - 1))];
+void report(benchmark::State& state, const std::vector<double>& ms, double drift) {
+  state.counters["median_ms"] = core::percentile(ms, 0.5);
+  state.counters["p95_ms"] = core::percentile(ms, 0.95);
   state.counters["scans"] = static_cast<double>(ms.size());
   state.counters["drift_m"] = drift;
 }

@@ -6,6 +6,7 @@
 #include <limits>
 #include <vector>
 
+#include "engine/core/angles.hpp"
 #include "engine/core/pose.hpp"
 #include "engine/core/sensor_data.hpp"
 
@@ -13,8 +14,6 @@ namespace adit::test {
 namespace {
 
 using namespace sample_bag;
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 
 core::Stamp at(double t) { return kStart + core::Duration::fromSeconds(t); }
 
@@ -35,7 +34,7 @@ double castRay(const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
 // Extrinsics (base_link -> sensor).
 const core::Pose3 kBaseToLidar = core::makePose3(0.5, 0, 2.0, 0, 0, 0);
 const core::Pose3 kBaseToFront = core::makePose3(1.5, 0, 0.5, 0, 0, 0);
-const core::Pose3 kBaseToRear = core::makePose3(-1.5, 0, 0.5, 0, 0, kPi);
+const core::Pose3 kBaseToRear = core::makePose3(-1.5, 0, 0.5, 0, 0, core::kPi);
 const core::Pose3 kBaseToImu = core::makePose3(0, 0, 1.0, 0, 0, 0);
 
 core::Pose3 baseAt(double t) { return core::makePose3(kSpeed * t, 0, 0, 0, 0, 0); }
@@ -48,10 +47,10 @@ core::LidarScan cloudAt(double t0) {
   scan.height = kRings;
   scan.width = kColumns;
   for (std::uint32_t r = 0; r < kRings; ++r) {
-    const double elevation = (-15.0 + 2.0 * r) * kDeg;
+    const double elevation = (-15.0 + 2.0 * r) * core::kRadPerDeg;
     for (std::uint32_t c = 0; c < kColumns; ++c) {
       const double dt = 0.1 * c / kColumns;  // columns fire across the 0.1 s sweep
-      const double azimuth = 2 * kPi * c / kColumns;
+      const double azimuth = 2 * core::kPi * c / kColumns;
       const core::Pose3 sensor = baseAt(t0 + dt) * kBaseToLidar;
       const Eigen::Vector3d d_s(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
                                 std::sin(elevation));
@@ -73,16 +72,16 @@ core::LaserScan2D laserAt(double t, const core::Pose3& base_to_laser, const char
   core::LaserScan2D s;
   s.stamp = at(t);
   s.frame_id = frame;
-  s.angle_min = static_cast<float>(-95.0 * kDeg);
-  s.angle_max = static_cast<float>(95.0 * kDeg);
-  s.angle_increment = static_cast<float>(0.25 * kDeg);
+  s.angle_min = static_cast<float>(-95.0 * core::kRadPerDeg);
+  s.angle_max = static_cast<float>(95.0 * core::kRadPerDeg);
+  s.angle_increment = static_cast<float>(0.25 * core::kRadPerDeg);
   s.scan_time = 0.04f;
   s.time_increment = 0.04f / 1440;
   s.range_min = 0.5f;
   s.range_max = 80.f;
   const core::Pose3 laser = baseAt(t) * base_to_laser;
   for (int b = 0; b < 761; ++b) {
-    const double a = -95.0 * kDeg + b * 0.25 * kDeg;
+    const double a = -95.0 * core::kRadPerDeg + b * 0.25 * core::kRadPerDeg;
     const double r = castRay(laser.translation(), laser.linear() * Eigen::Vector3d(std::cos(a), std::sin(a), 0));
     const bool valid = r >= s.range_min && r <= s.range_max;
     s.ranges.push_back(valid ? static_cast<float>(r) : std::numeric_limits<float>::infinity());
@@ -122,7 +121,7 @@ void writeSampleBag(const std::string& path, io::BagCompression compression) {
     m.stamp = at(t);
     m.frame_id = "imu_link";
     m.has_orientation = false;
-    m.linear_acceleration = {0.0, 0.0, 9.81 + 0.05 * std::sin(2 * kPi * 7.0 * t)};  // engine vibration
+    m.linear_acceleration = {0.0, 0.0, 9.81 + 0.05 * std::sin(2 * core::kPi * 7.0 * t)};  // engine vibration
     add(t + 0.001, [m, t](io::LogWriter& w) { w.write(kImuTopic, at(t + 0.001), m); });
   }
   for (std::size_t j = 0; j < kScans; ++j) {
@@ -151,8 +150,8 @@ void writeSampleBag(const std::string& path, io::BagCompression compression) {
     core::JointStateSample js;
     js.stamp = at(t);
     js.names = {"articulation"};
-    js.positions = {0.05 * std::sin(0.4 * kPi * t)};
-    js.velocities = {0.05 * 0.4 * kPi * std::cos(0.4 * kPi * t)};
+    js.positions = {0.05 * std::sin(0.4 * core::kPi * t)};
+    js.velocities = {0.05 * 0.4 * core::kPi * std::cos(0.4 * core::kPi * t)};
     add(t + 0.001, [js, t](io::LogWriter& w) { w.write(kJointTopic, at(t + 0.001), js); });
   }
   for (std::size_t n = 0; n < kModes; ++n) {

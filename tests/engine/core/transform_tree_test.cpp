@@ -2,13 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/core/angles.hpp"
 #include "engine/core/error.hpp"
 
 using namespace adit::core;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 TransformStamped edge(const std::string& parent, const std::string& child, const Pose3& T) {
   return TransformStamped{Stamp{}, parent, child, T};

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "engine/core/angles.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/io/bag_reader.hpp"
 #include "tests/support/sample_bag.hpp"
@@ -14,8 +15,6 @@ using namespace adit::io;
 namespace sb = adit::test::sample_bag;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 class SampleBag : public ::testing::Test {
  protected:
@@ -104,8 +103,8 @@ TEST_F(SampleBag, CloudPointsLieOnTheCorridorWithTheirColumnTimes) {
       worst = std::max(worst, offSurface(q));
       // Columns fire counter-clockwise from azimuth 0 across the 0.1 s sweep.
       double azimuth = std::atan2(p.position.y(), p.position.x());
-      if (azimuth < -1e-6) azimuth += 2 * kPi;
-      worst_time = std::max(worst_time, std::abs(p.time_offset - 0.1 * azimuth / (2 * kPi)));
+      if (azimuth < -1e-6) azimuth += 2 * core::kPi;
+      worst_time = std::max(worst_time, std::abs(p.time_offset - 0.1 * azimuth / (2 * core::kPi)));
     }
     EXPECT_LT(worst, 1e-3) << "cloud " << clouds;
     EXPECT_LT(worst_time, 1e-6) << "cloud " << clouds;

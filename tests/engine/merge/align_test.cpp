@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "engine/core/angles.hpp"
 #include "tests/engine/merge/test_zone.hpp"
 #include "tests/support/error_text.hpp"
 
@@ -13,8 +14,6 @@ using namespace adit;
 using adit::test::errorOf;
 
 namespace {
-
-constexpr double kDeg = M_PI / 180;
 
 // The update drive of blast 1 (heading N2): starts 12 m before the new face, heading into it.
 struct Pair {
@@ -35,7 +34,9 @@ const Pair& pair() {
   return p;
 }
 
-double angleDiffDeg(double a, double b) { return std::abs(std::atan2(std::sin(a - b), std::cos(a - b))) / kDeg; }
+double angleDiffDeg(double a, double b) {
+  return std::abs(std::atan2(std::sin(a - b), std::cos(a - b))) / core::kRadPerDeg;
+}
 
 }  // namespace
 
@@ -47,7 +48,8 @@ TEST(Align, RecoversTheTransformFromOneMetreAndFiveDegreesOff) {
   const double errors[][3] = {{1, 0, 5},     {-1, 0, -5},     {0, 1, -5}, {0, -1, 5},
                               {0.7, 0.7, 5}, {-0.7, 0.7, -3}, {0, 0, 0}};
   for (const auto& e : errors) {
-    const core::Pose2 guess = p.truth * core::Pose2(e[0], e[1], e[2] * kDeg);  // error in the drive's start frame
+    const core::Pose2 guess =
+        p.truth * core::Pose2(e[0], e[1], e[2] * core::kRadPerDeg);  // error in the drive's start frame
     const merge::Alignment al = merge::alignMaps(p.a, p.b, guess, merge::AlignParams{}, cls);
     EXPECT_FALSE(al.refused) << al.reason;
     EXPECT_LT(std::hypot(al.a_from_b.x - p.truth.x, al.a_from_b.y - p.truth.y), 0.05)
@@ -57,7 +59,8 @@ TEST(Align, RecoversTheTransformFromOneMetreAndFiveDegreesOff) {
     if (std::getenv("ADIT_MERGE_VERBOSE")) {  // the figures of the merge note
       std::printf("err %.1f %.1f %.1f: dx %.4f dy %.4f dyaw %.4f deg rho %.4f overlap %.3f %.3f s [", e[0], e[1], e[2],
                   al.a_from_b.x - p.truth.x, al.a_from_b.y - p.truth.y,
-                  std::atan2(std::sin(al.a_from_b.yaw - p.truth.yaw), std::cos(al.a_from_b.yaw - p.truth.yaw)) / kDeg,
+                  std::atan2(std::sin(al.a_from_b.yaw - p.truth.yaw), std::cos(al.a_from_b.yaw - p.truth.yaw)) /
+                      core::kRadPerDeg,
                   al.correlation, al.overlap, al.seconds);
       for (const auto& l : al.levels) std::printf(" %.2f:%.4f/%.3fs", l.cell, l.correlation, l.seconds);
       std::printf(" ]\n");
@@ -69,7 +72,7 @@ TEST(Align, RefusesATenMetreErrorInsteadOfMergingALookAlike) {
   const Pair& p = pair();
   const merge::CellClassifier cls{merge::CellParams{}};
   for (const auto& e : {Eigen::Vector3d(10, 0, 0), Eigen::Vector3d(0, 10, 0), Eigen::Vector3d(-7, 7, 5)}) {
-    const core::Pose2 guess = p.truth * core::Pose2(e.x(), e.y(), e.z() * kDeg);
+    const core::Pose2 guess = p.truth * core::Pose2(e.x(), e.y(), e.z() * core::kRadPerDeg);
     const merge::Alignment al = merge::alignMaps(p.a, p.b, guess, merge::AlignParams{}, cls);
     EXPECT_TRUE(al.refused) << e.transpose() << ": got " << al.a_from_b.x - p.truth.x << ","
                             << al.a_from_b.y - p.truth.y << " correlation " << al.correlation << " shift " << al.shift

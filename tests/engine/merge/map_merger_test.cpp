@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "engine/core/angles.hpp"
 #include "engine/grid/map_metrics.hpp"
 #include "tests/engine/merge/test_zone.hpp"
 #include "tests/support/error_text.hpp"
@@ -13,8 +14,6 @@
 using namespace adit;
 
 namespace {
-
-constexpr double kDeg = M_PI / 180;
 
 struct Update {
   core::GridMap b;
@@ -50,10 +49,10 @@ TEST(MapMerger, SixUpdatesMatchTheTrueFinalMapAndLeaveTheRestOfAUntouched) {
   for (int k = 1; k <= 6; ++k) {
     const Update u = updateAfter(k);
     const auto& e = errors[k - 1];
-    const merge::MergeResult r = merger.merge(c, u.b, u.truth * core::Pose2(e[0], e[1], e[2] * kDeg));
+    const merge::MergeResult r = merger.merge(c, u.b, u.truth * core::Pose2(e[0], e[1], e[2] * core::kRadPerDeg));
     ASSERT_FALSE(r.refused) << "update " << k << ": " << r.reason;
     const double dxy = std::hypot(r.alignment.a_from_b.x - u.truth.x, r.alignment.a_from_b.y - u.truth.y);
-    const double dyaw = std::abs(std::remainder(r.alignment.a_from_b.yaw - u.truth.yaw, 2 * M_PI)) / kDeg;
+    const double dyaw = std::abs(std::remainder(r.alignment.a_from_b.yaw - u.truth.yaw, 2 * M_PI)) / core::kRadPerDeg;
     EXPECT_LT(dxy, 0.05) << "update " << k;
     EXPECT_LT(dyaw, 0.2) << "update " << k;
     EXPECT_EQ(r.merge.kept_differing, 0u);
@@ -140,7 +139,7 @@ TEST(MapMerger, AnUpdateAtACoarserResolutionIsReGriddedOntoA) {
                  static_cast<int>(u.b.height * 0.05 / 0.07)};
   const core::GridMap b7 = merge::resample(u.b, core::Pose2(), f, merge::CellClassifier{merge::CellParams{}});
   const merge::MergeResult r =
-      merge::MapMerger().merge(test::zoneTruth(0), b7, u.truth * core::Pose2(0.5, 0, 2 * kDeg));
+      merge::MapMerger().merge(test::zoneTruth(0), b7, u.truth * core::Pose2(0.5, 0, 2 * core::kRadPerDeg));
   ASSERT_FALSE(r.refused) << r.reason;
   ASSERT_EQ(r.notes.size(), 1u);
   EXPECT_NE(r.notes[0].find("do not divide"), std::string::npos);

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <set>
 
+#include "engine/core/angles.hpp"
 #include "engine/core/params.hpp"
 #include "engine/sim/noise.hpp"
 #include "engine/sim/ray_caster.hpp"
@@ -14,8 +15,6 @@
 using namespace adit::sim;
 
 namespace {
-
-constexpr double kDeg = M_PI / 180.0;
 
 // Built once: the default 1000 m rectangular roadway, and a shorter arched one.
 struct Roadway {
@@ -55,7 +54,7 @@ std::vector<double> rangeProfile(const Roadway& r, double s) {
   const Eigen::Vector3d fwd = Eigen::Vector3d(a.tangent.x(), a.tangent.y(), 0).normalized();
   std::vector<double> out;
   for (int i = 0; i < 360; ++i) {
-    const double phi = i * kDeg;
+    const double phi = i * adit::core::kRadPerDeg;
     const RayHit h = cast(r, o, std::cos(phi) * fwd + std::sin(phi) * a.left);
     out.push_back(h.hit ? h.range : 1e4);
   }
@@ -99,9 +98,9 @@ TEST(CoalRoadway, AxisStartsAtTheOriginHeadingPlusXAndCurvesGently) {
     maxGrade = std::max(maxGrade, std::abs(std::asin(a.tangent.z())));
     maxCurvature = std::max(maxCurvature, (w.axisAt(s + 0.5).tangent - a.tangent).norm() / 0.5);
   }
-  EXPECT_LE(maxHeading, 8 * kDeg * 1.001);
-  EXPECT_GT(maxHeading, 6 * kDeg);  // the curves are really there
-  EXPECT_LE(maxGrade, 3 * kDeg * 1.001);
+  EXPECT_LE(maxHeading, 8 * adit::core::kRadPerDeg * 1.001);
+  EXPECT_GT(maxHeading, 6 * adit::core::kRadPerDeg);  // the curves are really there
+  EXPECT_LE(maxGrade, 3 * adit::core::kRadPerDeg * 1.001);
   EXPECT_LT(maxCurvature, 1.0 / 100);  // radius of curvature above 100 m
 }
 

@@ -1,14 +1,15 @@
 # widgets/: the Qt + VTK widgets of adit-studio (one library). They show engine artifacts;
-# the engine stays Qt-free.
+# the engine stays Qt-free. They see engine/core and the io readers only: what needs the
+# project or the step registry (project tree, step page) lives in app/studio.
 include(AditGui)
 
 adit_library(adit_widgets
   SOURCES
     cloud_data.cpp cloud_lod.cpp cloud_view.cpp cloud_view_actors.cpp color_map.cpp
     grid_map_images.cpp grid_map_view.cpp icons.cpp job.cpp job_panel.cpp layer_list.cpp log_panel.cpp
-    parameter_editors.cpp parameter_panel.cpp project_tree.cpp
+    parameter_editors.cpp parameter_panel.cpp
     ${PROJECT_SOURCE_DIR}/resources/adit.qrc
-  DEPS adit_core adit_project Qt5::Widgets Qt5::OpenGL
+  DEPS adit_core Qt5::Widgets Qt5::OpenGL
        VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingAnnotation
        VTK::InteractionStyle VTK::GUISupportQt VTK::FiltersSources
   PRIVATE_DEPS adit_io_pcl)

@@ -2,11 +2,16 @@
 
 #include <cmath>
 
-#include "engine/core/error.hpp"
+#include "engine/core/outcome.hpp"
 
 namespace adit::widgets {
 
 Job::Job(QString title, Work work, QObject* parent)
+    : Job(std::move(title),
+          // core::outcomeOf says how work ends, as it does for the CLI and the project.
+          OutcomeWork([w = std::move(work)](core::Progress& p) { return core::runCatching([&] { w(p); }); }), parent) {}
+
+Job::Job(QString title, OutcomeWork work, QObject* parent)
     : QObject(parent), title_(std::move(title)), work_(std::move(work)) {
   timer_.setInterval(100);
   connect(&timer_, &QTimer::timeout, this, &Job::poll);
@@ -24,23 +29,12 @@ void Job::start() {
   state_ = State::Running;
   clock_.start();
   thread_ = std::thread([this] {
-    State result = State::Succeeded;
-    QString message;
-    try {
-      work_(progress_);
-      progress_.finish();
-    } catch (const core::Cancelled&) {
-      result = State::Cancelled;
-    } catch (const core::Error& e) {
-      result = State::Failed;
-      message = QString::fromStdString(e.what());
-    } catch (const std::exception& e) {
-      result = State::Failed;
-      message = QStringLiteral("internal error: %1").arg(e.what());
-    } catch (...) {
-      result = State::Failed;
-      message = QStringLiteral("internal error");
-    }
+    const core::Outcome o = work_(progress_);
+    if (o.ok()) progress_.finish();
+    const State result = o.kind == core::OutcomeKind::Succeeded   ? State::Succeeded
+                         : o.kind == core::OutcomeKind::Cancelled ? State::Cancelled
+                                                                  : State::Failed;
+    const QString message = result == State::Failed ? QString::fromStdString(o.message) : QString();
     {
       std::lock_guard<std::mutex> lock(mutex_);
       result_ = result;
@@ -82,8 +76,7 @@ double Job::elapsed() const {
 double Job::eta() const {
   if (state_ != State::Running) return -1;
   const core::Progress::Snapshot s = progress_.snapshot();
-  if (s.fraction <= 0.01 || s.elapsed_s < 0.5 || s.finished) return -1;
-  return s.elapsed_s * (1.0 - s.fraction) / s.fraction;
+  return s.finished ? -1 : s.eta_s;
 }
 
 QString Job::stateName(State s) {

@@ -3,8 +3,8 @@
 // worker thread with a core::Progress. The GUI thread polls Progress::snapshot() with a
 // QTimer (as CloudCompare's progress dialog does) and never blocks on the worker; cancel()
 // only sets the progress's cancel flag, and the work stops at its next check by throwing
-// core::Cancelled. A core::Error ends the job as failed with the engine's message; any other
-// exception as failed with "internal error: ...". Destroying a running job cancels it and
+// core::Cancelled. How it ends is core::outcomeOf's: a core::Error fails the job with the
+// engine's message, any other exception with "internal error: ...". Destroying a running job cancels it and
 // waits for the worker.
 
 #include <QElapsedTimer>
@@ -16,6 +16,7 @@
 #include <mutex>
 #include <thread>
 
+#include "engine/core/outcome.hpp"
 #include "engine/core/progress.hpp"
 
 namespace adit::widgets {
@@ -26,8 +27,11 @@ class Job : public QObject {
   enum class State { Queued, Running, Succeeded, Failed, Cancelled };
   Q_ENUM(State)
   using Work = std::function<void(core::Progress&)>;
+  /// Work that says how it ended itself (an engine step run by project::executeStep).
+  using OutcomeWork = std::function<core::Outcome(core::Progress&)>;
 
   Job(QString title, Work work, QObject* parent = nullptr);
+  Job(QString title, OutcomeWork work, QObject* parent = nullptr);
   ~Job() override;
 
   void start();
@@ -42,7 +46,7 @@ class Job : public QObject {
   core::Progress::Snapshot snapshot() const { return progress_.snapshot(); }
   /// Since start() (frozen at the end) [s].
   double elapsed() const;
-  /// Remaining time of the current stage from its rate, or -1 when unknown [s].
+  /// Remaining time of the whole job (core::Progress's ETA), or -1 when unknown [s].
   double eta() const;
   /// Poll period of the GUI timer [ms].
   void setPollInterval(int ms) { timer_.setInterval(ms); }
@@ -59,7 +63,7 @@ class Job : public QObject {
   void poll();
 
   QString title_;
-  Work work_;
+  OutcomeWork work_;
   core::Progress progress_;
   std::thread thread_;
   std::atomic<bool> done_{false};

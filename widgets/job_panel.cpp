@@ -103,6 +103,13 @@ Job* JobPanel::run(const QString& title, Job::Work work) {
   return job;
 }
 
+Job* JobPanel::runOutcome(const QString& title, Job::OutcomeWork work) {
+  auto* job = new Job(title, std::move(work), this);
+  addJob(job);
+  job->start();
+  return job;
+}
+
 void JobPanel::addJob(Job* job) {
   job->setParent(this);
   auto* row = new JobRow(job);

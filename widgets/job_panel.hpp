@@ -25,6 +25,8 @@ class JobPanel : public QWidget {
 
   /// Creates the job, adds its row and starts it.
   Job* run(const QString& title, Job::Work work);
+  /// For work that says how it ended (a step run by project::executeStep).
+  Job* runOutcome(const QString& title, Job::OutcomeWork work);
   /// Adds an existing job (the panel takes ownership) and shows it from now on.
   void addJob(Job* job);
 

@@ -8,6 +8,7 @@
 #include "app/adit/commands.hpp"
 #include "engine/core/error.hpp"
 #include "engine/io/bag_reader.hpp"
+#include "engine/io/log_topics.hpp"
 #include "engine/io/point_cloud_file.hpp"
 #include "engine/io/trajectory_file.hpp"
 
@@ -20,21 +21,11 @@ struct ExportOptions {
 };
 
 void exportOdometry(const io::LogReader& log, const ExportOptions& o, Streams io) {
-  core::Trajectory t;
-  io::LogStream s = log.stream({o.topic});
-  std::size_t skipped = 0;
-  while (auto r = s.next()) {
-    const auto& odom = std::get<core::OdometrySample>(r->message);
-    if (!t.empty() && !(t.endTime() < odom.stamp)) {
-      ++skipped;  // repeated or backwards stamp: a trajectory needs increasing time
-      continue;
-    }
-    t.push_back({odom.stamp, odom.pose});
-  }
-  if (t.empty()) throw core::Error(log.path(), "topic " + o.topic, "has no messages");
-  io::writeTrajectory(o.out, t, io::trajectoryFormatOf(o.out));
-  io.out << "exported " << t.size() << " poses (" << t.length() << " m) of " << o.topic << " to " << o.out;
-  if (skipped) io.out << "; skipped " << skipped << " messages whose stamp did not increase";
+  const io::OdometryTrack t = io::readOdometryTopic(log, o.topic, {});
+  io::writeTrajectory(o.out, t.trajectory, io::trajectoryFormatOf(o.out));
+  io.out << "exported " << t.trajectory.size() << " poses (" << t.trajectory.length() << " m) of " << o.topic << " to "
+         << o.out;
+  if (t.dropped) io.out << "; skipped " << t.dropped << " messages whose stamp did not increase";
   io.out << "\n";
 }
 

@@ -1,181 +1,73 @@
-// `adit merge --base A.yaml --update B.yaml [--initial x,y,yaw_deg] --out DIR`: a map update
-// after blasting (engine/merge/map_merger.hpp). DIR keeps the version history
-// (engine/merge/versions.hpp): DIR/map.yaml is the current map C, DIR/diff.json and
-// DIR/changes.png describe the last merge, DIR/versions/vNNNN/ hold every version. Once DIR
-// has a history, --base may be left out (the current version is the base); --restore
-// VERSION and --remap MAP.yaml add versions without merging; --list prints the history.
+// `adit merge ... --list | --restore VERSION | --remap MAP.yaml`: the version history of a
+// merge folder (engine/merge/merge_history.hpp), or with --project of the project's map
+// --map-id. The merge itself is the registered step.
 #include <CLI/CLI.hpp>
-#include <cmath>
-#include <filesystem>
-#include <nlohmann/json.hpp>
+#include <memory>
 #include <ostream>
 
-#include "app/adit/commands.hpp"
-#include "engine/core/atomic_file.hpp"
-#include "engine/core/error.hpp"
-#include "engine/core/params.hpp"
-#include "engine/io/grid_map_file.hpp"
-#include "engine/io/text_lines.hpp"
-#include "engine/merge/map_merger.hpp"
-#include "engine/merge/merge_report.hpp"
-#include "engine/merge/versions.hpp"
+#include "app/adit/cmd_extras.hpp"
+#include "engine/merge/merge_history.hpp"
+#include "engine/project/project.hpp"
 
 namespace adit::cli {
 namespace {
 
-core::Pose2 parseInitial(const std::string& s) {
-  const auto v = io::text::parseNumberList(s);
-  if (!v || v->size() != 3 || !std::isfinite((*v)[0]) || !std::isfinite((*v)[1]) || !std::isfinite((*v)[2]))
-    throw CLI::ValidationError("--initial", "'" + s + "' is not x,y,yaw_deg (three numbers)");
-  return core::Pose2((*v)[0], (*v)[1], (*v)[2] * M_PI / 180);
-}
+struct HistoryActions {
+  bool list = false;
+  std::string restore, remap;
+};
 
-std::string inputJson(const std::string& path, const core::GridMap& m) {
-  return nlohmann::json({{"input", path}, {"map_hash", merge::mapHash(m)}}).dump();
-}
-
-void listVersions(const merge::VersionStore& store, std::ostream& out) {
-  const auto all = store.list();
-  if (all.empty()) out << store.dir() << ": no versions\n";
-  for (const auto& v : all)
-    out << v.id << "  " << v.kind << (v.parent.empty() ? "" : " of " + v.parent) << "  " << v.created << "  "
-        << v.folder << "/map.yaml" << (&v == &all.back() ? "  (current)" : "") << "\n";
+bool projectHistory(const HistoryActions& a, const StepRequest& r, Streams io) {
+  project::Project p = project::Project::open(
+      r.project, a.list ? project::Project::Access::ReadOnly : project::Project::Access::ReadWrite);
+  if (a.list) {
+    for (const project::MapRecord& m : p.maps())
+      if (r.map_id.empty() || m.id == r.map_id)
+        for (const project::MapVersion& v : m.versions)
+          io.out << m.id << "@" << v.id << "  " << v.operation << (v.parent.empty() ? "" : " of " + v.parent) << "  "
+                 << v.created << "  " << v.path << (&v == &m.versions.back() ? "  (current)" : "") << "\n";
+    return true;
+  }
+  if (r.map_id.empty()) throw CLI::RequiredError("--map-id (the project map to restore or remap)");
+  const project::MapVersion& v =
+      !a.restore.empty() ? p.restoreMapVersion(r.map_id, a.restore) : p.importMap(r.map_id, a.remap);
+  p.save();
+  io.out << "new version " << r.map_id << "@" << v.id << " (" << v.operation << "): " << p.absolutePath(v.path) << "\n";
+  return true;
 }
 
 }  // namespace
 
-void addMergeCommand(CLI::App& app, Streams io) {
-  auto* cmd = app.add_subcommand("merge", "Map update after blasting: align, clean and merge B into A, with versions");
-  auto base = std::make_shared<std::string>();
-  auto update = std::make_shared<std::string>();
-  auto initial = std::make_shared<std::string>();
-  auto out = std::make_shared<std::string>();
-  auto params = std::make_shared<std::string>();
-  auto truth = std::make_shared<std::string>();
-  auto restore = std::make_shared<std::string>();
-  auto remap = std::make_shared<std::string>();
-  auto list = std::make_shared<bool>(false);
-  auto printDefaults = std::make_shared<bool>(false);
-  cmd->add_option("--base", *base, "Current map A (map_server YAML); default: DIR's current version");
-  cmd->add_option("--update", *update, "Update map B of the changed area (map_server YAML)");
-  cmd->add_option("--initial", *initial,
-                  "Initial guess of B in A's frame, x,y,yaw_deg (the localization at the start of the update drive; "
-                  "default 0,0,0)");
-  cmd->add_option("--out", *out, "Map folder: the current map, diff.json, changes.png and versions/");
-  cmd->add_option("--truth", *truth, "Truth map (map_server YAML): report the merged map's quality against it");
-  cmd->add_option("--restore", *restore, "Make a new version that restores VERSION (e.g. v0002) and exit");
-  cmd->add_option("--remap", *remap, "Start a fresh chain from a full remap (map_server YAML) and exit");
-  cmd->add_flag("--list", *list, "List DIR's versions and exit");
-  cmd->add_option("--params", *params, "Parameter YAML (see --print-params)")->check(CLI::ExistingFile);
-  cmd->add_flag("--print-params", *printDefaults, "Print the parameters with their defaults as YAML and exit");
-  cmd->callback([=] {
-    const merge::MergeParams p =
-        params->empty() ? merge::MergeParams{} : core::loadParamsFile<merge::MergeParams>(*params);
-    if (*printDefaults) {
-      io.out << core::paramsToYaml(p);
-      return;
+StepCommandExtras mergeExtras() {
+  auto a = std::make_shared<HistoryActions>();
+  StepCommandExtras e;
+  e.add = [a](CLI::App& cmd) {
+    cmd.add_flag("--list", a->list, "List the folder's (or project map's) versions and exit");
+    auto* restore = cmd.add_option("--restore", a->restore, "Make a new version that restores VERSION (e.g. v0002)");
+    auto* remap = cmd.add_option("--remap", a->remap, "Start a fresh chain from a full remap (map_server YAML)");
+    restore->excludes(remap);
+  };
+  e.handle = [a](const StepRequest& r, Streams io) {
+    if (!a->list && a->restore.empty() && a->remap.empty()) {
+      // A merge into a plain folder without history needs its base, as a usage matter.
+      if (r.project.empty() && !r.out.empty() && !r.print_params && r.inputs.count("base") &&
+          r.inputs.at("base").empty() && !merge::VersionStore(r.out).current())
+        throw CLI::RequiredError("--base (" + r.out + " has no versions yet)");
+      return false;
     }
-    if (out->empty()) throw CLI::RequiredError("--out");
-    merge::VersionStore store(*out);
-    if (*list) {
-      listVersions(store, io.out);
-      return;
+    if (!r.project.empty()) return projectHistory(*a, r, io);
+    if (r.out.empty()) throw CLI::RequiredError("--out");
+    merge::VersionStore store(r.out);
+    if (a->list) {
+      io.out << merge::versionListText(store);
+      return true;
     }
-    const auto cur = store.current();
-    if (!restore->empty() || !remap->empty()) {
-      if (!restore->empty() && !remap->empty()) throw CLI::ValidationError("--restore and --remap exclude each other");
-      merge::VersionInfo v;
-      if (!restore->empty()) {
-        if (!cur) throw core::Error(*out, "", "has no versions to restore");
-        const merge::VersionInfo from = store.find(*restore);
-        v = store.add("restore", cur->id, store.loadMap(from), nlohmann::json({{"restored_from", from.id}}).dump());
-      } else {
-        const io::LoadedMap m = io::readGridMap(*remap);
-        auto details = nlohmann::json::parse(inputJson(*remap, m.map));
-        details["replaces"] = cur ? cur->id : "";
-        v = store.add("remap", "", m.map, details.dump());
-      }
-      store.publish();
-      io.out << "new version " << v.id << " (" << v.kind << "); current map " << *out << "/map.yaml\n";
-      return;
-    }
-    if (update->empty()) throw CLI::RequiredError("--update");
-    const core::Pose2 guess = initial->empty() ? core::Pose2() : parseInitial(*initial);
-
-    // The base: DIR's current version, or --base for a new history.
-    core::GridMap a;
-    std::string aName;
-    if (cur) {
-      a = store.loadMap(*cur);
-      aName = cur->folder + "/map.yaml";
-      if (!base->empty() && merge::mapHash(io::readGridMap(*base).map) != cur->map_hash)
-        throw core::Error(*base, "",
-                          "is not the current version " + cur->id + " of " + *out +
-                              " (leave --base out to update the current version, use a new --out folder, or "
-                              "--remap)");
-    } else {
-      if (base->empty()) throw CLI::RequiredError("--base (" + *out + " has no versions yet)");
-      a = io::readGridMap(*base).map;
-      aName = *base;
-    }
-    const io::LoadedMap b = io::readGridMap(*update);
-
-    core::Progress progress;
-    const merge::MergeResult r = merge::MapMerger(p).merge(a, b.map, guess, aName, *update, &progress);
-    merge::MergeReport rep;
-    rep.base_name = aName;
-    rep.update_name = *update;
-    rep.base = &a;
-    rep.update = &b.map;
-    rep.params = p;
-    rep.result = &r;
-    if (r.refused) {
-      std::error_code ec;
-      std::filesystem::create_directories(*out, ec);
-      core::writeFileAtomic(*out + "/diff.json", merge::mergeJson(rep));
-      io.out << merge::mergeSummary(rep);
-      throw core::Error(*update, "",
-                        "merge refused: " + r.reason + "; nothing was merged (" + *out +
-                            "/diff.json has the details; align by hand and pass --initial)");
-    }
-    if (!truth->empty()) {
-      rep.truth_name = *truth;
-      rep.truth = grid::compareMaps(r.c, io::readGridMap(*truth).map, grid::MetricsParams{}, "merged map");
-    }
-    std::string parent = cur ? cur->id : "";
-    if (!cur) parent = store.add("base", "", a, inputJson(*base, a)).id;
-    rep.parent = parent;
-    // version.json's details: the inputs, the transform, the metrics and the diff in short
-    // (diff.json next to it has everything).
-    const auto full = nlohmann::json::parse(merge::mergeJson(rep));
-    nlohmann::json details = {
-        {"inputs",
-         {{"base", {{"path", aName}, {"map_hash", merge::mapHash(a)}}},
-          {"update", {{"path", *update}, {"map_hash", merge::mapHash(b.map)}, {"copy", "update.yaml"}}}}},
-        {"transform", full["alignment"]["transform"]},
-        {"initial", full["alignment"]["initial"]},
-        {"correlation", full["alignment"]["correlation"]},
-        {"overlap", full["overlap"]},
-        {"diff",
-         {{"regions", full["diff"]["regions"].size()},
-          {"changed_area_m2", full["diff"]["changed_area_m2"]},
-          {"file", "diff.json"},
-          {"png", "changes.png"}}},
-        {"notes", full["notes"]}};
-    if (full.contains("truth")) details["truth"] = full["truth"];
     const merge::VersionInfo v =
-        store.add("merge", parent, r.c, details.dump(), [&](const std::string& folder, const merge::VersionInfo& info) {
-          rep.version = info.id;
-          io::writeGridMap(folder + "/update.yaml", b.map);
-          core::writeFileAtomic(folder + "/diff.json", merge::mergeJson(rep));
-          merge::renderChanges(folder + "/changes.png", r);
-        });
-    store.publish();
-    core::writeFileAtomic(*out + "/diff.json", core::readFile(v.folder + "/diff.json"));
-    core::writeFileAtomic(*out + "/changes.png", core::readFile(v.folder + "/changes.png"));
-    io.out << merge::mergeSummary(rep) << "current map " << *out << "/map.yaml, " << *out << "/diff.json, " << *out
-           << "/changes.png\n";
-  });
+        !a->restore.empty() ? merge::restoreVersion(store, a->restore) : merge::remapVersion(store, a->remap);
+    io.out << "new version " << v.id << " (" << v.kind << "); current map " << r.out << "/map.yaml\n";
+    return true;
+  };
+  return e;
 }
 
 }  // namespace adit::cli

@@ -2,9 +2,10 @@
 
 #include <unistd.h>
 
+#include <fmt/format.h>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
+
 #include <iostream>
 
 namespace adit::cli {
@@ -12,35 +13,26 @@ namespace adit::cli {
 std::string formatDuration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "--:--";
   const long s = std::lround(seconds);
-  char buf[32];
-  if (s >= 3600)
-    std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
-  else
-    std::snprintf(buf, sizeof buf, "%ld:%02ld", s / 60, s % 60);
-  return buf;
+  if (s >= 3600) return fmt::format("{}:{:02d}:{:02d}", s / 3600, (s / 60) % 60, s % 60);
+  return fmt::format("{}:{:02d}", s / 60, s % 60);
 }
 
 std::string formatProgressLine(const core::Progress::Snapshot& s, int width) {
   const int filled = static_cast<int>(std::floor(s.fraction * width + 1e-9));
   std::string line = "[" + std::string(static_cast<std::size_t>(filled), '#') +
                      std::string(static_cast<std::size_t>(width - filled), '.') + "]";
-  char buf[160];
-  std::snprintf(buf, sizeof buf, " %3d%%", static_cast<int>(std::floor(s.fraction * 100 + 1e-9)));
-  line += buf;
+  line += fmt::format(" {:3d}%", static_cast<int>(std::floor(s.fraction * 100 + 1e-9)));
   if (!s.message.empty()) line += " " + s.message;
   if (s.total > 0) {
-    std::snprintf(buf, sizeof buf, " %lld/%lld", static_cast<long long>(s.done), static_cast<long long>(s.total));
-    line += buf;
+    line += fmt::format(" {}/{}", s.done, s.total);
     if (!s.unit.empty()) line += " " + s.unit;
-    if (s.elapsed_s > 0 && s.done > 0) {
-      std::snprintf(buf, sizeof buf, " %.1f/s", static_cast<double>(s.done) / s.elapsed_s);
-      line += buf;
-    }
+    // The rate of the current stage's items.
+    if (s.stage_elapsed_s > 0 && s.done > 0)
+      line += fmt::format(" {:.1f}/s", static_cast<double>(s.done) / s.stage_elapsed_s);
   }
   line += " elapsed " + formatDuration(s.elapsed_s);
   if (s.finished) return line;
-  if (s.fraction > 0.0 && s.elapsed_s > 0.5)
-    line += " ETA " + formatDuration(s.elapsed_s * (1.0 - s.fraction) / s.fraction);
+  if (s.eta_s >= 0) line += " ETA " + formatDuration(s.eta_s);
   if (s.cancel_requested) line += " (cancelling)";
   return line;
 }

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "engine/core/error.hpp"
+#include "engine/io/log_topics.hpp"
 
 namespace adit::studio {
 
@@ -25,15 +26,12 @@ LogContents readLog(const std::string& path, core::Progress& progress) {
   c.compression = QString::fromStdString(reader.compression());
   const std::vector<std::string> odom = reader.topicsOfKind(io::MessageKind::Odometry);
   if (odom.empty()) return c;
-  io::LogStream stream = reader.stream(odom);
-  progress.begin("reading trajectories", static_cast<std::int64_t>(stream.total()), "messages");
-  std::map<std::string, std::vector<core::StampedPose>> poses;
-  while (auto r = stream.next()) {
-    const auto& o = std::get<core::OdometrySample>(r->message);
-    auto& v = poses[r->topic];
-    if (v.empty() || o.stamp > v.back().stamp) v.push_back({o.stamp, o.pose});
-    progress.advance();
-    if (r->index % 256 == 0) progress.throwIfCancelled();
+  std::map<std::string, core::Trajectory> poses;
+  for (const std::string& topic : odom) {
+    io::OdometryReadOptions any;
+    any.min_poses = 0;  // an empty topic is shown as nothing, not refused
+    core::Trajectory t = io::readOdometryTopic(reader, topic, any, &progress).trajectory;
+    if (!t.empty()) poses[topic] = std::move(t);
   }
   for (const auto& [topic, list] : poses) {
     NamedTrajectory t;
@@ -42,7 +40,7 @@ LogContents readLog(const std::string& path, core::Progress& progress) {
     t.kind = truth ? Kind::GroundTruth : Kind::Odometry;
     t.id = c.path + ":" + name;
     t.name = widgets::CloudView::nameOf(t.kind) + " " + name;
-    t.trajectory = core::Trajectory(list);
+    t.trajectory = list;
     c.trajectories.push_back(std::move(t));
   }
   return c;

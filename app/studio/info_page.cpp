@@ -68,9 +68,20 @@ void InfoPage::showRun(const project::RunRecord& run, const QString& outputFolde
   if (!run.error.empty()) row(tree_, tr("error"), q(run.error))->setForeground(1, QBrush(QColor(198, 40, 40)));
   row(tree_, tr("started"), q(run.started));
   row(tree_, tr("finished"), q(run.finished));
+  row(tree_, tr("duration"), tr("%1 s").arg(run.duration_s, 0, 'f', 1));
+  row(tree_, tr("tool"), q(run.tool));
   row(tree_, tr("output"), outputFolder);
   auto* inputs = row(tree_, tr("inputs"), QString::number(run.inputs.size()));
-  for (const auto& in : run.inputs) new QTreeWidgetItem(inputs, {QString(), q(in)});
+  for (const auto& in : run.inputs) {
+    auto* item = new QTreeWidgetItem(inputs, {q(in.name), q(in.value)});
+    if (!in.sha256.empty()) item->setToolTip(1, tr("SHA-256 %1").arg(q(in.sha256)));
+  }
+  if (!run.summary.empty()) {
+    auto* summary = row(tree_, tr("summary"), QString());
+    for (const QString& line : q(run.summary).split('\n', Qt::SkipEmptyParts))
+      new QTreeWidgetItem(summary, {QString(), line});
+    summary->setExpanded(true);
+  }
   auto* params = row(tree_, tr("parameters"), tr("(YAML)"));
   for (const QString& line : q(run.params).split('\n', Qt::SkipEmptyParts))
     new QTreeWidgetItem(params, {QString(), line});

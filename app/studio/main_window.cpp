@@ -18,6 +18,7 @@
 #include <cstdio>
 
 #include "app/studio/info_page.hpp"
+#include "app/studio/project_tree.hpp"
 #include "app/studio/step_page.hpp"
 #include "app/studio/undo_commands.hpp"
 #include "app/studio/welcome_page.hpp"
@@ -27,7 +28,6 @@
 #include "widgets/icons.hpp"
 #include "widgets/job_panel.hpp"
 #include "widgets/log_panel.hpp"
-#include "widgets/project_tree.hpp"
 
 namespace adit::studio {
 namespace {
@@ -41,7 +41,7 @@ MainWindow::MainWindow(Options options)
       grid_(new widgets::GridMapView),
       welcome_(new WelcomePage),
       tabs_(new QTabWidget),
-      tree_(new widgets::ProjectTree),
+      tree_(new ProjectTree),
       properties_(new QStackedWidget),
       stepPage_(new StepPage),
       infoPage_(new InfoPage),
@@ -136,17 +136,17 @@ void MainWindow::buildDocks() {
   resizeDocks({jobsDock}, {170}, Qt::Vertical);
   resizeDocks({projectDock, propertiesDock}, {200, 320}, Qt::Horizontal);
 
-  connect(tree_, &widgets::ProjectTree::openRequested, this, [this](const QString& path, const QString& kind) {
+  connect(tree_, &ProjectTree::openRequested, this, [this](const QString& path, const QString& kind) {
     if (kind == "run") {
       openRunFolder(path);
       return;
     }
     openPath(path);
   });
-  connect(tree_, &widgets::ProjectTree::openAsOverlayRequested, this, &MainWindow::openOverlayMap);
-  connect(tree_, &widgets::ProjectTree::itemSelected, this, &MainWindow::showItem);
-  connect(tree_, &widgets::ProjectTree::rerunRequested, this, &MainWindow::rerun);
-  connect(tree_, &widgets::ProjectTree::removeLogRequested, this, [this](const QString& path) {
+  connect(tree_, &ProjectTree::openAsOverlayRequested, this, &MainWindow::openOverlayMap);
+  connect(tree_, &ProjectTree::itemSelected, this, &MainWindow::showItem);
+  connect(tree_, &ProjectTree::rerunRequested, this, &MainWindow::rerun);
+  connect(tree_, &ProjectTree::removeLogRequested, this, [this](const QString& path) {
     if (project_) undo_->push(new RemoveLogCommand(this, path));
   });
   connect(infoPage_, &InfoPage::rerunRequested, this, &MainWindow::rerun);

@@ -23,10 +23,10 @@ class GridMapView;
 class Job;
 class JobPanel;
 class LogPanel;
-class ProjectTree;
 }  // namespace adit::widgets
 
 namespace adit::studio {
+class ProjectTree;
 
 class InfoPage;
 class StepPage;
@@ -88,7 +88,7 @@ class MainWindow : public QMainWindow {
   widgets::GridMapView* gridView() const { return grid_; }
   widgets::JobPanel* jobPanel() const { return jobs_; }
   widgets::LogPanel* logPanel() const { return log_; }
-  widgets::ProjectTree* projectTree() const { return tree_; }
+  ProjectTree* projectTree() const { return tree_; }
   QUndoStack* undoStack() const { return undo_; }
   QAction* action(const QString& objectName) const;
 
@@ -133,7 +133,7 @@ class MainWindow : public QMainWindow {
   widgets::GridMapView* grid_;
   WelcomePage* welcome_;
   QTabWidget* tabs_;
-  widgets::ProjectTree* tree_;
+  ProjectTree* tree_;
   QStackedWidget* properties_;
   StepPage* stepPage_;
   InfoPage* infoPage_;

@@ -14,7 +14,7 @@
 #include <QUndoStack>
 
 #include "app/studio/main_window.hpp"
-#include "engine/project/steps.hpp"
+#include "engine/project/step_registry.hpp"
 #include "engine/project/versions.hpp"
 #include "widgets/cloud_view.hpp"
 #include "widgets/grid_map_view.hpp"

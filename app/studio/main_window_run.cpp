@@ -1,6 +1,8 @@
 // Running engine steps from the main window: the step shown in the properties panel runs
-// on a worker thread (a Job) between Project::beginRun and Project::finishRun; its
-// outputs open in the views when it succeeds, its error message is reported when it fails.
+// through the step registry on a worker thread (a Job) between Project::beginRun and
+// Project::finishRun, exactly as `adit <step> --project` runs it; its summary goes to the
+// log panel and its outputs open in the views when it succeeds, its error message is
+// reported when it fails.
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QInputDialog>
@@ -10,6 +12,7 @@
 #include "app/studio/step_page.hpp"
 #include "engine/core/error.hpp"
 #include "engine/project/run_step.hpp"
+#include "engine/project/step_registry.hpp"
 #include "widgets/job_panel.hpp"
 
 namespace adit::studio {
@@ -38,12 +41,13 @@ widgets::Job* MainWindow::runShownStep() {
       return nullptr;
     }
   }
-  std::vector<std::string> inputs;
-  for (const QString& in : stepPage_->inputs()) inputs.push_back(QFileInfo(in).absoluteFilePath().toStdString());
+  const project::StepInputs inputs = project::withParentMap(*project_, *step, stepPage_->stepInputs(), "");
   std::shared_ptr<project::StepParams> params = stepPage_->params()->clone();
   project::RunRecord run;
   try {
-    run = project_->beginRun(step->name, params->toYaml(), inputs);
+    project::checkInputs(*step, inputs);  // a missing input is said here, not recorded as a failed run
+    std::vector<std::string> files;
+    run = project_->beginRun(step->name, params->toYaml(), project::recordedInputs(*step, inputs, &files), files);
     project_->save();
   } catch (const core::Error& e) {
     reportError(tr("Run %1").arg(q(step->title)), q(e.what()));
@@ -51,27 +55,32 @@ widgets::Job* MainWindow::runShownStep() {
   }
   refreshProject();
   const std::string outDir = project_->outputFolder(run);
-  auto outcome = std::make_shared<project::RunOutcome>();
+  auto result = std::make_shared<project::StepResult>();
   const QString title = tr("%1 (run %2)").arg(q(step->title), q(run.id));
-  widgets::Job* job = jobs_->run(title, [step, params, inputs, outDir, outcome](core::Progress& progress) {
-    *outcome = project::executeStep(*step, *params, inputs, outDir, progress);
-    if (outcome->status == project::RunStatus::Cancelled) throw core::Cancelled();
-    if (outcome->status == project::RunStatus::Failed) throw core::Error("", "", outcome->error);
+  // The job ends as the step did (executeStep's outcome); the step's report is kept for
+  // when it has.
+  widgets::Job* job = jobs_->runOutcome(title, [step, params, inputs, outDir, result](core::Progress& progress) {
+    *result = project::executeStep(*step, *params, inputs, outDir, project::OutputMode::ProjectRun, progress);
+    return result->outcome;
   });
   info(tr("started %1 into %2").arg(title, q(outDir)));
   const int generation = project_generation_;
   const QString id = q(run.id);
-  connect(job, &widgets::Job::finished, this, [this, job, outcome, generation, id, title](widgets::Job::State s) {
+  connect(job, &widgets::Job::finished, this, [this, job, result, generation, id, title](widgets::Job::State) {
     if (generation != project_generation_ || !project_) return;  // its project was closed meanwhile
+    const project::RunOutcome outcome = project::runOutcomeOf(*result);
     try {
-      project_->finishRun(id.toStdString(), *outcome);
+      project_->finishRun(id.toStdString(), outcome);
       project_->save();
     } catch (const core::Error& e) {
       reportError(title, q(e.what()));
     }
     refreshProject();
-    if (s == widgets::Job::State::Failed) return reportError(title, job->error());
-    if (s == widgets::Job::State::Cancelled) return info(tr("%1 cancelled; nothing was written").arg(title));
+    for (const std::string& w : result->report.warnings) info(tr("%1: warning: %2").arg(title, q(w)));
+    if (outcome.status == project::RunStatus::Failed) return reportError(title, q(outcome.error));
+    if (outcome.status == project::RunStatus::Cancelled)
+      return info(tr("%1 cancelled; nothing was written").arg(title));
+    for (const QString& line : q(result->report.summary).split('\n', Qt::SkipEmptyParts)) info(line);
     info(tr("%1 done in %2").arg(title, widgets::Job::formatDuration(job->elapsed())));
     if (const auto* r = project_->run(id.toStdString())) openRunFolder(q(project_->outputFolder(*r)));
   });

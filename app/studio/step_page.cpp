@@ -6,10 +6,12 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QTabWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
@@ -110,14 +112,36 @@ void StepPage::rebuild() {
   description_->setText(QString::fromStdString(step_->description));
   auto* form = new QFormLayout(inputsBox_);
   form->setContentsMargins(0, 0, 0, 0);
-  for (const project::InputSlot& slot : step_->inputs) {
+  for (const project::StepInput& in : step_->inputs) {
     auto* combo = new QComboBox;
     combo->setEditable(true);
-    combo->setToolTip(QString::fromStdString(slot.help));
-    combo->setObjectName(QString("input:%1").arg(QString::fromStdString(slot.name)));
-    for (const QString& c : candidates_)
-      if (project::artifactKindOf(c.toStdString()) == slot.kind) combo->addItem(c);
-    form->addRow(QString::fromStdString(slot.name), combo);
+    combo->setToolTip(QString::fromStdString(in.help));
+    combo->setObjectName(QString("input:%1").arg(QString::fromStdString(in.name)));
+    if (in.isFile()) {
+      QStringList files;
+      for (const QString& c : candidates_)
+        if (std::find(in.kinds.begin(), in.kinds.end(), project::artifactKindOf(c.toStdString())) != in.kinds.end())
+          files << c;
+      // The step's preferred file names first, in its order; the rest as the project lists them.
+      const auto rank = [&](const QString& f) {
+        const std::string name = QFileInfo(f).fileName().toStdString();
+        const auto it = std::find(in.prefer.begin(), in.prefer.end(), name);
+        return static_cast<int>(it - in.prefer.begin());
+      };
+      std::stable_sort(files.begin(), files.end(),
+                       [&](const QString& a, const QString& b) { return rank(a) < rank(b); });
+      // An optional input starts empty, unless the step names what it would like.
+      if (!in.required) combo->addItem(QString());
+      combo->addItems(files);
+      if (!in.required && !files.isEmpty() && rank(files.front()) < static_cast<int>(in.prefer.size()))
+        combo->setCurrentIndex(1);
+    } else {
+      if (!in.required) combo->addItem(QString());
+      combo->lineEdit()->setPlaceholderText(QString::fromStdString(in.format));
+    }
+    QString label = QString::fromStdString(in.name);
+    if (!in.required) label += tr(" (optional)");
+    form->addRow(label, combo);
     inputCombos_ << combo;
   }
   inputsBox_->setVisible(!step_->inputs.empty());
@@ -138,6 +162,28 @@ QStringList StepPage::inputs() const {
   QStringList out;
   for (QComboBox* c : inputCombos_) out << c->currentText();
   return out;
+}
+
+project::StepInputs StepPage::stepInputs() const {
+  project::StepInputs out;
+  if (!step_) return out;
+  for (int i = 0; i < inputCombos_.size() && i < static_cast<int>(step_->inputs.size()); ++i) {
+    const project::StepInput& in = step_->inputs[static_cast<std::size_t>(i)];
+    const QString text = inputCombos_[i]->currentText().trimmed();
+    if (text.isEmpty()) continue;
+    out.set(in.name, in.isFile() ? QFileInfo(text).absoluteFilePath().toStdString() : text.toStdString());
+  }
+  return out;
+}
+
+bool StepPage::setInput(const QString& name, const QString& value) {
+  if (!step_) return false;
+  for (int i = 0; i < inputCombos_.size() && i < static_cast<int>(step_->inputs.size()); ++i)
+    if (QString::fromStdString(step_->inputs[static_cast<std::size_t>(i)].name) == name) {
+      inputCombos_[i]->setCurrentText(value);
+      return true;
+    }
+  return false;
 }
 
 bool StepPage::loadParamsYaml(const QString& yaml, const QString& source, QString* error) {

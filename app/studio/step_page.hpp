@@ -1,13 +1,15 @@
 #pragma once
 // The properties panel's page for an engine step: its title and description, a chooser
-// for each input it reads, its parameters as a form (ParameterPanel) and as YAML (for
+// for each input it reads (files offered from the project by kind, values such as a
+// start pose typed in with their format shown; optional inputs may stay empty), its
+// parameters as a form (ParameterPanel) and as YAML (for
 // lists, and to paste a whole file), loading and saving parameter files, defaults, and the
 // Run button. Works for any step in project::steps(); nothing here knows "simulate".
 
 #include <QWidget>
 #include <memory>
 
-#include "engine/project/steps.hpp"
+#include "engine/project/step.hpp"
 
 class QComboBox;
 class QLabel;
@@ -36,9 +38,14 @@ class StepPage : public QWidget {
   bool loadParamsFile(const QString& path, QString* error);
   bool loadParamsYaml(const QString& yaml, const QString& source, QString* error);
   void resetToDefaults();
-  /// Files offered for each input slot, by artifact kind.
+  /// Files offered for each file input, by artifact kind.
   void setCandidates(const QStringList& paths);
+  /// The text of each input, in the step's order ("" for an empty one).
   QStringList inputs() const;
+  /// The inputs to run with: files as absolute paths, empty ones left out.
+  project::StepInputs stepInputs() const;
+  /// Sets an input's text (a path or a value); false for a name the step lacks.
+  bool setInput(const QString& name, const QString& value);
   widgets::ParameterPanel* panel() const { return panel_; }
   QPushButton* runButton() const { return run_; }
   QString sourceName() const { return source_; }
@@ -63,7 +70,7 @@ class StepPage : public QWidget {
   QLabel* title_;
   QLabel* description_;
   QWidget* inputsBox_;
-  QList<QComboBox*> inputCombos_;
+  QList<QComboBox*> inputCombos_;  // one per input, in the step's order (values: editable, no list)
   QTabWidget* tabs_;
   widgets::ParameterPanel* panel_;
   QPlainTextEdit* yaml_;

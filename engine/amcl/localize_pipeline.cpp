@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "engine/amcl/localize_report.hpp"
 #include "engine/amcl/localize_stats.hpp"
@@ -17,10 +16,11 @@
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/percentile.hpp"
-#include "engine/grid/pose_chain.hpp"
 #include "engine/grid/scan_rays.hpp"
 #include "engine/io/bag_reader.hpp"
 #include "engine/io/grid_map_file.hpp"
+#include "engine/io/log_topics.hpp"
+#include "engine/io/run_folder.hpp"
 #include "engine/io/text_lines.hpp"
 #include "engine/io/trajectory_file.hpp"
 
@@ -29,40 +29,12 @@ namespace fs = std::filesystem;
 namespace adit::amcl {
 namespace {
 
-// Wheel odometry of the body (flattened, as core::Trajectory interpolates it) and its gaps.
-struct Odometry {
-  core::Trajectory track;
-  std::vector<std::pair<core::Stamp, core::Stamp>> gaps;  ///< (before, after) longer than max_gap
+const char* const kTruthPurpose = "(ground truth of the odometry's body)";
 
-  std::optional<core::Pose2> at(core::Stamp s) const {
-    const auto p = track.at(s);
-    return p ? std::optional<core::Pose2>(core::toPose2(*p)) : std::nullopt;
-  }
-};
-
-Odometry readOdometry(const io::LogReader& log, const std::string& topic, double maxGap, std::string& bodyFrame) {
-  Odometry o;
-  std::vector<core::StampedPose> poses;
-  io::LogStream s = log.stream({topic});
-  while (auto r = s.next()) {
-    const auto& m = std::get<core::OdometrySample>(r->message);
-    bodyFrame = m.child_frame_id;
-    if (!poses.empty() && m.stamp <= poses.back().stamp) continue;  // out of order: dropped
-    if (!poses.empty() && (m.stamp - poses.back().stamp).seconds() > maxGap)
-      o.gaps.emplace_back(poses.back().stamp, m.stamp);
-    poses.push_back({m.stamp, core::toPose3(core::toPose2(m.pose))});
-  }
-  if (poses.size() < 2) throw core::Error(log.path(), "topic '" + topic + "'", "fewer than two odometry messages");
-  o.track = core::Trajectory(std::move(poses));
-  return o;
-}
-
-std::string truthFile(const std::string& path, const std::string& bodyFrame) {
-  if (!fs::is_directory(path)) return path;
-  const std::string f = path + "/truth_" + bodyFrame + ".tum";
-  if (!fs::exists(f))
-    throw core::Error(path, "", "the folder has no truth_" + bodyFrame + ".tum (ground truth of the odometry's body)");
-  return f;
+// Wheel odometry of the body on the plane, as core::Trajectory interpolates it.
+std::optional<core::Pose2> odometryAt(const core::Trajectory& odom, core::Stamp s) {
+  const auto p = odom.at(s);
+  return p ? std::optional<core::Pose2>(core::toPose2(*p)) : std::nullopt;
 }
 
 struct LatestScan {
@@ -74,48 +46,39 @@ struct LatestScan {
 
 }  // namespace
 
-core::Pose2 parseInitialPose(const std::string& text, const std::string& source) {
-  const auto v = io::text::parseNumberList(text);
-  if (!v || v->size() != 3 || !std::all_of(v->begin(), v->end(), [](double d) { return std::isfinite(d); }))
-    throw core::Error(source, "initial pose", "'" + text + "' is not x,y,yaw_deg (three numbers)");
-  return {(*v)[0], (*v)[1], (*v)[2] * core::kRadPerDeg};
-}
-
-LocalizeSummary runLocalize(const LocalizeInputs& in, const AmclParams& p, const std::string& outDir,
-                            core::Progress& progress) {
+LocalizeResult runLocalize(const LocalizeInput& in, core::Progress& progress) {
+  const AmclParams& p = in.params;
   const auto wall0 = std::chrono::steady_clock::now();
-  LocalizeSummary sum;
+  LocalizeResult result;
+  result.input = in;
+  LocalizeSummary& sum = result.summary;
   const io::LoadedMap map = io::readGridMap(in.map);
   const io::LogReader log(in.log);
-  const std::vector<std::string> lasers = grid::laserTopicsOf(log, p.laser.laser_topics);
-  sum.odom_topic = grid::odometryTopicOf(log, p.motion.odom_topic);
-  const Odometry odom = readOdometry(log, sum.odom_topic, p.motion.max_gap, sum.body_frame);
+  const std::vector<std::string> lasers =
+      io::chooseTopics(log, p.laser.laser_topics, io::MessageKind::LaserScan, "sensor_msgs/LaserScan");
+  sum.odom_topic =
+      io::requireTopic(log, p.motion.odom_topic, io::MessageKind::Odometry, "wheel odometry (nav_msgs/Odometry)");
+  io::OdometryReadOptions flat;
+  flat.flatten = true;
+  flat.max_gap = p.motion.max_gap;
+  flat.min_poses = 2;
+  const io::OdometryTrack odom = io::readOdometryTopic(log, sum.odom_topic, flat);
+  sum.body_frame = odom.child_frame;
   sum.odometry_gaps = odom.gaps.size();
-  const core::TransformTree tree = log.staticTransforms();
-  std::map<std::string, core::Pose2> mounts;
-  for (const auto& t : lasers) {
-    const std::string& f = log.topic(t)->frame_id;
-    if (!tree.hasFrame(f) || !tree.hasFrame(sum.body_frame) || tree.rootOf(f) != tree.rootOf(sum.body_frame))
-      throw core::Error(log.path(), "/tf_static",
-                        "no static transform from the odometry's body frame '" + sum.body_frame +
-                            "' to the 2D LiDAR frame '" + f + "'");
-    mounts[t] = core::toPose2(tree.lookup(sum.body_frame, f));
-  }
+  std::map<std::string, core::Pose2> mounts = io::laserMounts(log, lasers, sum.body_frame);
   std::vector<std::string> topics = lasers;
   const bool hasMode = log.topic(p.loading.mode_topic) != nullptr;
   if (hasMode) topics.push_back(p.loading.mode_topic);
 
   Localizer loc(map.map, p);
   if (!p.filter.initial_pose.empty())  // checked (free space) before the log is read
-    loc.initialize(parseInitialPose(p.filter.initial_pose, in.map), p.filter.initial_std_xy,
+    loc.initialize(io::text::parsePose2Deg(p.filter.initial_pose, "initial pose", in.map), p.filter.initial_std_xy,
                    p.filter.initial_std_yaw_deg * core::kRadPerDeg, log.startTime(), in.map);
   std::optional<core::Trajectory> initialFrom;
-  if (!in.initial_pose_from.empty()) initialFrom = io::readTrajectory(truthFile(in.initial_pose_from, sum.body_frame));
+  if (!in.initial_pose_from.empty())
+    initialFrom = io::readTrajectory(io::truthTrajectoryFor(in.initial_pose_from, sum.body_frame, kTruthPurpose));
 
-  fs::create_directories(outDir);
   std::vector<core::StampedPose> poses;
-  std::ostringstream csv;
-  csv << "time,x,y,yaw_deg,std_x,std_y,std_yaw_deg,cov_xy,particles,updated,agreement,state\n";
   Histogram speed("speed", "km/h", 0, 0.5, 30), stdPos("position std", "m", 0, 0.01, 30),
       stdYaw("heading std", "deg", 0, 0.1, 30), clearance("wall clearance", "m", 0, 0.1, 40);
   const bool beamModel = p.laser.model == "beam";
@@ -142,7 +105,7 @@ LocalizeSummary runLocalize(const LocalizeInputs& in, const AmclParams& p, const
     LatestScan ls;
     ls.scan = scan;
     ls.end = grid::scanEnd(scan);
-    const auto o0 = odom.at(scan.stamp), o1 = odom.at(ls.end);
+    const auto o0 = odometryAt(odom.trajectory, scan.stamp), o1 = odometryAt(odom.trajectory, ls.end);
     if (!o0 || !o1) {
       ++sum.scans_outside_odometry;
       continue;
@@ -203,24 +166,17 @@ LocalizeSummary runLocalize(const LocalizeInputs& in, const AmclParams& p, const
     for (const auto& [topic, c] : clearanceOf)
       if (c >= 0 && (minClear < 0 || c < minClear)) minClear = c;
     if (minClear >= 0) clearance.add(minClear, dt);
-    csv << fmt::format("{},{:.4f},{:.4f},{:.3f},{:.4f},{:.4f},{:.3f},{:.6f},{},{},{:.3f},{}\n",
-                       core::formatSeconds(t, 6), st.pose.x, st.pose.y, st.pose.yaw / core::kRadPerDeg,
-                       std::sqrt(std::max(0.0, st.cov(0, 0))), std::sqrt(std::max(0.0, st.cov(1, 1))),
-                       std::sqrt(std::max(0.0, st.cov(2, 2))) / core::kRadPerDeg, st.cov(0, 1), st.particles,
-                       st.updated ? 1 : 0, st.agreement, st.state);
+    result.steps.push_back(st);
+    result.steps.back().stamp = t;
   }
-  progress.finish();
   if (poses.empty()) throw core::Error(log.path(), "", "no 2D scan with valid beams inside the odometry's time span");
-  for (std::size_t i = 1; i < odom.track.size(); ++i) {
-    const core::StampedPose &a = odom.track[i - 1], &b = odom.track[i];
+  for (std::size_t i = 1; i < odom.trajectory.size(); ++i) {
+    const core::StampedPose &a = odom.trajectory[i - 1], &b = odom.trajectory[i];
     const double dt = (b.stamp - a.stamp).seconds();
     if (dt > p.motion.max_gap) continue;
     speed.add((b.pose.translation() - a.pose.translation()).head<2>().norm() / dt * 3.6, dt);
   }
 
-  LocalizeReport rep;
-  rep.inputs = in;
-  rep.params = p;
   sum.updates = loc.counts().updates;
   sum.update_ms_median = core::percentile(updateMs, 0.5), sum.update_ms_p95 = core::percentile(updateMs, 0.95);
   sum.log_s = (log.endTime() - log.startTime()).seconds();
@@ -232,25 +188,53 @@ LocalizeSummary runLocalize(const LocalizeInputs& in, const AmclParams& p, const
   }
   sum.clearance_share_above = clearance.shareAbove(p.stats.clearance_threshold);
   if (!in.truth.empty()) {
-    rep.accuracy =
-        measureAccuracy(poses, io::readTrajectory(truthFile(in.truth, sum.body_frame)), log.startTime(), 0.5);
-    rep.accuracy.truth = in.truth;
-    sum.position_rmse = rep.accuracy.position_rmse, sum.heading_rmse_deg = rep.accuracy.heading_rmse_deg;
-    sum.longest_error_episode = rep.accuracy.longest_episode;
+    result.accuracy =
+        measureAccuracy(poses, io::readTrajectory(io::truthTrajectoryFor(in.truth, sum.body_frame, kTruthPurpose)),
+                        log.startTime(), 0.5);
+    result.accuracy.truth = in.truth;
+    sum.position_rmse = result.accuracy.position_rmse, sum.heading_rmse_deg = result.accuracy.heading_rmse_deg;
+    sum.longest_error_episode = result.accuracy.longest_episode;
   }
-  rep.histograms = {speed, stdPos, stdYaw, clearance};
-  rep.events = loc.events();
-  rep.counts = loc.counts();
-  rep.log_start = log.startTime();
+  result.histograms = {speed, stdPos, stdYaw, clearance};
+  result.events = loc.events();
+  result.counts = loc.counts();
+  result.log_start = log.startTime();
+  result.poses = core::Trajectory(std::move(poses));
   sum.replay_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  rep.summary = sum;
+  return result;
+}
 
-  io::writeTum(outDir + "/poses.tum", core::Trajectory(std::move(poses)));
-  core::writeFileAtomic(outDir + "/covariance.csv", csv.str());
-  core::writeFileAtomic(outDir + "/events.json", eventsJson(rep).dump(2) + "\n");
-  core::writeFileAtomic(outDir + "/localize.json", localizeJson(rep).dump(2) + "\n");
-  core::writeFileAtomic(outDir + "/localize.md", localizeMarkdown(rep));
-  return sum;
+void writeLocalizeOutputs(const LocalizeResult& r, const std::string& outDir) {
+  std::error_code ec;
+  fs::create_directories(outDir, ec);
+  if (ec) throw core::Error(outDir, "", "cannot create the folder: " + ec.message());
+  io::writeTum(outDir + "/poses.tum", r.poses);
+  core::writeFileAtomic(outDir + "/covariance.csv", [&](std::ostream& csv) {
+    csv << "time,x,y,yaw_deg,std_x,std_y,std_yaw_deg,cov_xy,particles,updated,agreement,state\n";
+    for (const LocalizerStep& st : r.steps)
+      csv << fmt::format("{},{:.4f},{:.4f},{:.3f},{:.4f},{:.4f},{:.3f},{:.6f},{},{},{:.3f},{}\n",
+                         core::formatSeconds(st.stamp, 6), st.pose.x, st.pose.y, st.pose.yaw / core::kRadPerDeg,
+                         std::sqrt(std::max(0.0, st.cov(0, 0))), std::sqrt(std::max(0.0, st.cov(1, 1))),
+                         std::sqrt(std::max(0.0, st.cov(2, 2))) / core::kRadPerDeg, st.cov(0, 1), st.particles,
+                         st.updated ? 1 : 0, st.agreement, st.state);
+  });
+  core::writeFileAtomic(outDir + "/events.json", eventsJson(r).dump(2) + "\n");
+  core::writeFileAtomic(outDir + "/localize.json", localizeJson(r).dump(2) + "\n");
+  core::writeFileAtomic(outDir + "/localize.md", localizeMarkdown(r));
+}
+
+std::string localizeSummaryText(const LocalizeResult& r) {
+  const LocalizeSummary& s = r.summary;
+  std::string out = fmt::format(
+      "localize (body {}): {} scans, {} filter updates (median {:.3f} ms, p95 {:.3f} ms), {} events ({} delocalized, "
+      "{} "
+      "recovered); {:.1f} s for {:.1f} s of log\n",
+      s.body_frame, s.scans, s.updates, s.update_ms_median, s.update_ms_p95, s.events, s.delocalizations, s.recoveries,
+      s.replay_s, s.log_s);
+  if (s.position_rmse >= 0)
+    out += fmt::format("accuracy: position RMSE {:.4f} m, heading RMSE {:.3f} deg, longest error > 0.5 m: {:.2f} s\n",
+                       s.position_rmse, s.heading_rmse_deg, s.longest_error_episode);
+  return out;
 }
 
 }  // namespace adit::amcl

@@ -1,6 +1,6 @@
 #pragma once
-// `adit localize`: replays a log's 2D LiDARs and wheel odometry through the Localizer on a
-// map_server map and writes into the output folder
+// The localize step: replays a log's 2D LiDARs and wheel odometry through the Localizer on
+// a map_server map (runLocalize); writeLocalizeOutputs writes into the output folder
 //   poses.tum        the body's pose in the map frame at every scan
 //   covariance.csv   per scan: pose, standard deviations, covariance, particles, scan agreement, state
 //   events.json      initialisation, loading, delocalization / recovery, map disagreement, off-map
@@ -11,16 +11,20 @@
 #include <string>
 
 #include "engine/amcl/amcl_params.hpp"
+#include "engine/amcl/localize_stats.hpp"
+#include "engine/amcl/localizer.hpp"
 #include "engine/core/pose.hpp"
 #include "engine/core/progress.hpp"
+#include "engine/core/trajectory.hpp"
 
 namespace adit::amcl {
 
-struct LocalizeInputs {
+struct LocalizeInput {
   std::string log;                ///< ROS1 bag
   std::string map;                ///< map_server YAML
   std::string initial_pose_from;  ///< TUM file or simulator run folder: the start pose at the first scan
   std::string truth;              ///< TUM file or simulator run folder: ground truth for the accuracy section
+  AmclParams params;
 };
 
 struct LocalizeSummary {
@@ -35,12 +39,26 @@ struct LocalizeSummary {
   std::string warning;                                                           ///< e.g. beams off the map
 };
 
+struct LocalizeResult {
+  LocalizeInput input;
+  LocalizeSummary summary;
+  LocalizeAccuracy accuracy;
+  std::vector<Histogram> histograms;
+  std::vector<LocalizerEvent> events;
+  LocalizerCounts counts;
+  core::Stamp log_start;
+  core::Trajectory poses;            ///< the body in the map frame at every scan
+  std::vector<LocalizerStep> steps;  ///< the filter's state at each of those poses
+};
+
 /// Throws core::Error naming the file for unusable input (map, log topics, extrinsics,
 /// an initial pose outside free space).
-LocalizeSummary runLocalize(const LocalizeInputs& in, const AmclParams& p, const std::string& outDir,
-                            core::Progress& progress);
+LocalizeResult runLocalize(const LocalizeInput& in, core::Progress& progress);
 
-/// "x,y,yaw_deg" -> pose; throws core::Error(source, "initial pose", ...) on a bad string.
-core::Pose2 parseInitialPose(const std::string& text, const std::string& source);
+/// Creates `outDir` and writes the files listed above.
+void writeLocalizeOutputs(const LocalizeResult& r, const std::string& outDir);
+
+/// "localize (body rear_body): 3272 scans, ..." and the accuracy line when known.
+std::string localizeSummaryText(const LocalizeResult& r);
 
 }  // namespace adit::amcl

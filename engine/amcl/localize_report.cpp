@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "engine/core/angles.hpp"
+#include "engine/core/report_header.hpp"
 
 namespace adit::amcl {
 namespace {
@@ -15,28 +16,29 @@ std::string num(double v, int digits) { return fmt::format("{:.{}f}", v, digits)
 
 }  // namespace
 
-nlohmann::json eventsJson(const LocalizeReport& r) {
-  nlohmann::json j = nlohmann::json::array();
+nlohmann::json eventsJson(const LocalizeResult& r) {
+  nlohmann::json j = core::reportHeader("adit-localize-events", 1);
+  j["events"] = nlohmann::json::array();
   for (const auto& e : r.events)
-    j.push_back({{"time", core::formatSeconds(e.stamp, 6)},
-                 {"t", (e.stamp - r.log_start).seconds()},
-                 {"kind", e.kind},
-                 {"reason", e.reason},
-                 {"pose", {e.pose.x, e.pose.y, core::rad2deg(e.pose.yaw)}},
-                 {"agreement", e.agreement},
-                 {"std_xy", e.std_xy},
-                 {"std_yaw_deg", core::rad2deg(e.std_yaw)}});
+    j["events"].push_back({{"time", core::formatSeconds(e.stamp, 6)},
+                           {"t", (e.stamp - r.log_start).seconds()},
+                           {"kind", e.kind},
+                           {"reason", e.reason},
+                           {"pose", {e.pose.x, e.pose.y, core::rad2deg(e.pose.yaw)}},
+                           {"agreement", e.agreement},
+                           {"std_xy", e.std_xy},
+                           {"std_yaw_deg", core::rad2deg(e.std_yaw)}});
   return j;
 }
 
-nlohmann::json localizeJson(const LocalizeReport& r) {
+nlohmann::json localizeJson(const LocalizeResult& r) {
   const LocalizeSummary& s = r.summary;
-  nlohmann::json j;
-  j["inputs"] = {{"log", r.inputs.log},
-                 {"map", r.inputs.map},
-                 {"initial_pose", r.params.filter.initial_pose},
-                 {"initial_pose_from", r.inputs.initial_pose_from},
-                 {"truth", r.inputs.truth}};
+  nlohmann::json j = core::reportHeader("adit-localize", 1);
+  j["inputs"] = {{"log", r.input.log},
+                 {"map", r.input.map},
+                 {"initial_pose", r.input.params.filter.initial_pose},
+                 {"initial_pose_from", r.input.initial_pose_from},
+                 {"truth", r.input.truth}};
   j["frames"] = {{"body", s.body_frame}, {"odometry_topic", s.odom_topic}};
   j["counts"] = {{"scans", s.scans},
                  {"steps", s.steps},
@@ -53,7 +55,7 @@ nlohmann::json localizeJson(const LocalizeReport& r) {
                  {"replay_s", s.replay_s},
                  {"log_s", s.log_s}};
   j["events"] = {{"total", s.events}, {"delocalized", s.delocalizations}, {"recovered", s.recoveries}};
-  j["wall_clearance"] = {{"threshold_m", r.params.stats.clearance_threshold},
+  j["wall_clearance"] = {{"threshold_m", r.input.params.stats.clearance_threshold},
                          {"share_of_time_above", s.clearance_share_above}};
   j["histograms"] = nlohmann::json::array();
   for (const auto& h : r.histograms) j["histograms"].push_back(h.toJson());
@@ -62,22 +64,22 @@ nlohmann::json localizeJson(const LocalizeReport& r) {
   return j;
 }
 
-std::string localizeMarkdown(const LocalizeReport& r) {
+std::string localizeMarkdown(const LocalizeResult& r) {
   const LocalizeSummary& s = r.summary;
   std::ostringstream m;
   m << "# Localization\n\n";
-  m << "- log: `" << r.inputs.log << "`\n- map: `" << r.inputs.map << "`\n";
+  m << "- log: `" << r.input.log << "`\n- map: `" << r.input.map << "`\n";
   m << "- body: `" << s.body_frame << "` (odometry `" << s.odom_topic << "`)\n";
   m << "- " << s.scans << " scans, " << r.counts.updates << " filter updates, median " << num(s.update_ms_median, 3)
     << " ms (p95 " << num(s.update_ms_p95, 3) << " ms); replay " << num(s.replay_s, 1) << " s for " << num(s.log_s, 1)
     << " s of log\n";
   m << "- skipped: " << s.empty_scans << " scans without valid beams, " << s.scans_outside_odometry
     << " outside the odometry; " << s.odometry_gaps << " odometry gaps\n";
-  m << "- wall clearance above " << num(r.params.stats.clearance_threshold, 2)
+  m << "- wall clearance above " << num(r.input.params.stats.clearance_threshold, 2)
     << " m: " << num(100 * s.clearance_share_above, 1) << " % of the time\n";
   if (!s.warning.empty()) m << "\n**Warning:** " << s.warning << "\n";
   if (r.accuracy.available) {
-    const AccuracyReport& a = r.accuracy;
+    const LocalizeAccuracy& a = r.accuracy;
     m << "\n## Accuracy against `" << a.truth << "`\n\n| poses | position RMSE | p95 | max | heading RMSE | "
       << "while localized: position / heading RMSE | longest error > " << num(a.lost_threshold, 1)
       << " m |\n|---|---|---|---|---|---|---|\n";

@@ -48,7 +48,7 @@ nlohmann::json Histogram::toJson() const {
   return j;
 }
 
-nlohmann::json AccuracyReport::toJson() const {
+nlohmann::json LocalizeAccuracy::toJson() const {
   nlohmann::json j;
   j["truth"] = truth, j["poses"] = poses;
   j["position_rmse_m"] = position_rmse, j["position_p95_m"] = position_p95, j["position_max_m"] = position_max;
@@ -60,9 +60,9 @@ nlohmann::json AccuracyReport::toJson() const {
   return j;
 }
 
-AccuracyReport measureAccuracy(const std::vector<core::StampedPose>& poses, const core::Trajectory& truth,
-                               core::Stamp logStart, double lostThreshold) {
-  AccuracyReport r;
+LocalizeAccuracy measureAccuracy(const std::vector<core::StampedPose>& poses, const core::Trajectory& truth,
+                                 core::Stamp logStart, double lostThreshold) {
+  LocalizeAccuracy r;
   r.available = true;
   r.lost_threshold = lostThreshold;
   std::vector<double> errs;

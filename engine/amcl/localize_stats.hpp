@@ -34,7 +34,7 @@ struct ErrorEpisode {
   double peak = 0;            ///< [m]
 };
 
-struct AccuracyReport {
+struct LocalizeAccuracy {
   bool available = false;
   std::string truth;
   std::size_t poses = 0;
@@ -49,8 +49,8 @@ struct AccuracyReport {
 
 /// Errors of `poses` (body in the map frame) against `truth` (same body, same frame).
 /// Poses outside the truth's span are left out.
-AccuracyReport measureAccuracy(const std::vector<core::StampedPose>& poses, const core::Trajectory& truth,
-                               core::Stamp logStart, double lostThreshold);
+LocalizeAccuracy measureAccuracy(const std::vector<core::StampedPose>& poses, const core::Trajectory& truth,
+                                 core::Stamp logStart, double lostThreshold);
 
 /// Wall clearance of a scan: the smallest lateral gap between the body's footprint (x in
 /// [xMin, xMax], |y| <= halfWidth) and the returns beside it; negative values are hits

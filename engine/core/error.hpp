@@ -25,6 +25,14 @@ class Error : public std::runtime_error {
   std::string reason_;
 };
 
+/// A step that ran to its end and refused its result (a merge that would not align):
+/// bad input as far as the caller is concerned, but the files that say why were written
+/// and are kept.
+class Refused : public Error {
+ public:
+  using Error::Error;
+};
+
 /// Thrown when a step stops because its Progress was cancelled; not an input error.
 class Cancelled : public std::runtime_error {
  public:

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "engine/core/atomic_file.hpp"
+#include "engine/core/report_header.hpp"
 #include "engine/eval/evaluation.hpp"
 #include "engine/eval/marker_file.hpp"
 #include "engine/eval/reference_source.hpp"
@@ -42,8 +43,8 @@ Json rowsJson(const eval::MarkerTable& t) {
 
 }  // namespace
 
-AccuracyReport evaluateCorrection(const CorrectionSummary& run, const std::string& truth, const std::string& takeoff) {
-  AccuracyReport r;
+MarkerAccuracy evaluateCorrection(const CorrectionResult& run, const std::string& truth, const std::string& takeoff) {
+  MarkerAccuracy r;
   const eval::ReferenceSource src = eval::resolveReference(truth);
   r.truth_name = src.trajectory;
   r.markers_name = src.markers;
@@ -62,8 +63,8 @@ AccuracyReport evaluateCorrection(const CorrectionSummary& run, const std::strin
   return r;
 }
 
-void writeAccuracy(const std::string& dir, const AccuracyReport& a) {
-  Json j;
+void writeAccuracy(const std::string& dir, const MarkerAccuracy& a) {
+  Json j = core::reportHeader("adit-correction-accuracy", 1);
   j["truth"] = a.truth_name;
   const auto err = [](const TrajectoryError& e) { return Json{{"rmse_m", e.rmse}, {"max_m", e.max}}; };
   j["position_error"] = {{"odometry", err(a.odometry)}, {"live", err(a.live)}, {"corrected", err(a.corrected)}};
@@ -105,6 +106,20 @@ void writeAccuracy(const std::string& dir, const AccuracyReport& a) {
   }
   core::writeFileAtomic(dir + "/accuracy.json", j.dump(2) + "\n");
   core::writeFileAtomic(dir + "/accuracy.md", md.str());
+}
+
+std::string accuracySummaryText(const MarkerAccuracy& a) {
+  std::string out = fmt::format(
+      "position error (RMSE / max, no alignment): odometry only {:.3f} / {:.3f} m, live {:.3f} / {:.3f} m, corrected "
+      "{:.3f} / {:.3f} m\n",
+      a.odometry.rmse, a.odometry.max, a.live.rmse, a.live.max, a.corrected.rmse, a.corrected.max);
+  if (a.corrected_markers)
+    if (const eval::MarkerRow* last = a.corrected_markers->last()) {
+      const eval::MarkerRow* odo = a.odometry_markers->last();
+      out += fmt::format("at the last marker {}: odometry only {:.3f} m, corrected {:.3f} m\n", last->id,
+                         odo ? odo->norm : 0.0, last->norm);
+    }
+  return out;
 }
 
 }  // namespace adit::correct

@@ -17,7 +17,7 @@ struct TrajectoryError {
   double rmse = 0, max = 0;  ///< [m] position error against the truth, no alignment
 };
 
-struct AccuracyReport {
+struct MarkerAccuracy {
   std::string truth_name, markers_name;
   TrajectoryError odometry, live, corrected;
   std::optional<eval::MarkerTable> odometry_markers, corrected_markers;  ///< when the truth has markers
@@ -26,9 +26,12 @@ struct AccuracyReport {
 /// truth: a trajectory file or a simulator run folder (its markers are used); takeoff: the
 /// take-off marker id, empty = the one nearest the truth's start. Throws core::Error naming
 /// the truth when it does not overlap the run.
-AccuracyReport evaluateCorrection(const CorrectionSummary& run, const std::string& truth, const std::string& takeoff);
+MarkerAccuracy evaluateCorrection(const CorrectionResult& run, const std::string& truth, const std::string& takeoff);
 
 /// Writes dir/accuracy.json and dir/accuracy.md (atomically).
-void writeAccuracy(const std::string& dir, const AccuracyReport& report);
+void writeAccuracy(const std::string& dir, const MarkerAccuracy& report);
+
+/// The RMSE / max of each trajectory and the last marker, for a terminal.
+std::string accuracySummaryText(const MarkerAccuracy& a);
 
 }  // namespace adit::correct

@@ -1,19 +1,26 @@
 #include "engine/correct/correct_run.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
+#include "engine/core/angles.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/percentile.hpp"
+#include "engine/core/report_header.hpp"
 #include "engine/correct/correction_worker.hpp"
 #include "engine/correct/drift_timeline.hpp"
 #include "engine/correct/jump_confirmation.hpp"
 #include "engine/correct/map_index_cache.hpp"
+#include "engine/eval/marker_file.hpp"
+#include "engine/eval/reference_source.hpp"
+#include "engine/io/text_lines.hpp"
 #include "engine/io/trajectory_file.hpp"
 #include "engine/lio/log_odometry.hpp"
 #include "engine/lio/voxel_map.hpp"
@@ -52,7 +59,7 @@ Json eventJson(const CorrectionEvent& e) {
   return j;
 }
 
-Json summaryJson(const CorrectionSummary& s, const CorrectParams& p, const std::string& logPath,
+Json summaryJson(const CorrectionResult& s, const CorrectParams& p, const std::string& logPath,
                  const std::string& mapPath) {
   std::vector<double> ms;
   std::map<std::string, std::size_t> tests;
@@ -64,7 +71,7 @@ Json summaryJson(const CorrectionSummary& s, const CorrectParams& p, const std::
     return t.size() > 1 ? static_cast<double>(t.size() - 1) / (t.endTime() - t.startTime()).seconds() : 0.0;
   };
   const InitialAlignment& i = s.initial;
-  Json j;
+  Json j = core::reportHeader("adit-corrections", 1);
   j["log"] = logPath;
   j["map"] = {{"file", mapPath},
               {"points", s.map.points},
@@ -103,21 +110,24 @@ Json summaryJson(const CorrectionSummary& s, const CorrectParams& p, const std::
 
 }  // namespace
 
-CorrectionSummary runCorrection(const std::string& logPath, const std::string& mapPath, const CorrectParams& params,
-                                const InitialGuess& guess, const std::string& outDir, core::Progress& progress) {
+CorrectionResult runCorrection(const CorrectInput& in, core::Progress& progress) {
+  const CorrectParams& params = in.params;
+  const InitialGuess& guess = in.guess;
+  const std::string& mapPath = in.map;
   if (params.rate_hz > 0 && params.clock != "replay" && params.clock != "immediate")
     throw core::Error("", "key 'clock'", "expected replay or immediate, not " + params.clock);
-  CorrectionSummary s;
-  lio::LogOdometry run(logPath, params.odometry);  // checks the log before the map is loaded
+  CorrectionResult s;
+  lio::LogOdometry run(in.log, params.odometry);  // checks the log before the map is loaded
   s.base_frame = run.extrinsics().base_frame;
 
+  std::optional<core::Progress::Stage> loading(std::in_place, progress, 0.1, "loading the global map");
   progress.begin("loading the global map " + mapPath);
   const LoadedMapIndex loaded = loadMapIndex(mapPath, params.registration, params.map_cache);
   const MapIndex& map = *loaded.index;
   s.map_load_s = loaded.seconds;
   s.map = map.stats();
   s.map_cache = loaded.cache;
-  std::filesystem::create_directories(outDir);
+  loading.reset();
 
   std::unique_ptr<DriftTimeline> timeline;
   CorrectionWorker worker(map, params.registration);
@@ -148,6 +158,7 @@ CorrectionSummary runCorrection(const std::string& logPath, const std::string& m
     s.events.push_back(std::move(e));
   };
 
+  core::Progress::Stage corrections(progress, 1.0, "odometry and corrections");
   progress.begin("odometry and corrections", static_cast<std::int64_t>(run.scanCount()), "scans");
   // Until the start is known, poses wait here (and, for the search, the submap grows).
   std::vector<lio::ScanResult> waiting;
@@ -205,7 +216,7 @@ CorrectionSummary runCorrection(const std::string& logPath, const std::string& m
     }
     s.live.push_back({r.stamp, timeline->current() * r.base_pose});
   });
-  if (lio.size() < 2) throw core::Error(logPath, "", "the odometry produced fewer than two poses");
+  if (lio.size() < 2) throw core::Error(in.log, "", "the odometry produced fewer than two poses");
   if (!timeline) align(submap);  // the whole log was shorter than the search's submap
   // A correction still running when the log ends corrects the re-composed trajectory only.
   if (!landed && !worker.idle()) landed = worker.waitUntilStartedPlus(1e9);
@@ -213,12 +224,52 @@ CorrectionSummary runCorrection(const std::string& logPath, const std::string& m
 
   for (const auto& p : lio.poses()) s.odometry.push_back({p.stamp, timeline->initial() * p.pose});
   s.corrected = timeline->recompose(lio);
-  io::writeTum(outDir + "/corrected.tum", s.corrected);
-  io::writeTum(outDir + "/live.tum", s.live);
-  io::writeTum(outDir + "/odometry.tum", s.odometry);
-  core::writeFileAtomic(outDir + "/corrections.json", summaryJson(s, params, logPath, mapPath).dump(2) + "\n");
-  progress.finish();
   return s;
+}
+
+void writeCorrectionOutputs(const CorrectionResult& r, const CorrectInput& in, const std::string& outDir) {
+  std::error_code ec;
+  std::filesystem::create_directories(outDir, ec);
+  if (ec) throw core::Error(outDir, "", "cannot create the folder: " + ec.message());
+  io::writeTum(outDir + "/corrected.tum", r.corrected);
+  io::writeTum(outDir + "/live.tum", r.live);
+  io::writeTum(outDir + "/odometry.tum", r.odometry);
+  core::writeFileAtomic(outDir + "/corrections.json", summaryJson(r, in.params, in.log, in.map).dump(2) + "\n");
+}
+
+std::string correctionSummaryText(const CorrectionResult& s) {
+  const Eigen::Vector3d t = s.initial.pose.translation();
+  return fmt::format(
+             "map {} points ({} non-finite dropped), index {:.2f} s (cache {}); start by {} at ({:.2f}, {:.2f}, "
+             "{:.2f}) yaw {:.1f} deg, {:.0f} % of the scan on map planes ({:.2f} s)\n",
+             s.map.points, s.map.non_finite, s.map_load_s, s.map_cache, s.initial.method, t.x(), t.y(), t.z(),
+             core::rad2deg(core::yawOf(s.initial.pose)), 100 * s.initial.score, s.initial.seconds) +
+         fmt::format("{} poses out (odometry {}), {} corrections: {} accepted, {} rejected\n", s.live.size(),
+                     s.odometry.size(), s.events.size(), s.accepted, s.rejected);
+}
+
+InitialGuess initialGuessOf(const std::string& pose, const std::string& marker, const std::string& markers,
+                            const std::string& truth) {
+  InitialGuess g;
+  if (!pose.empty() && !marker.empty())
+    throw core::Error("", "initial-pose", "give the initial pose or the initial marker, not both");
+  if (!pose.empty()) {
+    const std::vector<double> v = io::text::parseFiniteNumbers(pose, 4, "x,y,z,yaw_deg", "", "initial-pose");
+    g.kind = InitialGuess::Kind::Pose;
+    g.position = {v[0], v[1], v[2]};
+    g.yaw = core::deg2rad(v[3]);
+  } else if (!marker.empty()) {
+    std::string file = markers;
+    if (file.empty() && !truth.empty()) file = eval::resolveReference(truth).markers;
+    if (file.empty()) throw core::Error("", "initial-marker", "needs the markers (manifest.json or CSV)");
+    g.kind = InitialGuess::Kind::Marker;
+    g.marker = marker;
+    bool found = false;
+    for (const auto& m : eval::readMarkers(file))
+      if (m.id == marker) g.position = m.position, found = true;
+    if (!found) throw core::Error(file, "", "has no marker " + marker);
+  }
+  return g;
 }
 
 }  // namespace adit::correct

@@ -8,6 +8,7 @@
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
+#include "engine/core/report_header.hpp"
 #include "engine/grid/frame_alignment.hpp"
 #include "engine/grid/map_render.hpp"
 #include "engine/grid/occupancy_mapper.hpp"
@@ -16,21 +17,15 @@
 #include "engine/grid/slice_baseline.hpp"
 #include "engine/io/bag_reader.hpp"
 #include "engine/io/grid_map_file.hpp"
+#include "engine/io/log_topics.hpp"
 #include "engine/io/point_cloud_file.hpp"
+#include "engine/io/run_folder.hpp"
+#include "engine/io/text_lines.hpp"
 #include "engine/io/trajectory_file.hpp"
 
 namespace adit::grid {
 namespace fs = std::filesystem;
 namespace {
-
-std::string referencePath(const std::string& alignTo, const std::string& frame) {
-  if (fs::is_directory(alignTo)) {
-    const std::string p = alignTo + "/truth_" + frame + ".tum";
-    if (!fs::exists(p)) throw core::Error(alignTo, "", "has no truth_" + frame + ".tum to align the map to");
-    return p;
-  }
-  return alignTo;
-}
 
 // Rough coverage from the topics' receive times, to refuse early.
 void checkCoverage(const io::LogReader& log, const std::vector<std::string>& topics, const core::Trajectory& t,
@@ -58,21 +53,26 @@ std::vector<Eigen::Vector2d> pathOf(const core::Trajectory& t) {
 
 }  // namespace
 
-GridSummary runGrid(const GridInputs& in, const GridParams& p, const std::string& outDir, core::Progress& progress) {
+GridResult runGrid(const GridInput& in, core::Progress& progress) {
+  const GridParams& p = in.params;
   if (p.method != "flattened" && p.method != "slice" && p.method != "scan-matching")
     throw core::Error("", "method '" + p.method + "'", "unknown (flattened, slice or scan-matching)");
   const io::LogReader log(in.log);
-  const std::vector<std::string> topics = laserTopicsOf(log, p.chain.laser_topics);
-  GridSummary sum;
+  GridResult result;
+  GridSummary& sum = result.summary;
+  result.lasers = io::chooseTopics(log, p.chain.laser_topics, io::MessageKind::LaserScan, "sensor_msgs/LaserScan");
+  const std::vector<std::string>& topics = result.lasers;
   sum.method = p.method;
 
   core::Trajectory traj;
-  std::string trajName = in.trajectory;
+  result.trajectory_name = in.trajectory;
   if (p.method == "scan-matching") {
+    // The baseline makes its own trajectory: most of the work.
+    core::Progress::Stage stage(progress, 0.8, "2D scan matching");
     ScanMatchingResult sm = runScanMatching(log, topics, p.mapping, p.matching, progress);
     traj = std::move(sm.body);
     sum.base_frame = sm.body_frame;
-    trajName = "scan matching";
+    result.trajectory_name = "scan matching";
   } else {
     if (in.trajectory.empty()) throw core::Error(in.log, "", "method " + p.method + " needs a trajectory");
     traj = io::readTrajectory(in.trajectory);
@@ -81,15 +81,17 @@ GridSummary runGrid(const GridInputs& in, const GridParams& p, const std::string
   }
   core::Pose2 A;
   if (!in.align_to.empty()) {
-    const std::string ref = referencePath(in.align_to, sum.base_frame);
+    const std::string ref = io::truthTrajectoryFor(in.align_to, sum.base_frame, "to align the map to");
     const PlanarAlignment al = alignPlanar(traj, io::readTrajectory(ref), ref);
     A = al.ref_from_est;
     sum.align_rmse = al.rmse;
     traj = transformed(traj, A);
   }
   const PoseChain chain(log, traj, sum.base_frame, topics, p.chain);
+  result.joint = chain.usesJoint() ? p.chain.joint_name : "";
 
-  core::GridMap map;
+  core::Progress::Stage stage(progress, 1.0, "occupancy mapping");
+  core::GridMap& map = result.map;
   if (p.method == "slice") {
     const std::string cloudPath =
         !p.slice.cloud.empty() ? p.slice.cloud : (fs::path(in.trajectory).parent_path() / "map.pcd").string();
@@ -136,14 +138,23 @@ GridSummary runGrid(const GridInputs& in, const GridParams& p, const std::string
     sum.beams_per_s = mappingS > 0 ? static_cast<double>(sum.beams.hits + sum.beams.max_range) / mappingS : 0.0;
     sum.coverage = sum.scans_total ? static_cast<double>(sum.scans_mapped) / static_cast<double>(sum.scans_total) : 0;
     if (sum.scans_mapped == 0 || sum.coverage + 1e-9 < p.chain.min_coverage) {
-      throw core::Error(trajName, "",
+      throw core::Error(result.trajectory_name, "",
                         fmt::format("covers {} of the log's {} 2D scans ({:.0f} %); allow a partial map with --partial",
                                     sum.scans_mapped, sum.scans_total, 100 * sum.coverage));
     }
     map = mapper.occupancy();
   }
   sum.width = map.width, sum.height = map.height;
+  result.trajectory = std::move(traj);
+  result.alignment = A;
+  return result;
+}
 
+void writeGridOutputs(const GridResult& r, const GridInput& in, const std::string& outDir) {
+  const GridParams& p = in.params;
+  const GridSummary& sum = r.summary;
+  const core::GridMap& map = r.map;
+  const core::Pose2& A = r.alignment;
   std::error_code ec;
   fs::create_directories(outDir, ec);
   if (ec) throw core::Error(outDir, "", "cannot create the folder: " + ec.message());
@@ -154,15 +165,14 @@ GridSummary runGrid(const GridInputs& in, const GridParams& p, const std::string
   io::MapWriteOptions scale = trinary;
   scale.mode = io::MapMode::Scale;
   io::writeGridMap(outDir + "/map_prob.yaml", map, scale);
-  renderMap(outDir + "/map.png", map, pathOf(traj));
-  io::writeTum(outDir + "/trajectory.tum", traj);
-  nlohmann::json j;
-  j["format"] = "adit-grid/1";
+  renderMap(outDir + "/map.png", map, pathOf(r.trajectory));
+  io::writeTum(outDir + "/trajectory.tum", r.trajectory);
+  nlohmann::json j = core::reportHeader("adit-grid", 1);
   j["method"] = sum.method;
   j["log"] = in.log;
-  j["trajectory"] = trajName;
-  j["frames"] = {{"trajectory", sum.base_frame}, {"joint", chain.usesJoint() ? p.chain.joint_name : ""}};
-  j["lasers"] = topics;
+  j["trajectory"] = r.trajectory_name;
+  j["frames"] = {{"trajectory", sum.base_frame}, {"joint", r.joint}};
+  j["lasers"] = r.lasers;
   j["alignment"] =
       in.align_to.empty()
           ? nlohmann::json(nullptr)
@@ -181,8 +191,18 @@ GridSummary runGrid(const GridInputs& in, const GridParams& p, const std::string
               {"resolution", map.resolution},
               {"origin", {map.origin.x, map.origin.y, 0.0}}};
   core::writeFileAtomic(outDir + "/grid.json", j.dump(2) + "\n");
-  progress.finish();
-  return sum;
+}
+
+std::string gridSummaryText(const GridResult& r, const GridInput& in) {
+  const GridSummary& s = r.summary;
+  std::string out = fmt::format(
+      "grid ({}, frame {}): {} of {} scans mapped ({} outside the trajectory), {} returns, {} max-range, {} NaN/-Inf "
+      "skipped; {} x {} cells; {:.2f} s mapping, {:.2f} M beams/s\n",
+      s.method, s.base_frame, s.scans_mapped, s.scans_total, s.scans_uncovered, s.beams.hits, s.beams.max_range,
+      s.beams.non_finite, s.width, s.height, s.mapping_s, s.beams_per_s * 1e-6);
+  if (s.align_rmse >= 0)
+    out += "aligned to " + in.align_to + " (rmse " + io::text::formatDouble(s.align_rmse, 6) + " m)\n";
+  return out;
 }
 
 }  // namespace adit::grid

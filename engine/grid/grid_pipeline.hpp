@@ -1,11 +1,12 @@
 #pragma once
-// `adit grid`: a 2D occupancy grid from a log's 2D LiDARs, by one of three methods:
+// The grid step: a 2D occupancy grid from a log's 2D LiDARs, by one of three methods:
 //   flattened      the paper's: the given 3D trajectory flattened (yaw kept) as odometry
 //   slice          baseline: a horizontal slice of the 3D map at the 2D LiDARs' height
 //   scan-matching  baseline: 2D correlative scan-to-map matching from wheel odometry
 // With align_to (a trajectory of the same frame, or a simulator run folder holding
 // truth_<frame>.tum) the trajectory is first brought into that frame (planar least
-// squares), so that the map can be checked against a truth map. Writes into out:
+// squares), so that the map can be checked against a truth map. runGrid computes the map;
+// writeGridOutputs writes into the output folder:
 //   map.yaml / map.pgm        trinary map_server map (0 / 100 / -1 when read back)
 //   map_prob.yaml / .png      the probability layer (scale mode)
 //   map.png                   rendering with the trajectory
@@ -14,16 +15,19 @@
 
 #include <string>
 
+#include "engine/core/grid_map.hpp"
 #include "engine/core/progress.hpp"
+#include "engine/core/trajectory.hpp"
 #include "engine/grid/grid_params.hpp"
 #include "engine/grid/scan_rays.hpp"
 
 namespace adit::grid {
 
-struct GridInputs {
+struct GridInput {
   std::string log;         ///< ROS1 bag
   std::string trajectory;  ///< TUM / KITTI (not needed by scan-matching)
   std::string align_to;    ///< empty: keep the trajectory's frame
+  GridParams params;
 };
 
 struct GridSummary {
@@ -37,8 +41,24 @@ struct GridSummary {
   int width = 0, height = 0;
 };
 
-/// Throws core::Error for unusable input (naming the file and what is wrong), before
-/// anything is written when it can tell early (coverage, frames, topics).
-GridSummary runGrid(const GridInputs& in, const GridParams& p, const std::string& outDir, core::Progress& progress);
+struct GridResult {
+  GridSummary summary;
+  core::GridMap map;
+  core::Trajectory trajectory;  ///< the trajectory the map was built from (aligned)
+  std::string trajectory_name;  ///< its file, or "scan matching"
+  core::Pose2 alignment;        ///< applied to the trajectory (identity without align_to)
+  std::vector<std::string> lasers;
+  std::string joint;  ///< the articulation joint the pose chain used, "" when none
+};
+
+/// Throws core::Error for unusable input (naming the file and what is wrong), early when it
+/// can tell (coverage, frames, topics).
+GridResult runGrid(const GridInput& in, core::Progress& progress);
+
+/// Creates `outDir` and writes the files listed above.
+void writeGridOutputs(const GridResult& r, const GridInput& in, const std::string& outDir);
+
+/// "grid (flattened, frame front_body): ..." for a terminal.
+std::string gridSummaryText(const GridResult& r, const GridInput& in);
 
 }  // namespace adit::grid

@@ -1,48 +1,11 @@
 #include "engine/grid/pose_chain.hpp"
 
 #include <algorithm>
-#include <sstream>
 
 #include "engine/core/error.hpp"
 #include "engine/io/bag_reader.hpp"
 
 namespace adit::grid {
-namespace {
-
-std::vector<std::string> splitCommas(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
-}  // namespace
-
-std::vector<std::string> laserTopicsOf(const io::LogReader& log, const std::string& laserTopics) {
-  std::vector<std::string> topics = splitCommas(laserTopics);
-  if (topics.empty()) topics = log.topicsOfKind(io::MessageKind::LaserScan);
-  if (topics.empty()) throw core::Error(log.path(), "", "the log has no LaserScan topic (no 2D LiDAR to map with)");
-  for (const auto& t : topics) {
-    const io::TopicInfo* info = log.topic(t);
-    if (!info) throw core::Error(log.path(), "topic '" + t + "'", "no such topic in the log");
-    if (info->kind != io::MessageKind::LaserScan)
-      throw core::Error(log.path(), "topic '" + t + "'", "is " + info->type + ", not sensor_msgs/LaserScan");
-  }
-  return topics;
-}
-
-std::string odometryTopicOf(const io::LogReader& log, const std::string& wanted) {
-  if (!wanted.empty()) {
-    if (!log.topic(wanted)) throw core::Error(log.path(), "topic '" + wanted + "'", "no such topic in the log");
-    return wanted;
-  }
-  for (const auto& t : log.topicsOfKind(io::MessageKind::Odometry))
-    if (t.find("ground_truth") == std::string::npos) return t;
-  throw core::Error(log.path(), "", "the log has no wheel odometry (nav_msgs/Odometry) topic");
-}
-
 std::string defaultBaseFrame(const io::LogReader& log, const std::vector<std::string>& laserTopics) {
   const core::TransformTree tree = log.staticTransforms();
   for (const auto& t : log.topicsOfKind(io::MessageKind::PointCloud2)) {

@@ -23,14 +23,6 @@ class LogReader;
 
 namespace adit::grid {
 
-/// The laser topics to map: p.laser_topics split at commas, or every LaserScan topic of the
-/// log. Throws core::Error if a named topic is absent or the log has none.
-std::vector<std::string> laserTopicsOf(const io::LogReader& log, const std::string& laserTopics);
-
-/// The wheel odometry topic: `wanted`, or the first nav_msgs/Odometry topic whose name does not
-/// say ground truth. Throws core::Error naming the log when there is none (or `wanted` is absent).
-std::string odometryTopicOf(const io::LogReader& log, const std::string& wanted);
-
 /// The frame a trajectory from `adit slam` refers to: the root of the 3D LiDAR's /tf_static
 /// tree, or if the log has no PointCloud2 topic the root of the IMU's tree, or if it has
 /// no Imu topic either the root of the first laser's tree.

@@ -9,6 +9,7 @@
 #include "engine/grid/pose_chain.hpp"
 #include "engine/grid/scan_rays.hpp"
 #include "engine/io/bag_reader.hpp"
+#include "engine/io/log_topics.hpp"
 
 namespace adit::grid {
 namespace {
@@ -36,30 +37,14 @@ void bodyPoints(const LastScan& s, const core::Pose2& mount, const core::Pose2& 
 ScanMatchingResult runScanMatching(const io::LogReader& log, const std::vector<std::string>& laserTopics,
                                    const MappingParams& mapping, const MatchingParams& p, core::Progress& progress) {
   ScanMatchingResult out;
-  out.odom_topic = odometryTopicOf(log, p.odom_topic);
-  std::vector<core::StampedPose> odomPoses;
-  {
-    io::LogStream s = log.stream({out.odom_topic});
-    while (auto r = s.next()) {
-      const auto& o = std::get<core::OdometrySample>(r->message);
-      out.body_frame = o.child_frame_id;
-      if (!odomPoses.empty() && o.stamp <= odomPoses.back().stamp) continue;
-      odomPoses.push_back({o.stamp, core::toPose3(core::toPose2(o.pose))});
-    }
-  }
-  if (odomPoses.size() < 2)
-    throw core::Error(log.path(), "topic '" + out.odom_topic + "'", "fewer than two odometry messages");
-  const core::Trajectory odom(std::move(odomPoses));
-  const core::TransformTree tree = log.staticTransforms();
-  std::map<std::string, core::Pose2> mounts;
-  for (const auto& t : laserTopics) {
-    const std::string& f = log.topic(t)->frame_id;
-    if (!tree.hasFrame(f) || !tree.hasFrame(out.body_frame) || tree.rootOf(f) != tree.rootOf(out.body_frame))
-      throw core::Error(
-          log.path(), "/tf_static",
-          "no static transform from the odometry frame '" + out.body_frame + "' to the 2D LiDAR frame '" + f + "'");
-    mounts[t] = core::toPose2(tree.lookup(out.body_frame, f));
-  }
+  out.odom_topic = io::requireTopic(log, p.odom_topic, io::MessageKind::Odometry, "wheel odometry (nav_msgs/Odometry)");
+  io::OdometryReadOptions flat;
+  flat.flatten = true;
+  flat.min_poses = 2;
+  io::OdometryTrack track = io::readOdometryTopic(log, out.odom_topic, flat);
+  out.body_frame = track.child_frame;
+  const core::Trajectory odom = std::move(track.trajectory);
+  std::map<std::string, core::Pose2> mounts = io::laserMounts(log, laserTopics, out.body_frame);
 
   OccupancyMapper map(mapping);
   std::map<std::string, LastScan> last;

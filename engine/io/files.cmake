@@ -11,6 +11,7 @@ adit_library(adit_io_files
     ${CMAKE_CURRENT_LIST_DIR}/pgm.cpp
     ${CMAKE_CURRENT_LIST_DIR}/map_image.cpp
     ${CMAKE_CURRENT_LIST_DIR}/grid_map_file.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/run_folder.cpp
   DEPS adit_core
   PRIVATE_DEPS yaml-cpp opencv_imgcodecs opencv_core)
 target_include_directories(adit_io_files SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

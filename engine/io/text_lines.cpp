@@ -1,9 +1,12 @@
 #include "engine/io/text_lines.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+
+#include "engine/core/error.hpp"
 
 namespace adit::io::text {
 namespace {
@@ -113,6 +116,20 @@ std::string formatDouble(double v, int digits) {
   const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, digits);
   (void)ec;
   return std::string(buf, end);
+}
+
+std::vector<double> parseFiniteNumbers(std::string_view text, std::size_t count, const std::string& format,
+                                       const std::string& source, const std::string& what) {
+  const auto v = parseNumberList(text);
+  if (!v || v->size() != count || !std::all_of(v->begin(), v->end(), [](double d) { return std::isfinite(d); }))
+    throw core::Error(source, what,
+                      "'" + std::string(text) + "' is not " + format + " (" + std::to_string(count) + " numbers)");
+  return *v;
+}
+
+core::Pose2 parsePose2Deg(std::string_view text, const std::string& what, const std::string& source) {
+  const std::vector<double> v = parseFiniteNumbers(text, 3, "x,y,yaw_deg", source, what);
+  return core::Pose2(v[0], v[1], v[2] * M_PI / 180);
 }
 
 }  // namespace adit::io::text

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/core/pose.hpp"
 #include "engine/core/stamp.hpp"
 
 namespace adit::io::text {
@@ -26,6 +27,15 @@ std::optional<double> parseDouble(std::string_view token);
 /// Comma-separated numbers ("1.5, -2,3e-1"), blanks around each allowed; nullopt if any item
 /// is not a number (callers check the count and finiteness they need).
 std::optional<std::vector<double>> parseNumberList(std::string_view text);
+
+/// Exactly `count` finite comma-separated numbers; throws core::Error(source, what, "'TEXT'
+/// is not FORMAT (COUNT numbers)") otherwise. `format` says what they are ("x,y,yaw_deg").
+std::vector<double> parseFiniteNumbers(std::string_view text, std::size_t count, const std::string& format,
+                                       const std::string& source, const std::string& what);
+
+/// A planar pose typed as "x,y,yaw_deg" (a start pose, a merge's initial guess): yaw
+/// returned in radians. Throws core::Error as parseFiniteNumbers.
+core::Pose2 parsePose2Deg(std::string_view text, const std::string& what, const std::string& source = "");
 
 /// Decimal seconds to nanoseconds. Plain decimals ("1700000000.123456789") are converted
 /// exactly (digits past the ninth decimal are rounded); exponent forms ("1.5e+09") go

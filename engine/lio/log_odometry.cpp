@@ -5,20 +5,10 @@
 #include "engine/core/error.hpp"
 #include "engine/core/transform_tree.hpp"
 #include "engine/io/bag_reader.hpp"
+#include "engine/io/log_topics.hpp"
 
 namespace adit::lio {
 namespace {
-
-std::string pickTopic(const io::LogReader& log, const std::string& wanted, io::MessageKind kind, const char* what) {
-  if (!wanted.empty()) {
-    const io::TopicInfo* t = log.topic(wanted);
-    if (!t) throw core::Error(log.path(), "", "has no topic " + wanted);
-    if (t->kind != kind) throw core::Error(log.path(), "topic " + wanted, std::string("is not a ") + what + " topic");
-    return wanted;
-  }
-  const auto topics = log.topicsOfKind(kind);
-  return topics.empty() ? std::string() : topics.front();
-}
 
 Extrinsics extrinsicsOf(const io::LogReader& log, const OdometryParams& p, const std::string& lidarTopic,
                         const std::string& imuTopic) {
@@ -56,10 +46,11 @@ Extrinsics extrinsicsOf(const io::LogReader& log, const OdometryParams& p, const
 LogOdometry::LogOdometry(const std::string& logPath, const OdometryParams& params)
     : params_(params), log_(std::make_unique<io::LogReader>(logPath)) {
   const io::LogReader& log = *log_;
-  lidar_topic_ = pickTopic(log, params.lidar_topic, io::MessageKind::PointCloud2, "PointCloud2");
+  lidar_topic_ = io::chooseTopic(log, params.lidar_topic, io::MessageKind::PointCloud2, "sensor_msgs/PointCloud2");
   if (lidar_topic_.empty())
     throw core::Error(logPath, "", "has no sensor_msgs/PointCloud2 topic: nothing to run the odometry on");
-  imu_topic_ = params.use_imu ? pickTopic(log, params.imu_topic, io::MessageKind::Imu, "Imu") : std::string();
+  imu_topic_ =
+      params.use_imu ? io::chooseTopic(log, params.imu_topic, io::MessageKind::Imu, "sensor_msgs/Imu") : std::string();
   if (params.use_imu && imu_topic_.empty())
     throw core::Error(logPath, "", "has no sensor_msgs/Imu topic; set odometry.use_imu: false for LiDAR-only odometry");
   if (params.use_imu) {

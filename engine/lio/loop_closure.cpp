@@ -74,10 +74,15 @@ IcpResult icpPointToPlane(const std::vector<Eigen::Vector3d>& source, const std:
 }
 
 std::vector<LoopClosure> findLoops(const std::vector<Keyframe>& kf, const LoopClosureParams& params,
-                                   LoopSearchReport& report) {
+                                   LoopSearchReport& report, core::Progress* progress) {
   std::vector<LoopClosure> loops;
   std::size_t lastLoopAt = 0;
+  if (progress) progress->begin("loop closure", static_cast<std::int64_t>(kf.size()), "keyframes");
   for (std::size_t i = 0; i < kf.size(); ++i) {
+    if (progress) {
+      progress->setDone(static_cast<std::int64_t>(i));
+      progress->throwIfCancelled();
+    }
     if (!loops.empty() && i < lastLoopAt + 5) continue;  // one verified loop per few keyframes is enough
     // The nearest old keyframe.
     std::size_t best = kf.size();

@@ -6,6 +6,8 @@
 
 #include <vector>
 
+#include "engine/core/progress.hpp"
+
 #include "engine/core/pose.hpp"
 #include "engine/core/stamp.hpp"
 #include "engine/lio/lio_params.hpp"
@@ -30,9 +32,10 @@ struct LoopSearchReport {
   std::size_t candidates = 0, accepted = 0, rejected = 0;
 };
 
-/// Finds and verifies loops among all keyframes (offline, after the odometry ran).
+/// Finds and verifies loops among all keyframes (offline, after the odometry ran). With a
+/// progress, counts the keyframes and stops at a cancel request (core::Cancelled).
 std::vector<LoopClosure> findLoops(const std::vector<Keyframe>& keyframes, const LoopClosureParams& params,
-                                   LoopSearchReport& report);
+                                   LoopSearchReport& report, core::Progress* progress = nullptr);
 
 /// Point-to-plane ICP of `source` (in the world, with initial guess `guess` applied)
 /// against a map of `target` world points. Returns the correction to left-multiply.

@@ -1,14 +1,15 @@
 #include "engine/lio/slam.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/percentile.hpp"
+#include "engine/core/report_header.hpp"
 #include "engine/io/point_cloud_file.hpp"
 #include "engine/io/trajectory_file.hpp"
 #include "engine/lio/log_odometry.hpp"
@@ -52,134 +53,171 @@ core::Trajectory corrected(const core::Trajectory& odo, const std::vector<Keyfra
 
 }  // namespace
 
-SlamSummary runSlam(const std::string& logPath, const SlamParams& params, const std::string& outDir,
-                    core::Progress& progress) {
-  const OdometryParams& op = params.odometry;
-  LogOdometry run(logPath, op);
-  const std::string& lidarTopic = run.lidarTopic();
-  const std::string& imuTopic = run.imuTopic();
-  const Extrinsics& ex = run.extrinsics();
-  fs::create_directories(outDir);
+std::size_t SlamResult::degenerateScans() const {
+  return static_cast<std::size_t>(
+      std::count_if(scans.begin(), scans.end(), [](const ScanRow& r) { return r.update.degenerate; }));
+}
 
-  SlamSummary summary;
-  std::vector<double> times;
+double SlamResult::medianMs() const {
+  std::vector<double> t;
+  for (const ScanRow& r : scans) t.push_back(r.time_ms);
+  return core::percentile(t, 0.5);
+}
+
+double SlamResult::p95Ms() const {
+  std::vector<double> t;
+  for (const ScanRow& r : scans) t.push_back(r.time_ms);
+  return core::percentile(t, 0.95);
+}
+
+SlamResult runSlam(const SlamInput& in, core::Progress& progress) {
+  const SlamParams& params = in.params;
+  const OdometryParams& op = params.odometry;
+  LogOdometry run(in.log, op);
+  const Extrinsics& ex = run.extrinsics();
+
+  SlamResult result;
+  result.input = in;
+  result.lidar_topic = run.lidarTopic();
+  result.imu_topic = run.imuTopic();
+  result.lidar_frame = ex.lidar_frame;
+  result.imu_frame = ex.imu_frame;
+  result.base_frame = ex.base_frame;
   std::vector<Keyframe> keyframes;
-  std::ostringstream csv;
-  csv << "stamp,time_ms,raw_points,used_points,iterations,matched,rms_residual,degenerate,degenerate_translation,"
-         "degenerate_rotation,translation_std,rotation_std_deg,weak_x,weak_y,weak_z\n";
-  nlohmann::json degenerate = nlohmann::json::array();
   core::Stamp degStart;
   bool inDegenerate = false;
   double path = 0;
   core::Pose3 lastKf = core::Pose3::Identity();
 
-  progress.begin("LiDAR-inertial odometry", static_cast<std::int64_t>(run.scanCount()), "scans");
-  run.run(progress, [&](const ScanResult& scanResult, const Odometry& odo) {
-    const ScanResult* r = &scanResult;
-    if (!summary.odometry.empty())
-      path += (r->base_pose.translation() - summary.odometry.poses().back().pose.translation()).norm();
-    summary.odometry.push_back({r->stamp, r->base_pose});
-    ++summary.scans;
-    times.push_back(r->time_ms);
-    const auto& u = r->update;
-    csv << core::formatSeconds(r->stamp, 6) << ',' << r->time_ms << ',' << r->raw_points << ',' << r->used_points << ','
-        << u.iterations << ',' << u.matched << ',' << u.rms_residual << ',' << (u.degenerate ? 1 : 0) << ','
-        << u.degenerate_translation << ',' << u.degenerate_rotation << ',' << u.translation_std << ',' << u.rotation_std
-        << ',' << u.weakest_translation.x() << ',' << u.weakest_translation.y() << ',' << u.weakest_translation.z()
-        << '\n';
-    if (u.degenerate) ++summary.degenerate_scans;
-    if (u.degenerate && !inDegenerate) degStart = r->stamp;
-    if (!u.degenerate && inDegenerate)
-      degenerate.push_back({{"start", degStart.seconds()},
-                            {"end", r->stamp.seconds()},
-                            {"duration_s", (r->stamp - degStart).seconds()}});
-    inDegenerate = u.degenerate;
-    const core::Pose3 delta = lastKf.inverse() * r->imu_pose;
-    if (keyframes.empty() || delta.translation().norm() > params.loop_closure.keyframe_distance ||
-        Eigen::AngleAxisd(delta.linear()).angle() > params.loop_closure.keyframe_angle_deg * M_PI / 180) {
-      keyframes.push_back({r->stamp, r->imu_pose, odo.lastScan(), path});
-      lastKf = r->imu_pose;
-    }
-  });
-  if (inDegenerate)
-    degenerate.push_back({{"start", degStart.seconds()},
-                          {"end", summary.odometry.endTime().seconds()},
-                          {"duration_s", (summary.odometry.endTime() - degStart).seconds()}});
-  if (summary.odometry.size() < 2) throw core::Error(logPath, "", "odometry produced fewer than two poses");
+  {
+    core::Progress::Stage stage(progress, 0.85, "LiDAR-inertial odometry");
+    progress.begin("LiDAR-inertial odometry", static_cast<std::int64_t>(run.scanCount()), "scans");
+    run.run(progress, [&](const ScanResult& r, const Odometry& odo) {
+      if (!result.odometry.empty())
+        path += (r.base_pose.translation() - result.odometry.poses().back().pose.translation()).norm();
+      result.odometry.push_back({r.stamp, r.base_pose});
+      result.scans.push_back({r.stamp, r.time_ms, r.raw_points, r.used_points, r.update});
+      const bool degenerate = r.update.degenerate;
+      if (degenerate && !inDegenerate) degStart = r.stamp;
+      if (!degenerate && inDegenerate) result.degenerate.push_back({degStart, r.stamp});
+      inDegenerate = degenerate;
+      const core::Pose3 delta = lastKf.inverse() * r.imu_pose;
+      if (keyframes.empty() || delta.translation().norm() > params.loop_closure.keyframe_distance ||
+          Eigen::AngleAxisd(delta.linear()).angle() > params.loop_closure.keyframe_angle_deg * M_PI / 180) {
+        keyframes.push_back({r.stamp, r.imu_pose, odo.lastScan(), path});
+        lastKf = r.imu_pose;
+      }
+    });
+  }
+  if (inDegenerate) result.degenerate.push_back({degStart, result.odometry.endTime()});
+  if (result.odometry.size() < 2) throw core::Error(in.log, "", "odometry produced fewer than two poses");
 
   // Loop closure over the keyframes and the pose graph.
-  progress.begin("loop closure", static_cast<std::int64_t>(keyframes.size()), "keyframes");
   std::vector<core::Pose3> kfPoses;
   for (const auto& k : keyframes) kfPoses.push_back(k.pose);
-  LoopSearchReport loopReport;
-  std::vector<LoopClosure> loops;
-  PoseGraphReport graph;
-  if (params.loop_closure.enabled && keyframes.size() > 2) {
-    loops = findLoops(keyframes, params.loop_closure, loopReport);
-    if (!loops.empty()) {
-      std::vector<PoseEdge> edges;
-      for (std::size_t i = 1; i < keyframes.size(); ++i)
-        edges.push_back({i - 1, i, kfPoses[i - 1].inverse() * kfPoses[i], 0.02, 0.002, false});
-      for (const auto& l : loops)
-        edges.push_back(
-            {l.from, l.to, l.relative, params.loop_closure.loop_sigma, params.loop_closure.loop_sigma / 10, true});
-      graph = optimisePoseGraph(kfPoses, edges);
+  {
+    core::Progress::Stage stage(progress, 0.10, "loop closure");
+    if (params.loop_closure.enabled && keyframes.size() > 2) {
+      result.loops = findLoops(keyframes, params.loop_closure, result.loop_search, &progress);
+      if (!result.loops.empty()) {
+        progress.setMessage("pose graph");
+        std::vector<PoseEdge> edges;
+        for (std::size_t i = 1; i < keyframes.size(); ++i)
+          edges.push_back({i - 1, i, kfPoses[i - 1].inverse() * kfPoses[i], 0.02, 0.002, false});
+        for (const auto& l : result.loops)
+          edges.push_back(
+              {l.from, l.to, l.relative, params.loop_closure.loop_sigma, params.loop_closure.loop_sigma / 10, true});
+        result.graph = optimisePoseGraph(kfPoses, edges);
+      }
     }
   }
-  summary.optimised = corrected(summary.odometry, keyframes, kfPoses, ex.imu_base);
-  summary.keyframes = keyframes.size();
-  summary.loops = loops.size();
+  for (const auto& l : result.loops) {
+    result.loop_from.push_back(keyframes[l.from].stamp);
+    result.loop_to.push_back(keyframes[l.to].stamp);
+  }
+  result.optimised = corrected(result.odometry, keyframes, kfPoses, ex.imu_base);
+  result.keyframes = keyframes.size();
 
   // The 3D map from the optimised keyframes.
-  progress.begin("writing the map");
+  core::Progress::Stage stage(progress, 0.05, "building the 3D map");
   std::vector<Eigen::Vector3d> world;
   for (std::size_t i = 0; i < keyframes.size(); ++i)
     for (const auto& p : keyframes[i].points) world.push_back(kfPoses[i] * p);
   const std::vector<Eigen::Vector3d> mapPoints = voxelDownsample(world, params.map_output_voxel);
-  core::PointCloud cloud;
-  cloud.points.reserve(mapPoints.size());
-  for (const auto& p : mapPoints) cloud.points.push_back(p.cast<float>());
-  io::writePointCloud(outDir + "/map.pcd", cloud);
-  io::writeTum(outDir + "/odometry.tum", summary.odometry);
-  io::writeTum(outDir + "/optimised.tum", summary.optimised);
-  core::writeFileAtomic(outDir + "/scans.csv", csv.str());
+  result.map.points.reserve(mapPoints.size());
+  for (const auto& p : mapPoints) result.map.points.push_back(p.cast<float>());
 
-  const Odometry& odo = run.odometry();
-  const SkipCounts& sk = odo.skipped();
-  summary.skipped = sk.before_init + sk.time_backwards + sk.too_few_points;
-  summary.median_ms = core::percentile(times, 0.5);
-  summary.p95_ms = core::percentile(times, 0.95);
-  summary.peak_rss_mb = peakRssMb();
-  summary.length_m = summary.odometry.length();
-  nlohmann::json j;
-  j["log"] = logPath;
-  j["topics"] = {{"lidar", lidarTopic}, {"imu", imuTopic}};
-  j["frames"] = {{"lidar", ex.lidar_frame}, {"imu", ex.imu_frame}, {"base", ex.base_frame}};
-  j["mode"] = op.use_imu ? "lidar-inertial" : "lidar-only";
-  j["scans"] = {{"processed", summary.scans},
+  result.skipped = run.odometry().skipped();
+  result.local_map_cells = run.odometry().map().size();
+  result.peak_rss_mb = peakRssMb();
+  return result;
+}
+
+void writeSlamOutputs(const SlamResult& r, const std::string& outDir) {
+  std::error_code ec;
+  fs::create_directories(outDir, ec);
+  if (ec) throw core::Error(outDir, "", "cannot create the folder: " + ec.message());
+  io::writePointCloud(outDir + "/map.pcd", r.map);
+  io::writeTum(outDir + "/odometry.tum", r.odometry);
+  io::writeTum(outDir + "/optimised.tum", r.optimised);
+  core::writeFileAtomic(outDir + "/scans.csv", [&](std::ostream& csv) {
+    csv << "stamp,time_ms,raw_points,used_points,iterations,matched,rms_residual,degenerate,degenerate_translation,"
+           "degenerate_rotation,translation_std,rotation_std_deg,weak_x,weak_y,weak_z\n";
+    for (const ScanRow& row : r.scans) {
+      const auto& u = row.update;
+      csv << core::formatSeconds(row.stamp, 6) << ',' << row.time_ms << ',' << row.raw_points << ',' << row.used_points
+          << ',' << u.iterations << ',' << u.matched << ',' << u.rms_residual << ',' << (u.degenerate ? 1 : 0) << ','
+          << u.degenerate_translation << ',' << u.degenerate_rotation << ',' << u.translation_std << ','
+          << u.rotation_std << ',' << u.weakest_translation.x() << ',' << u.weakest_translation.y() << ','
+          << u.weakest_translation.z() << '\n';
+    }
+  });
+
+  const SkipCounts& sk = r.skipped;
+  std::vector<double> times;
+  for (const ScanRow& row : r.scans) times.push_back(row.time_ms);
+  nlohmann::json j = core::reportHeader("adit-slam", 1);
+  j["log"] = r.input.log;
+  j["topics"] = {{"lidar", r.lidar_topic}, {"imu", r.imu_topic}};
+  j["frames"] = {{"lidar", r.lidar_frame}, {"imu", r.imu_frame}, {"base", r.base_frame}};
+  j["mode"] = r.input.params.odometry.use_imu ? "lidar-inertial" : "lidar-only";
+  j["scans"] = {{"processed", r.scans.size()},
                 {"skipped_before_init", sk.before_init},
                 {"skipped_time_backwards", sk.time_backwards},
                 {"skipped_too_few_points", sk.too_few_points},
                 {"imu_gaps", sk.imu_gaps},
                 {"imu_samples_out_of_order", sk.imu_backwards},
-                {"degenerate", summary.degenerate_scans}};
-  j["degenerate_intervals"] = degenerate;
-  j["timing_ms"] = {{"median", summary.median_ms}, {"p95", summary.p95_ms}, {"max", core::percentile(times, 1.0)}};
-  j["loop_closure"] = {{"keyframes", keyframes.size()},        {"candidates", loopReport.candidates},
-                       {"accepted", loopReport.accepted},      {"rejected", loopReport.rejected},
-                       {"graph_iterations", graph.iterations}, {"initial_cost", graph.initial_cost},
-                       {"final_cost", graph.final_cost}};
-  for (const auto& l : loops)
-    j["loops"].push_back({{"from", keyframes[l.from].stamp.seconds()},
-                          {"to", keyframes[l.to].stamp.seconds()},
-                          {"fitness_m", l.fitness},
-                          {"inlier_ratio", l.inlier_ratio}});
-  j["map"] = {{"points", cloud.size()}, {"voxel_m", params.map_output_voxel}, {"local_map_cells", odo.map().size()}};
-  j["length_m"] = summary.length_m;
-  j["peak_rss_mb"] = summary.peak_rss_mb;
+                {"degenerate", r.degenerateScans()}};
+  j["degenerate_intervals"] = nlohmann::json::array();
+  for (const DegenerateInterval& d : r.degenerate)
+    j["degenerate_intervals"].push_back(
+        {{"start", d.start.seconds()}, {"end", d.end.seconds()}, {"duration_s", (d.end - d.start).seconds()}});
+  j["timing_ms"] = {{"median", r.medianMs()}, {"p95", r.p95Ms()}, {"max", core::percentile(times, 1.0)}};
+  j["loop_closure"] = {{"keyframes", r.keyframes},
+                       {"candidates", r.loop_search.candidates},
+                       {"accepted", r.loop_search.accepted},
+                       {"rejected", r.loop_search.rejected},
+                       {"graph_iterations", r.graph.iterations},
+                       {"initial_cost", r.graph.initial_cost},
+                       {"final_cost", r.graph.final_cost}};
+  for (std::size_t i = 0; i < r.loops.size(); ++i)
+    j["loops"].push_back({{"from", r.loop_from[i].seconds()},
+                          {"to", r.loop_to[i].seconds()},
+                          {"fitness_m", r.loops[i].fitness},
+                          {"inlier_ratio", r.loops[i].inlier_ratio}});
+  j["map"] = {
+      {"points", r.map.size()}, {"voxel_m", r.input.params.map_output_voxel}, {"local_map_cells", r.local_map_cells}};
+  j["length_m"] = r.odometry.length();
+  j["peak_rss_mb"] = r.peak_rss_mb;
   core::writeFileAtomic(outDir + "/slam.json", j.dump(2) + "\n");
-  progress.finish();
-  return summary;
+}
+
+std::string slamSummaryText(const SlamResult& r) {
+  return fmt::format(
+      "slam: {} scans ({} skipped), {:.1f} m, {} keyframes, {} loops, {} degenerate scans, median {:.2f} ms / p95 "
+      "{:.2f} ms per scan, peak memory {:.0f} MB\n",
+      r.scans.size(), r.skippedScans(), r.odometry.length(), r.keyframes, r.loops.size(), r.degenerateScans(),
+      r.medianMs(), r.p95Ms(), r.peak_rss_mb);
 }
 
 }  // namespace adit::lio

@@ -46,6 +46,14 @@ const char* toString(ArtifactKind k) {
   return "other";
 }
 
+ArtifactKind artifactKindNamed(const std::string& name) {
+  for (ArtifactKind k :
+       {ArtifactKind::Log, ArtifactKind::Cloud, ArtifactKind::GridMap, ArtifactKind::Trajectory, ArtifactKind::Scenario,
+        ArtifactKind::Manifest, ArtifactKind::Project, ArtifactKind::RunFolder})
+    if (name == toString(k)) return k;
+  return ArtifactKind::Other;
+}
+
 ArtifactKind artifactKindOf(const std::string& path) {
   const fs::path p(path);
   std::error_code ec;
@@ -83,6 +91,31 @@ std::vector<Artifact> listArtifacts(const std::string& folder) {
   }
   std::sort(out.begin(), out.end(), [](const Artifact& a, const Artifact& b) { return a.path < b.path; });
   return out;
+}
+
+std::vector<std::string> artifactFiles(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    std::vector<std::string> files;
+    for (const auto& e : fs::recursive_directory_iterator(path, ec))
+      if (e.is_regular_file(ec)) files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+    return files;
+  }
+  const std::string ext = lowerExtension(path);
+  if (ext == ".yaml" || ext == ".yml") {
+    try {
+      const YAML::Node n = YAML::LoadFile(path);
+      if (n.IsMap() && n["image"] && n["image"].IsScalar()) {
+        fs::path image(n["image"].as<std::string>());
+        if (image.is_relative()) image = fs::path(path).parent_path() / image;
+        if (fs::is_regular_file(image, ec)) return {path, image.string()};
+      }
+    } catch (const YAML::Exception&) {
+      // Not a map we can read: its own bytes are its content.
+    }
+  }
+  return {path};
 }
 
 }  // namespace adit::project

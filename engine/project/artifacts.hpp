@@ -15,6 +15,8 @@ enum class ArtifactKind { Log, Cloud, GridMap, Trajectory, Scenario, Manifest, P
 
 /// "log", "cloud", "grid_map", "trajectory", "scenario", "manifest", "project", "run_folder", "other".
 const char* toString(ArtifactKind k);
+/// The inverse of toString; Other for anything else.
+ArtifactKind artifactKindNamed(const std::string& name);
 
 struct Artifact {
   std::string path;  ///< absolute or as given
@@ -31,5 +33,9 @@ ArtifactKind artifactKindOf(const std::string& path);
 /// next to their YAML), lock files and temporary files are left out. Empty if the folder
 /// does not exist.
 std::vector<Artifact> listArtifacts(const std::string& folder);
+
+/// The files an artifact's content is: a grid map's YAML and the image it names (when it
+/// exists), a folder's regular files (recursively, sorted), or the file itself.
+std::vector<std::string> artifactFiles(const std::string& path);
 
 }  // namespace adit::project

@@ -1,8 +1,8 @@
 #pragma once
-// The "grid" step: grid::GridParams as parameters, grid::runGrid on a log and a
-// trajectory (internal to engine/project; steps.cpp registers it).
+// The "grid" step: grid::GridParams as parameters, grid::runGrid on a log and a trajectory
+// and its writer (internal to engine/project; step_registry.cpp registers it).
 
-#include "engine/project/steps.hpp"
+#include "engine/project/step.hpp"
 
 namespace adit::project {
 

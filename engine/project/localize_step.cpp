@@ -1,6 +1,7 @@
 #include "engine/project/localize_step.hpp"
 
 #include "engine/amcl/localize_pipeline.hpp"
+#include "engine/io/text_lines.hpp"
 
 namespace adit::project {
 
@@ -8,16 +9,45 @@ Step makeLocalizeStep() {
   Step s;
   s.name = "localize";
   s.title = "Localization replay";
-  s.description =
-      "AMCL on a grid map with the log's 2D LiDARs and wheel odometry (initial pose: filter.initial_pose, "
-      "empty for global localization)";
-  s.inputs = {{"log", ArtifactKind::Log, "ROS1 bag with LaserScan topics and wheel odometry"},
-              {"map", ArtifactKind::GridMap, "map_server map, e.g. a grid run's map.yaml"}};
+  s.description = "AMCL localization of a log's 2D LiDARs and wheel odometry on a grid map";
+  s.inputs = {
+      {"log", {ArtifactKind::Log}, true, "ROS1 bag with LaserScan topics, wheel odometry and /tf_static", "LOG", ""},
+      {"map", {ArtifactKind::GridMap}, true, "map_server map (YAML), e.g. a grid run's map.yaml", "", ""},
+      {"initial-pose",
+       {},
+       false,
+       "Start pose (default: filter.initial_pose; none: global localization)",
+       "",
+       "x,y,yaw_deg"},
+      {"initial-pose-from",
+       {ArtifactKind::Trajectory, ArtifactKind::RunFolder},
+       false,
+       "Start pose from a trajectory (or a simulator run folder's truth) at the first scan",
+       "",
+       ""},
+      {"truth",
+       {ArtifactKind::Trajectory, ArtifactKind::RunFolder},
+       false,
+       "Ground truth (TUM or a simulator run folder) for the accuracy report",
+       "",
+       ""}};
+  s.outputs = {{"poses.tum", ArtifactKind::Trajectory, "the body's pose in the map frame at every scan", "", ""},
+               {"covariance.csv", ArtifactKind::Other, "per scan: pose, standard deviations, particles, state", "", ""},
+               {"events.json", ArtifactKind::Other, "initialisation, loading, delocalization, recovery", "", ""},
+               {"localize.json", ArtifactKind::Other, "summary, statistics, accuracy", "", ""},
+               {"localize.md", ArtifactKind::Other, "the same for people", "", ""}};
+  s.input("initial-pose")->check = [](const std::string& v) { io::text::parsePose2Deg(v, "initial-pose"); };
+  s.options = {{"--seed", "seed", "", "Random seed of the particle filter", {}, {}}};
   s.makeParams = [] { return std::make_unique<ParamsOf<amcl::AmclParams>>(); };
-  s.run = [](const StepParams& params, const std::vector<std::string>& inputs, const std::string& outDir,
-             core::Progress& progress) {
-    const auto& p = dynamic_cast<const ParamsOf<amcl::AmclParams>&>(params);
-    amcl::runLocalize({inputs.at(0), inputs.at(1), "", ""}, p.value, outDir, progress);
+  s.run = [](const StepContext& c) {
+    amcl::LocalizeInput input{c.inputs.get("log"), c.inputs.get("map"), c.inputs.get("initial-pose-from"),
+                              c.inputs.get("truth"), paramsAs<amcl::AmclParams>(c.params)};
+    if (c.inputs.has("initial-pose")) input.params.filter.initial_pose = c.inputs.get("initial-pose");
+    const amcl::LocalizeResult r = amcl::runLocalize(input, c.progress);
+    amcl::writeLocalizeOutputs(r, c.out_dir);
+    StepReport report{amcl::localizeSummaryText(r), {}, ""};
+    if (!r.summary.warning.empty()) report.warnings.push_back(r.summary.warning);
+    return report;
   };
   return s;
 }

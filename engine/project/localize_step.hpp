@@ -1,8 +1,8 @@
 #pragma once
 // The "localize" step: amcl::AmclParams as parameters, amcl::runLocalize of a log on a grid
-// map (internal to engine/project; steps.cpp registers it).
+// map and its writer (internal to engine/project; step_registry.cpp registers it).
 
-#include "engine/project/steps.hpp"
+#include "engine/project/step.hpp"
 
 namespace adit::project {
 

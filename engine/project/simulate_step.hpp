@@ -1,12 +1,12 @@
 #pragma once
 // The "simulate" step: a sim::Scenario as parameters, sim::simulate as the run (internal
-// to engine/project; steps.cpp registers it). Its parameters remember the scenario file
-// they came from, so that an unchanged scenario runs with its own text and error
-// messages name that file's lines.
+// to engine/project; step_registry.cpp registers it). Its parameters remember the
+// scenario file they came from, so that an unchanged scenario (its seed aside) runs with
+// its own text and error messages name that file's lines.
 
 #include <string>
 
-#include "engine/project/steps.hpp"
+#include "engine/project/step.hpp"
 #include "engine/sim/scenario.hpp"
 
 namespace adit::project {
@@ -19,13 +19,16 @@ class SimulateParams final : public StepParams {
   void visit(core::ParamVisitor& v) override { scenario.visit(v); }
   std::string toYaml() const override;
   void loadYaml(const std::string& yaml, const std::string& source) override;
+  void overlayYaml(const std::string& yaml, const std::string& source) override;
   std::unique_ptr<StepParams> clone() const override { return std::make_unique<SimulateParams>(*this); }
 
-  /// The scenario to simulate: the original file's text when unchanged since loadYaml.
+  /// The scenario to simulate: the original file's text (with the seed now set) when
+  /// nothing else changed since loadYaml.
   sim::Scenario resolved() const;
 
  private:
   std::string loaded_as_;  // toYaml() right after loadYaml
+  int loaded_seed_ = 0;
 };
 
 Step makeSimulateStep();

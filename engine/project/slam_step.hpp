@@ -1,8 +1,8 @@
 #pragma once
-// The "slam" step: lio::SlamParams as parameters, lio::runSlam on one log (internal to
-// engine/project; steps.cpp registers it).
+// The "slam" step: lio::SlamParams as parameters, lio::runSlam on one log and its writer
+// (internal to engine/project; step_registry.cpp registers it).
 
-#include "engine/project/steps.hpp"
+#include "engine/project/step.hpp"
 
 namespace adit::project {
 

@@ -1,5 +1,6 @@
 #include "engine/sim/simulator.hpp"
 
+#include <fmt/format.h>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -196,7 +197,9 @@ SimulationSummary simulate(const Scenario& scenario, const std::string& outDir, 
   if (fs::exists(outDir) && !(fs::is_directory(outDir) && fs::is_empty(outDir)))
     throw core::Error(outDir, "", "the output folder exists and is not empty; Adit does not overwrite results");
 
-  // 1. Everything that can be wrong with the scenario fails here, before any output.
+  // 1. Everything that can be wrong with the scenario fails here, before any output. The
+  // stages' weights are their usual shares of the time.
+  std::optional<core::Progress::Stage> stage(std::in_place, progress, 0.05, "building the world");
   progress.begin("building the world");
   std::unique_ptr<World> world;
   std::optional<LhdMotion> lhd;
@@ -282,6 +285,7 @@ SimulationSummary simulate(const Scenario& scenario, const std::string& outDir, 
                                             : laserRaw.front();
     const double paceRate = lidarRaw ? sn.lidar.rate_hz : sn.laser_front.rate_hz;
     const std::size_t scans = static_cast<std::size_t>(std::floor((t1 - t0).seconds() * paceRate));
+    stage.emplace(progress, 0.70, "simulating sensors");
     progress.begin("simulating sensors", pace ? static_cast<std::int64_t>(scans) : 0, "scans");
     io::LogWriter bag(partial + "/log.bag", compressionOf(scenario.output.compression));
     bag.write("/tf_static", t0, staticTransforms(scenario, lhd ? &*lhd : nullptr, t0));
@@ -296,6 +300,7 @@ SimulationSummary simulate(const Scenario& scenario, const std::string& outDir, 
     for (const auto* l : laserRaw) summary.laser_scans += l->count();
 
     // 3. Ground truth products.
+    stage.emplace(progress, 0.25, "writing ground truth");
     progress.begin("writing ground truth");
     TruthInputs truth{scenario, *world, rays, lhd ? &*lhd : nullptr, lhd ? nullptr : &droneTrack};
     writeGroundTruth(truth, partial, progress);
@@ -313,13 +318,21 @@ SimulationSummary simulate(const Scenario& scenario, const std::string& outDir, 
     if (fs::path(outDir).has_parent_path()) fs::create_directories(fs::path(outDir).parent_path());
     fs::rename(partial, outDir);
     summary.out_dir = outDir;
-    progress.finish();
     return summary;
   } catch (...) {
     std::error_code ec;
     fs::remove_all(partial, ec);
     throw;
   }
+}
+
+std::string simulationSummaryText(const Scenario& s, const SimulationSummary& r) {
+  return fmt::format(
+      "simulated {}: {:.1f} s, {:.1f} m, {} LiDAR scans, {} 2D scans, {} IMU samples, {:.3g} rays, {} triangles, "
+      "{:.1f} s "
+      "wall time ({:.1f}x real time)\n",
+      s.name, r.duration_s, r.distance_m, r.lidar_scans, r.laser_scans, r.imu_samples, r.rays_cast, r.triangles,
+      r.wall_time_s, r.duration_s / std::max(r.wall_time_s, 1e-9));
 }
 
 }  // namespace adit::sim

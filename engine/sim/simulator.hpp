@@ -37,4 +37,7 @@ struct SimulationSummary {
 /// exists and is not empty (nothing is overwritten).
 SimulationSummary simulate(const Scenario& scenario, const std::string& outDir, core::Progress& progress);
 
+/// "simulated NAME: 60.0 s, 84.1 m, ..." for a terminal.
+std::string simulationSummaryText(const Scenario& scenario, const SimulationSummary& summary);
+
 }  // namespace adit::sim

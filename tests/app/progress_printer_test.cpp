@@ -15,6 +15,8 @@ TEST(ProgressLine, ShowsBarPercentCountsRateAndEta) {
   s.unit = "scans";
   s.message = "odometry";
   s.elapsed_s = 10;
+  s.stage_elapsed_s = 10;
+  s.eta_s = 10;
   const std::string line = cli::formatProgressLine(s, 10);
   EXPECT_EQ(line, "[#####.....]  50% odometry 50/100 scans 5.0/s elapsed 0:10 ETA 0:10");
 }

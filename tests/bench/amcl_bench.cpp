@@ -14,6 +14,7 @@
 #include "engine/grid/scan_rays.hpp"
 #include "engine/io/bag_reader.hpp"
 #include "engine/io/grid_map_file.hpp"
+#include "engine/io/log_topics.hpp"
 #include "engine/io/trajectory_file.hpp"
 #include "tests/support/sample_logs.hpp"
 
@@ -38,7 +39,7 @@ const Fixture& fixture() {
     amcl::LaserParams lp;
     lp.max_beams = 180;
     amcl::BeamCounts counts;
-    io::LogStream s = log.stream(grid::laserTopicsOf(log, ""));
+    io::LogStream s = log.stream(io::chooseTopics(log, "", io::MessageKind::LaserScan, "sensor_msgs/LaserScan"));
     int taken = 0;
     while (auto r = s.next()) {
       if (r->index < 400) continue;  // well into the drive

@@ -13,6 +13,7 @@
 #include "engine/grid/pose_chain.hpp"
 #include "engine/grid/scan_rays.hpp"
 #include "engine/io/bag_reader.hpp"
+#include "engine/io/log_topics.hpp"
 #include "engine/io/trajectory_file.hpp"
 #include "tests/support/sample_logs.hpp"
 
@@ -29,7 +30,7 @@ const std::vector<PosedScan>& loopScans() {
   static const std::vector<PosedScan> scans = [] {
     const std::string dir = test::sampleLog("rp_loop_60s");
     const io::LogReader log(dir + "/log.bag");
-    const auto topics = grid::laserTopicsOf(log, "");
+    const auto topics = io::chooseTopics(log, "", io::MessageKind::LaserScan, "sensor_msgs/LaserScan");
     const grid::PoseChain chain(log, io::readTum(dir + "/truth_front_body.tum"), "front_body", topics, {});
     std::vector<PosedScan> out;
     io::LogStream s = log.stream(topics);

@@ -15,6 +15,7 @@
 #include <filesystem>
 
 #include "app/studio/main_window.hpp"
+#include "app/studio/project_tree.hpp"
 #include "app/studio/step_page.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -24,7 +25,6 @@
 #include "widgets/job_panel.hpp"
 #include "widgets/log_panel.hpp"
 #include "widgets/parameter_panel.hpp"
-#include "widgets/project_tree.hpp"
 
 using adit::project::RunStatus;
 using adit::studio::MainWindow;
@@ -95,8 +95,13 @@ class StudioE2eTest : public QObject {
     // A grid map from the log and a trajectory of the project, shown in the grid view.
     w.action("step:grid")->trigger();
     QVERIFY(w.stepPage()->step());
-    QCOMPARE(w.stepPage()->inputs().size(), 2);
-    QVERIFY2(w.stepPage()->inputs().at(1).endsWith(".tum"), qPrintable(w.stepPage()->inputs().join(",")));
+    QCOMPARE(w.stepPage()->inputs().size(), 3);  // log, trajectory, align-to (optional, empty)
+    // The SLAM run's loop-closed trajectory is offered first...
+    QVERIFY2(w.stepPage()->inputs().at(1).endsWith("0002-slam/optimised.tum"),
+             qPrintable(w.stepPage()->inputs().join(",")));
+    QVERIFY(w.stepPage()->inputs().at(2).isEmpty());
+    // ... but this 9 s log starts before the odometry does: map with the simulator's truth.
+    QVERIFY(w.stepPage()->setInput("trajectory", runFolder_ + "/truth_front_body.tum"));
     QTest::mouseClick(w.stepPage()->runButton(), Qt::LeftButton);
     QVERIFY(w.waitForJobs(kSimTimeoutMs));
     QCOMPARE(w.project()->runs().size(), std::size_t(3));

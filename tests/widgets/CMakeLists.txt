@@ -37,7 +37,7 @@ function(adit_qtest name)
   endif()
 endfunction()
 
-adit_qtest(ParameterPanel SOURCES parameter_panel_test.cpp DEPS adit_widgets
+adit_qtest(ParameterPanel SOURCES parameter_panel_test.cpp DEPS adit_widgets adit_project
   FUNCTIONS buildsOneEditorPerFieldWithUnitRangeAndHelp editsWriteIntoTheStructWithBeforeAndAfter
             valuesOutsideTheRangeOrNotNumbersAreNotWritten setValueChangesStructAndEditorWithoutAnEditSignal
             refreshShowsChangesMadeOutsideThePanel groupsCollapseAndTheFilterShowsMatchingFieldsOnly
@@ -46,7 +46,7 @@ adit_qtest(JobPanel SOURCES job_panel_test.cpp DEPS adit_widgets
   FUNCTIONS theRowFollowsTheJobsProgress theCancelButtonStopsTheWorkAtItsNextCheck aFailedJobShowsTheEnginesMessage
             anUnexpectedExceptionIsAnInternalErrorNotACrash etaComesFromTheStageRate clearFinishedRemovesOnlyFinishedJobs
             destroyingARunningJobCancelsAndWaitsForIt durationsPrintAsMinutesAndSeconds)
-adit_qtest(ProjectTree SOURCES project_tree_test.cpp DEPS adit_widgets
+adit_qtest(ProjectTree SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/project_tree_test.cpp DEPS adit_studio
   FUNCTIONS showsTheLogsRunsAndMapsOfAProjectFolder aMissingLogIsMarked activatingAnItemAsksToOpenItsFile
             refreshingAfterAChangeShowsIt)
 adit_qtest(GridMapView SOURCES grid_map_view_test.cpp DEPS adit_widgets

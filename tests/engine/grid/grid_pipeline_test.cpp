@@ -12,6 +12,7 @@
 #include "engine/grid/pose_chain.hpp"
 #include "engine/io/bag_reader.hpp"
 #include "engine/io/grid_map_file.hpp"
+#include "engine/io/log_topics.hpp"
 #include "engine/io/trajectory_file.hpp"
 #include "tests/support/sample_logs.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -34,12 +35,13 @@ grid::MapMetrics check(const std::string& mapYaml) {
 TEST(PoseChain, WithoutA3DLidarTheDefaultFrameIsStillTheFrontBodyOfTheImu) {
   const io::LogReader log(test::sampleLog("rp_kidnap") + "/log.bag");
   ASSERT_TRUE(log.topicsOfKind(io::MessageKind::PointCloud2).empty());
-  EXPECT_EQ(grid::defaultBaseFrame(log, grid::laserTopicsOf(log, "")), "front_body");
+  EXPECT_EQ(grid::defaultBaseFrame(log, io::chooseTopics(log, "", io::MessageKind::LaserScan, "sensor_msgs/LaserScan")),
+            "front_body");
 }
 
 TEST(PoseChain, RearLaserPoseFromTheFrontBodyTrajectoryMatchesTheRearBodyTruth) {
   const io::LogReader log(flatLog() + "/log.bag");
-  const auto topics = grid::laserTopicsOf(log, "");
+  const auto topics = io::chooseTopics(log, "", io::MessageKind::LaserScan, "sensor_msgs/LaserScan");
   EXPECT_EQ(grid::defaultBaseFrame(log, topics), "front_body");
   const grid::PoseChain chain(log, io::readTum(flatLog() + "/truth_front_body.tum"), "front_body", topics, {});
   ASSERT_TRUE(chain.usesJoint());
@@ -66,8 +68,8 @@ TEST(PoseChain, AJointThatIsNotAFrameOfTheTrajectoryBodyIsNamed) {
   grid::PoseChainParams p;
   p.joint_name = "hinge";
   try {
-    grid::PoseChain(log, io::readTum(flatLog() + "/truth_front_body.tum"), "front_body", grid::laserTopicsOf(log, ""),
-                    p);
+    grid::PoseChain(log, io::readTum(flatLog() + "/truth_front_body.tum"), "front_body",
+                    io::chooseTopics(log, "", io::MessageKind::LaserScan, "sensor_msgs/LaserScan"), p);
     FAIL();
   } catch (const core::Error& e) {
     EXPECT_NE(std::string(e.what()).find("'hinge'"), std::string::npos) << e.what();
@@ -77,8 +79,10 @@ TEST(PoseChain, AJointThatIsNotAFrameOfTheTrajectoryBodyIsNamed) {
 TEST(GridPipeline, TheTrueTrajectoryOnAFlatFloorGivesWallsWithinACell) {
   test::TempDir tmp;
   core::Progress progress;
-  const grid::GridSummary s = grid::runGrid({flatLog() + "/log.bag", flatLog() + "/truth_front_body.tum", ""},
-                                            grid::GridParams{}, tmp.path() + "/grid", progress);
+  const grid::GridInput in{flatLog() + "/log.bag", flatLog() + "/truth_front_body.tum", "", grid::GridParams{}};
+  const grid::GridResult r = grid::runGrid(in, progress);
+  grid::writeGridOutputs(r, in, tmp.path() + "/grid");
+  const grid::GridSummary& s = r.summary;
   EXPECT_EQ(s.scans_mapped, s.scans_total);
   EXPECT_GT(s.beams.non_finite, 0u);  // the simulator drops 0.2 % of the returns as NaN
   for (const char* f :
@@ -98,7 +102,10 @@ TEST(GridPipeline, ScanMatchingFromWheelOdometryAlignedToTheTruthMapsTheFlatLoop
   core::Progress progress;
   grid::GridParams p;
   p.method = "scan-matching";
-  const grid::GridSummary s = grid::runGrid({flatLog() + "/log.bag", "", flatLog()}, p, tmp.path() + "/sm", progress);
+  const grid::GridInput in{flatLog() + "/log.bag", "", flatLog(), p};
+  const grid::GridResult r = grid::runGrid(in, progress);
+  grid::writeGridOutputs(r, in, tmp.path() + "/sm");
+  const grid::GridSummary& s = r.summary;
   EXPECT_EQ(s.base_frame, "rear_body");
   EXPECT_LT(s.align_rmse, 0.3);
   const grid::MapMetrics m = check(tmp.path() + "/sm/map.yaml");
@@ -114,17 +121,16 @@ TEST(GridPipeline, ATrajectoryCoveringPartOfTheLogIsRefusedSayingHowMuchUnlessPa
   core::Progress progress;
   grid::GridParams p;
   try {
-    grid::runGrid({flatLog() + "/log.bag", tmp.path() + "/half.tum", ""}, p, tmp.path() + "/g", progress);
+    grid::runGrid({flatLog() + "/log.bag", tmp.path() + "/half.tum", "", p}, progress);
     FAIL();
   } catch (const core::Error& e) {
     EXPECT_EQ(e.file(), tmp.path() + "/half.tum");
     EXPECT_NE(std::string(e.what()).find("(50 %"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("--partial"), std::string::npos) << e.what();
   }
-  EXPECT_FALSE(std::filesystem::exists(tmp.path() + "/g"));
   p.chain.min_coverage = 0;
   const grid::GridSummary s =
-      grid::runGrid({flatLog() + "/log.bag", tmp.path() + "/half.tum", ""}, p, tmp.path() + "/g", progress);
+      grid::runGrid({flatLog() + "/log.bag", tmp.path() + "/half.tum", "", p}, progress).summary;
   EXPECT_NEAR(static_cast<double>(s.scans_mapped) / static_cast<double>(s.scans_total), 0.5, 0.02);
   EXPECT_GT(s.scans_uncovered, 0u);
 }
@@ -135,7 +141,7 @@ TEST(GridPipeline, ATrajectoryFrameMissingFromTheExtrinsicsIsNamed) {
   grid::GridParams p;
   p.chain.trajectory_frame = "base_link";
   try {
-    grid::runGrid({flatLog() + "/log.bag", flatLog() + "/truth_front_body.tum", ""}, p, tmp.path() + "/g", progress);
+    grid::runGrid({flatLog() + "/log.bag", flatLog() + "/truth_front_body.tum", "", p}, progress);
     FAIL();
   } catch (const core::Error& e) {
     EXPECT_NE(std::string(e.what()).find("'base_link'"), std::string::npos) << e.what();

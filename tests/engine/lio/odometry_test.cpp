@@ -90,23 +90,21 @@ void copyDrive(const std::string& out, std::optional<core::Duration> imuShift) {
 }  // namespace
 
 TEST(Slam, LidarInertialOdometryFollowsTheTruthWithinFewCentimetres) {
-  test::TempDir out;
   core::Progress p;
   lio::SlamParams params;
   params.loop_closure.enabled = false;
-  const lio::SlamSummary s = lio::runSlam(drive().log, params, out.path(), p);
-  EXPECT_GT(s.scans, 150u);
+  const lio::SlamResult s = lio::runSlam({drive().log, params}, p);
+  EXPECT_GT(s.scans.size(), 150u);
   EXPECT_LT(maxDrift(s.odometry, drive().truth), 0.15);  // about 40 m of driving
-  EXPECT_NEAR(s.length_m, drive().truth.length(), 0.3);
+  EXPECT_NEAR(s.odometry.length(), drive().truth.length(), 0.3);
 }
 
 TEST(Slam, LidarOnlyModeWorksWithoutAnImu) {
-  test::TempDir out;
   core::Progress p;
   lio::SlamParams params;
   params.odometry.use_imu = false;
   params.loop_closure.enabled = false;
-  const lio::SlamSummary s = lio::runSlam(drive().log, params, out.path(), p);
+  const lio::SlamResult s = lio::runSlam({drive().log, params}, p);
   EXPECT_LT(maxDrift(s.odometry, drive().truth), 0.25);
 }
 
@@ -115,7 +113,7 @@ TEST(Slam, AskingForTheImuOfALogWithoutOneIsAClearError) {
   copyDrive(dir.file("noimu.bag"), std::nullopt);  // the LiDAR only
   core::Progress p;
   try {
-    lio::runSlam(dir.file("noimu.bag"), lio::SlamParams{}, dir.file("out"), p);
+    lio::runSlam({dir.file("noimu.bag"), lio::SlamParams{}}, p);
     FAIL();
   } catch (const core::Error& e) {
     EXPECT_NE(std::string(e.what()).find("has no sensor_msgs/Imu topic"), std::string::npos) << e.what();
@@ -127,7 +125,7 @@ TEST(Slam, ImuAndLidarClocksThatDoNotOverlapAreAClearError) {
   copyDrive(dir.file("shifted.bag"), core::Duration::fromSeconds(3600));  // the IMU's clock an hour ahead
   core::Progress p;
   try {
-    lio::runSlam(dir.file("shifted.bag"), lio::SlamParams{}, dir.file("out"), p);
+    lio::runSlam({dir.file("shifted.bag"), lio::SlamParams{}}, p);
     FAIL();
   } catch (const core::Error& e) {
     EXPECT_NE(std::string(e.what()).find("do not overlap in time"), std::string::npos) << e.what();

@@ -35,7 +35,7 @@ TEST(Slam, TakeOffInAPlainRoadwayStartsNoDriftAlongIt) {
   const core::Trajectory truth = io::readTum(dir.file("sim/truth_base_link.tum"));
   lio::SlamParams params;
   params.loop_closure.enabled = false;
-  const lio::SlamSummary s = lio::runSlam(dir.file("sim/log.bag"), params, dir.file("slam"), p);
+  const lio::SlamResult s = lio::runSlam({dir.file("sim/log.bag"), params}, p);
   ASSERT_GT(s.odometry.size(), 100u);
   // Motion from the first pose, in the first pose's frame: the LIO's frame is levelled with
   // its own heading, the truth's is the roadway's.

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "engine/core/params.hpp"
-#include "engine/project/steps.hpp"
+#include "engine/project/step_registry.hpp"
 
 namespace fs = std::filesystem;
 

@@ -1,7 +1,8 @@
-#include "engine/project/steps.hpp"
+#include "engine/project/step_registry.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <thread>
@@ -80,9 +81,14 @@ TEST(Steps, AnUnchangedScenarioRunsWithItsOwnTextAndAnEditedOneWithTheEdits) {
   auto p = tinyParams();
   auto& sim = dynamic_cast<project::SimulateParams&>(*p);
   EXPECT_EQ(sim.resolved().text, core::readFile(kTiny));
+  // Another seed (`adit simulate --seed`) keeps the file's text.
   sim.scenario.seed = 9;
   EXPECT_EQ(sim.resolved().seed, 9);
+  EXPECT_EQ(sim.resolved().text, core::readFile(kTiny));
+  // Any other edit runs the edited parameters.
+  sim.scenario.sensors.lidar.columns = 64;
   EXPECT_NE(sim.resolved().source.find("as edited"), std::string::npos);
+  EXPECT_EQ(sim.resolved().sensors.lidar.columns, 64);
 }
 
 TEST(Steps, BadParameterYamlNamesTheKeyAndLeavesTheParametersUnchanged) {
@@ -104,13 +110,15 @@ TEST(Steps, RunningSimulateInAProjectRecordsTheRunAndItsOutputs) {
   core::Progress progress;
   const auto run = project::runStep(proj, project::stepNamed("simulate"), *tinyParams(), {}, progress);
   EXPECT_EQ(run.status, RunStatus::Succeeded) << run.error;
+  EXPECT_NE(run.summary.find("simulated tiny_lhd"), std::string::npos) << run.summary;
+  EXPECT_GT(run.duration_s, 0);
   EXPECT_TRUE(fs::exists(proj.outputFolder(run) + "/log.bag"));
   EXPECT_NE(run.params.find("name: tiny_lhd"), std::string::npos);
   EXPECT_EQ(proj.outputs(run).size(), 7u);  // bag, 2 tum, 2 pcd, map yaml, manifest
   ASSERT_EQ(proj.logs().size(), 1u);
   EXPECT_EQ(proj.logs()[0].path, "runs/0001-simulate/log.bag");
   EXPECT_DOUBLE_EQ(progress.snapshot().fraction, 1.0);
-  const auto reopened = project::Project::open(dir.file("proj"));
+  const auto reopened = project::Project::open(dir.file("proj"), project::Project::Access::ReadOnly);
   EXPECT_EQ(reopened.runs().at(0).status, RunStatus::Succeeded);
 }
 
@@ -134,11 +142,11 @@ TEST(Steps, ACancelRequestedMidwayFromAnotherThreadStopsTheRun) {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     progress.requestCancel();
   });
-  const auto outcome =
-      project::executeStep(project::stepNamed("simulate"), *tinyParams(), {}, dir.file("out"), progress);
+  const auto r = project::executeStep(project::stepNamed("simulate"), *tinyParams(), {}, dir.file("out"),
+                                      project::OutputMode::Plain, progress);
   done.store(true);
   canceller.join();
-  EXPECT_EQ(outcome.status, RunStatus::Cancelled);
+  EXPECT_EQ(r.outcome.kind, core::OutcomeKind::Cancelled);
   EXPECT_FALSE(fs::exists(dir.file("out")));
 }
 
@@ -148,20 +156,76 @@ TEST(Steps, AFailingRunReportsTheEnginesMessage) {
   auto& sim = dynamic_cast<project::SimulateParams&>(*p);
   sim.scenario.vehicle.mission.legs.at(0).waypoints = {{30, 200}};  // far outside the mine
   core::Progress progress;
-  const auto outcome = project::executeStep(project::stepNamed("simulate"), *p, {}, dir.file("out"), progress);
-  EXPECT_EQ(outcome.status, RunStatus::Failed);
-  EXPECT_NE(outcome.error.find("key 'vehicle.mission.legs[0]': the route leaves free space"), std::string::npos)
-      << outcome.error;
+  const auto r = project::executeStep(project::stepNamed("simulate"), *p, {}, dir.file("out"),
+                                      project::OutputMode::Plain, progress);
+  EXPECT_EQ(r.outcome.kind, core::OutcomeKind::Failed);
+  EXPECT_NE(r.outcome.message.find("key 'vehicle.mission.legs[0]': the route leaves free space"), std::string::npos)
+      << r.outcome.message;
   EXPECT_FALSE(fs::exists(dir.file("out")));
 }
 
-TEST(Steps, AStepGivenTheWrongNumberOfInputsFailsWithAMessage) {
+TEST(Steps, AStepGivenAnUnknownOrMissingInputFailsWithAMessage) {
   test::TempDir dir;
   core::Progress progress;
-  const auto outcome =
-      project::executeStep(project::stepNamed("simulate"), *tinyParams(), {"/x.bag"}, dir.file("out"), progress);
-  EXPECT_EQ(outcome.status, RunStatus::Failed);
-  EXPECT_NE(outcome.error.find("needs 0 input(s), got 1"), std::string::npos) << outcome.error;
+  const auto unknown =
+      project::executeStep(project::stepNamed("simulate"), *tinyParams(), project::StepInputs({{"log", "/x.bag"}}),
+                           dir.file("out"), project::OutputMode::Plain, progress);
+  EXPECT_EQ(unknown.outcome.kind, core::OutcomeKind::Failed);
+  EXPECT_NE(unknown.outcome.message.find("input 'log': step simulate has no such input"), std::string::npos)
+      << unknown.outcome.message;
+  const project::Step& slam = project::stepNamed("slam");
+  const auto missing =
+      project::executeStep(slam, *slam.makeParams(), {}, dir.file("out"), project::OutputMode::Plain, progress);
+  EXPECT_NE(missing.outcome.message.find("input 'log': step slam needs it"), std::string::npos)
+      << missing.outcome.message;
+  const auto absent = project::executeStep(slam, *slam.makeParams(), project::StepInputs({{"log", dir.file("no.bag")}}),
+                                           dir.file("out"), project::OutputMode::Plain, progress);
+  EXPECT_NE(absent.outcome.message.find("no.bag: input 'log': no such file or folder"), std::string::npos)
+      << absent.outcome.message;
+}
+
+TEST(Steps, TheRegistryListsEveryEngineStepWithItsInputsAndOutputs) {
+  std::vector<std::string> names;
+  for (const project::Step& s : project::steps()) {
+    names.push_back(s.name);
+    EXPECT_FALSE(s.title.empty()) << s.name;
+    EXPECT_FALSE(s.outputs.empty()) << s.name;
+    EXPECT_TRUE(s.makeParams && s.run) << s.name;
+    for (const project::ParamOption& o : s.options) EXPECT_EQ(o.flag.rfind("--", 0), 0u) << s.name << " " << o.flag;
+  }
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"simulate", "slam", "correct", "grid", "mapcheck", "localize", "merge", "eval"}));
+  const project::Step& correct = project::stepNamed("correct");
+  ASSERT_NE(correct.input("initial-pose"), nullptr);
+  EXPECT_FALSE(correct.input("initial-pose")->isFile());
+  EXPECT_EQ(correct.input("initial-pose")->format, "x,y,z,yaw_deg");
+  EXPECT_TRUE(correct.input("map")->required);
+}
+
+TEST(Steps, OneParameterIsSetFromTextAndABadValueNamesTheKey) {
+  const project::Step& slam = project::stepNamed("slam");
+  auto p = slam.makeParams();
+  project::setParam(*p, "odometry.use_imu", "false", "--set");
+  project::setParam(*p, "loop_closure.keyframe_distance", "2.5", "--set");
+  EXPECT_NE(p->toYaml().find("use_imu: false"), std::string::npos);
+  EXPECT_NE(p->toYaml().find("keyframe_distance: 2.5"), std::string::npos);
+  const std::string before = p->toYaml();
+  try {
+    project::setParam(*p, "odometry.nope", "1", "--set odometry.nope");
+    FAIL();
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("nope"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(p->toYaml(), before);
+  // A CLI option: --rate scan is rate_hz 0, a rate below 0 is refused with a sentence.
+  const project::Step& correct = project::stepNamed("correct");
+  auto c = correct.makeParams();
+  const auto rate = std::find_if(correct.options.begin(), correct.options.end(),
+                                 [](const project::ParamOption& o) { return o.flag == "--rate"; });
+  ASSERT_NE(rate, correct.options.end());
+  project::applyOption(*c, *rate, "scan");
+  EXPECT_NE(c->toYaml().find("rate_hz: 0"), std::string::npos);
+  EXPECT_THROW(project::applyOption(*c, *rate, "-1"), std::invalid_argument);
 }
 
 TEST(Steps, SlamRunsOnTheLogOfASimulateRunInTheSameProject) {
@@ -172,13 +236,18 @@ TEST(Steps, SlamRunsOnTheLogOfASimulateRunInTheSameProject) {
   ASSERT_EQ(sim.status, RunStatus::Succeeded) << sim.error;
   const project::Step& slam = project::stepNamed("slam");
   ASSERT_EQ(slam.inputs.size(), 1u);
-  EXPECT_EQ(slam.inputs[0].kind, project::ArtifactKind::Log);
+  EXPECT_EQ(slam.inputs[0].kinds, std::vector<project::ArtifactKind>{project::ArtifactKind::Log});
   auto params = slam.makeParams();
   FieldCounter c;
   params->visit(c);
   EXPECT_GE(c.groups, 2);  // odometry, loop_closure
-  const auto run = project::runStep(proj, slam, *params, {proj.outputFolder(sim) + "/log.bag"}, progress);
+  const auto run = project::runStep(proj, slam, *params,
+                                    project::StepInputs({{"log", proj.outputFolder(sim) + "/log.bag"}}), progress);
   EXPECT_EQ(run.status, RunStatus::Succeeded) << run.error;
   EXPECT_TRUE(fs::exists(proj.outputFolder(run) + "/optimised.tum"));
   EXPECT_TRUE(fs::exists(proj.outputFolder(run) + "/map.pcd"));
+  // The 3D map is the first version of a map of its own.
+  ASSERT_NE(proj.map("slam-0002"), nullptr);
+  EXPECT_EQ(proj.map("slam-0002")->kind, project::ArtifactKind::Cloud);
+  EXPECT_EQ(run.inputs.at(0).sha256, proj.logs().at(0).sha256);
 }

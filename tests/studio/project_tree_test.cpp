@@ -1,5 +1,5 @@
 // ProjectTree: the tree shows a project folder's logs, runs and maps as project.json has them.
-#include "widgets/project_tree.hpp"
+#include "app/studio/project_tree.hpp"
 
 #include <QSignalSpy>
 #include <QtTest>
@@ -10,7 +10,7 @@
 
 using adit::project::Project;
 using adit::project::RunStatus;
-using adit::widgets::ProjectTree;
+using adit::studio::ProjectTree;
 
 namespace {
 
@@ -20,22 +20,28 @@ QStringList childTexts(QTreeWidgetItem* item) {
   return out;
 }
 
-// A project with one outside log, one succeeded run with outputs and one failed run.
+// A project with one outside log, one succeeded run with outputs, one failed run and a grid
+// run whose map is the first version of map "zone".
 Project makeProject(const adit::test::TempDir& dir) {
   Project p = Project::create(dir.file("proj"), "Level 3");
   adit::test::writeText(dir.file("drive.bag"), "x");
   p.addLog(dir.file("drive.bag"));
-  const auto ok = p.beginRun("simulate", "name: a\n", {});
+  const auto ok = p.beginRun("simulate", "name: a\n", {}, {});
   const std::string out = p.outputFolder(ok);
   std::filesystem::create_directories(out);
   for (const char* f : {"log.bag", "truth_front_body.tum", "world_truth.pcd", "truth_map.pgm"})
     adit::test::writeText(out + "/" + f, "x");
   adit::test::writeText(out + "/truth_map.yaml", "image: truth_map.pgm\n");
   p.finishRun(ok.id, {});
-  const auto bad = p.beginRun("simulate", "name: b\n", {});
-  p.finishRun(bad.id, {RunStatus::Failed, "b.yaml: line 3: key 'seed': expected an integer"});
+  const auto bad = p.beginRun("simulate", "name: b\n", {}, {});
+  p.finishRun(bad.id, {RunStatus::Failed, "b.yaml: line 3: key 'seed': expected an integer", "", 0, ""});
+  const auto grid = p.beginRun("grid", "{}\n", {{"log", out + "/log.bag"}}, {"log"});
+  std::filesystem::create_directories(p.outputFolder(grid));
+  adit::test::writeText(p.outputFolder(grid) + "/map.pgm", "x");
+  adit::test::writeText(p.outputFolder(grid) + "/map.yaml", "image: map.pgm\n");
+  p.finishRun(grid.id, {}, "zone");
   p.save();
-  return Project::open(dir.file("proj"));
+  return p;
 }
 
 }  // namespace
@@ -51,14 +57,17 @@ class ProjectTreeTest : public QObject {
     QCOMPARE(tree.topLevelItemCount(), 3);
     QCOMPARE(tree.section("logs")->text(0), QString("Logs (2)"));
     QCOMPARE(childTexts(tree.section("logs")), (QStringList{"drive.bag", "log.bag"}));
-    QCOMPARE(tree.section("runs")->text(0), QString("Runs (2)"));
+    QCOMPARE(tree.section("runs")->text(0), QString("Runs (3)"));
     // Newest run first, with its status; a succeeded run lists what it wrote.
-    QCOMPARE(childTexts(tree.section("runs")), (QStringList{"0002 simulate — failed", "0001 simulate — succeeded"}));
-    QTreeWidgetItem* ok = tree.section("runs")->child(1);
+    QCOMPARE(childTexts(tree.section("runs")),
+             (QStringList{"0003 grid — succeeded", "0002 simulate — failed", "0001 simulate — succeeded"}));
+    QTreeWidgetItem* ok = tree.section("runs")->child(2);
     QCOMPARE(childTexts(ok), (QStringList{"log.bag", "truth_front_body.tum", "truth_map.yaml", "world_truth.pcd"}));
     QCOMPARE(ok->child(2)->data(0, ProjectTree::KindRole).toString(), QString("grid_map"));
-    QVERIFY(tree.section("runs")->child(0)->toolTip(0).contains("key 'seed': expected an integer"));
-    QCOMPARE(childTexts(tree.section("maps")), (QStringList{"truth_map.yaml (run 0001)"}));
+    QVERIFY(tree.section("runs")->child(1)->toolTip(0).contains("key 'seed': expected an integer"));
+    // The map versions, newest first, each with the operation and the run that made it.
+    QCOMPARE(childTexts(tree.section("maps")), (QStringList{"zone"}));
+    QCOMPARE(childTexts(tree.section("maps")->child(0)), (QStringList{"v0001 mapping (run 0003) — current"}));
   }
 
   void aMissingLogIsMarked() {
@@ -76,10 +85,10 @@ class ProjectTreeTest : public QObject {
     ProjectTree tree;
     tree.setProject(&p);
     QSignalSpy open(&tree, &ProjectTree::openRequested);
-    QTreeWidgetItem* map = tree.section("maps")->child(0);
+    QTreeWidgetItem* map = tree.section("maps")->child(0)->child(0);
     emit tree.itemActivated(map, 0);
     QCOMPARE(open.count(), 1);
-    QCOMPARE(open[0][0].toString(), QString::fromStdString(p.folder()) + "/runs/0001-simulate/truth_map.yaml");
+    QCOMPARE(open[0][0].toString(), QString::fromStdString(p.folder()) + "/runs/0003-grid/map.yaml");
     QCOMPARE(open[0][1].toString(), QString("grid_map"));
     emit tree.itemActivated(tree.section("logs"), 0);  // sections open nothing
     QCOMPARE(open.count(), 1);
@@ -91,10 +100,10 @@ class ProjectTreeTest : public QObject {
     ProjectTree tree;
     tree.setProject(&p);
     tree.section("runs")->setExpanded(false);
-    p.beginRun("simulate", "", {});
+    p.beginRun("simulate", "", {}, {});
     tree.refresh();
-    QCOMPARE(tree.section("runs")->text(0), QString("Runs (3)"));
-    QCOMPARE(tree.section("runs")->child(0)->text(0), QString("0003 simulate — running"));
+    QCOMPARE(tree.section("runs")->text(0), QString("Runs (4)"));
+    QCOMPARE(tree.section("runs")->child(0)->text(0), QString("0004 simulate — running"));
     QVERIFY(!tree.section("runs")->isExpanded());  // the user's folding is kept
     tree.setProject(nullptr);
     QCOMPARE(tree.topLevelItemCount(), 0);

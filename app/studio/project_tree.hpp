@@ -1,7 +1,7 @@
 #pragma once
 // ProjectTree: what a commissioning project holds, as a tree: its logs, its runs (status,
-// step and start time, with the files each run wrote) and the grid maps among those
-// outputs. It shows a project::Project and never changes it: opening, removing and
+// step and start time, with the files each run wrote) and its maps with their versions
+// (newest first: operation, run, parent). It shows a project::Project and never changes it: opening, removing and
 // re-running are requests the main window carries out. Missing log files are marked.
 
 #include <QTreeWidget>
@@ -10,7 +10,7 @@ namespace adit::project {
 class Project;
 }
 
-namespace adit::widgets {
+namespace adit::studio {
 
 class ProjectTree : public QTreeWidget {
   Q_OBJECT
@@ -40,4 +40,4 @@ class ProjectTree : public QTreeWidget {
   const project::Project* project_ = nullptr;
 };
 
-}  // namespace adit::widgets
+}  // namespace adit::studio

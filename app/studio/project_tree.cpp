@@ -1,4 +1,4 @@
-#include "widgets/project_tree.hpp"
+#include "app/studio/project_tree.hpp"
 
 #include <QApplication>
 #include <QClipboard>
@@ -11,8 +11,10 @@
 #include "engine/project/project.hpp"
 #include "widgets/icons.hpp"
 
-namespace adit::widgets {
+namespace adit::studio {
 namespace {
+
+using widgets::icon;
 
 QString q(const std::string& s) { return QString::fromStdString(s); }
 
@@ -100,7 +102,6 @@ void ProjectTree::refresh() {
   for (const auto& l : project_->logs()) fileItem(logs, q(project_->absolutePath(l.path)), "log", {});
 
   auto* runs = makeSection("runs", tr("Runs (%1)").arg(project_->runs().size()), "run-ok");
-  QList<QPair<QString, QString>> maps;  // path, run id
   for (auto it = project_->runs().rbegin(); it != project_->runs().rend(); ++it) {
     const project::RunRecord& r = *it;
     const QString id = q(r.id);
@@ -113,16 +114,25 @@ void ProjectTree::refresh() {
     if (!r.finished.empty()) tip += tr("\nfinished %1").arg(q(r.finished));
     if (!r.error.empty()) tip += "\n" + q(r.error);
     item->setToolTip(0, tip);
-    for (const auto& a : project_->outputs(r)) {
-      const QString kind = q(toString(a.kind));
-      fileItem(item, q(a.path), kind, id);
-      if (a.kind == project::ArtifactKind::GridMap) maps.push_back({q(a.path), id});
-    }
+    for (const auto& a : project_->outputs(r)) fileItem(item, q(a.path), q(toString(a.kind)), id);
   }
-  auto* mapSection = makeSection("maps", tr("Grid maps (%1)").arg(maps.size()), "grid");
-  for (const auto& [path, id] : maps) {
-    auto* item = fileItem(mapSection, path, "grid_map", id);
-    item->setText(0, tr("%1 (run %2)").arg(item->text(0), id));
+  // Every map with its versions, newest first: what a merge, a restore or a remap made.
+  auto* mapSection = makeSection("maps", tr("Maps (%1)").arg(project_->maps().size()), "grid");
+  for (const project::MapRecord& m : project_->maps()) {
+    const QString kind = q(toString(m.kind));
+    auto* mapItem = new QTreeWidgetItem(mapSection, {q(m.id)});
+    mapItem->setData(0, PathRole, q(project_->absolutePath(m.current().path)));
+    mapItem->setData(0, KindRole, kind);
+    mapItem->setIcon(0, iconOfKind(kind));
+    mapItem->setToolTip(0, tr("%1 versions; current %2").arg(m.versions.size()).arg(q(m.current().id)));
+    for (auto v = m.versions.rbegin(); v != m.versions.rend(); ++v) {
+      auto* item = fileItem(mapItem, q(project_->absolutePath(v->path)), kind, q(v->run));
+      QString text = q(v->id) + " " + q(v->operation);
+      if (!v->run.empty()) text += tr(" (run %1)").arg(q(v->run));
+      if (!v->parent.empty()) text += tr(" of %1").arg(q(v->parent));
+      if (&*v == &m.current()) text += tr(" — current");
+      item->setText(0, text);
+    }
   }
   for (int i = 0; i < topLevelItemCount(); ++i)
     topLevelItem(i)->setExpanded(!collapsed.contains(topLevelItem(i)->data(0, PathRole).toString()));
@@ -151,4 +161,4 @@ void ProjectTree::contextMenu(const QPoint& pos) {
   menu.exec(viewport()->mapToGlobal(pos));
 }
 
-}  // namespace adit::widgets
+}  // namespace adit::studio

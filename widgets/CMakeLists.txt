@@ -1,6 +1,7 @@
 # widgets/: the Qt + VTK widgets of adit-studio (one library). They show engine artifacts;
-# the engine stays Qt-free. They see engine/core and the io readers only: what needs the
-# project or the step registry (project tree, step page) lives in app/studio.
+# the engine stays Qt-free. They see engine/core only: reading files (app/studio/documents)
+# and what needs the project or the step registry (project tree, step page) live in
+# app/studio.
 include(AditGui)
 
 adit_library(adit_widgets
@@ -11,6 +12,6 @@ adit_library(adit_widgets
     ${PROJECT_SOURCE_DIR}/resources/adit.qrc
   DEPS adit_core Qt5::Widgets Qt5::OpenGL
        VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingAnnotation
-       VTK::InteractionStyle VTK::GUISupportQt VTK::FiltersSources
-  PRIVATE_DEPS adit_io_pcl)
+       VTK::InteractionStyle VTK::GUISupportQt VTK::FiltersSources VTK::RenderingFreeType
+  )
 vtk_module_autoinit(TARGETS adit_widgets MODULES ${ADIT_VTK_AUTOINIT_MODULES})

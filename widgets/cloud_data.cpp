@@ -10,7 +10,6 @@
 #include <filesystem>
 #include <numeric>
 
-#include "engine/io/point_cloud_file.hpp"
 #include "widgets/cloud_lod.hpp"
 
 namespace adit::widgets {
@@ -119,17 +118,6 @@ std::shared_ptr<CloudData> makeCloudData(core::PointCloud cloud, const std::stri
         },
         withIntensity);
   }
-  return d;
-}
-
-std::shared_ptr<CloudData> loadCloudData(const std::string& path, core::Progress& progress,
-                                         const CloudDataOptions& options) {
-  progress.begin("reading " + std::filesystem::path(path).filename().string());
-  std::size_t dropped = 0;
-  core::PointCloud cloud = io::readPointCloud(path, &dropped);
-  progress.throwIfCancelled();
-  auto d = makeCloudData(std::move(cloud), std::filesystem::path(path).filename().string(), progress, options);
-  d->dropped_non_finite = dropped;
   return d;
 }
 

@@ -38,8 +38,5 @@ struct CloudDataOptions {
 /// Point arrays "height" and "intensity" (when present), one poly-vertex cell.
 std::shared_ptr<CloudData> makeCloudData(core::PointCloud cloud, const std::string& name, core::Progress& progress,
                                          const CloudDataOptions& options = {});
-/// readPointCloud (engine/io, PCD / PLY) + makeCloudData. Throws core::Error from the reader.
-std::shared_ptr<CloudData> loadCloudData(const std::string& path, core::Progress& progress,
-                                         const CloudDataOptions& options = {});
 
 }  // namespace adit::widgets

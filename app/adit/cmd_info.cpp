@@ -1,7 +1,7 @@
 // `adit info LOG`: what is in a ROS1 bag and what Adit recognises on each topic, like
 // `rosbag info` plus a line per topic saying how Adit will use it.
+#include <fmt/format.h>
 #include <CLI/CLI.hpp>
-#include <cstdio>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -21,9 +21,7 @@ std::string humanSize(std::uint64_t bytes) {
     v /= 1024.0;
     ++u;
   }
-  char buf[32];
-  std::snprintf(buf, sizeof buf, u == 0 ? "%.0f %s" : "%.1f %s", v, units[u]);
-  return buf;
+  return u == 0 ? fmt::format("{:.0f} {}", v, units[u]) : fmt::format("{:.1f} {}", v, units[u]);
 }
 
 void printText(const io::LogReader& log, std::ostream& out) {
@@ -42,8 +40,7 @@ void printText(const io::LogReader& log, std::ostream& out) {
     typeWidth = std::max(typeWidth, t.type.size());
   }
   for (const auto& t : log.topics()) {
-    char rate[32];
-    std::snprintf(rate, sizeof rate, "%8.2f Hz", t.rate_hz);
+    const std::string rate = fmt::format("{:8.2f} Hz", t.rate_hz);
     out << "  " << std::left << std::setw(static_cast<int>(nameWidth)) << t.name << "  "
         << std::setw(static_cast<int>(typeWidth)) << t.type << std::right << std::setw(9) << t.count << " msgs " << rate
         << std::setw(10) << std::setprecision(2) << (t.last - t.first).seconds() << " s\n";

@@ -33,7 +33,7 @@ void addCommonOptions(CLI::App& cmd, const project::Step* step, StepRequest& r) 
   if (!step || step->params_positional.empty())
     cmd.add_option("--params", r.params_file, "Parameter YAML (see --print-params)")->check(CLI::ExistingFile);
   cmd.add_option("--set", r.sets, "Set one parameter, KEY=VALUE (dots for groups, e.g. odometry.use_imu=false)")
-      ->expected(1);  // one per --set: repeat it, and a positional after it stays positional
+      ->allow_extra_args(false);  // one per --set: repeat it, and a positional after it stays positional
   cmd.add_flag("--print-params", r.print_params, "Print the parameters as they would run, as YAML, and exit");
 }
 
@@ -170,7 +170,7 @@ void addRunCommand(CLI::App& app, Streams io) {
   auto list = std::make_shared<bool>(false);
   cmd->add_option("STEP", *name, "Step name (see --list)");
   cmd->add_option("--input", r->input_pairs, "An input, NAME=VALUE (a file, a folder or a value such as a pose)")
-      ->expected(1);
+      ->allow_extra_args(false);
   cmd->add_flag("--list", *list, "List the steps with their inputs and exit");
   addCommonOptions(*cmd, nullptr, *r);
   cmd->callback([r, name, list, io] {

@@ -9,6 +9,7 @@
 
 #include "engine/core/error.hpp"
 #include "engine/io/log_topics.hpp"
+#include "engine/io/point_cloud_file.hpp"
 
 namespace adit::studio {
 
@@ -44,6 +45,18 @@ LogContents readLog(const std::string& path, core::Progress& progress) {
     c.trajectories.push_back(std::move(t));
   }
   return c;
+}
+
+std::shared_ptr<widgets::CloudData> loadCloudData(const std::string& path, core::Progress& progress,
+                                                  const widgets::CloudDataOptions& options) {
+  progress.begin("reading " + QFileInfo(QString::fromStdString(path)).fileName().toStdString());
+  std::size_t dropped = 0;
+  core::PointCloud cloud = io::readPointCloud(path, &dropped);
+  progress.throwIfCancelled();
+  auto d = widgets::makeCloudData(std::move(cloud), QFileInfo(QString::fromStdString(path)).fileName().toStdString(),
+                                  progress, options);
+  d->dropped_non_finite = dropped;
+  return d;
 }
 
 Kind trajectoryKindOf(const QString& fileName) {

@@ -10,6 +10,7 @@
 #include "engine/core/progress.hpp"
 #include "engine/core/trajectory.hpp"
 #include "engine/io/bag_reader.hpp"
+#include "widgets/cloud_data.hpp"
 #include "widgets/cloud_view.hpp"
 
 namespace adit::studio {
@@ -34,6 +35,10 @@ struct LogContents {
 /// Opens the bag and reads every Odometry topic as a trajectory ("/ground_truth/..." as
 /// ground truth, others as odometry). Reports progress per record; honours cancel.
 LogContents readLog(const std::string& path, core::Progress& progress);
+
+/// A PCD / PLY file (engine/io) as a CloudData for the 3D view. Throws core::Error from the reader.
+std::shared_ptr<widgets::CloudData> loadCloudData(const std::string& path, core::Progress& progress,
+                                                  const widgets::CloudDataOptions& options = {});
 
 /// The kind a trajectory file's name suggests: truth/gt -> ground truth, odom -> odometry,
 /// slam/optim/lio -> optimised, correct -> corrected.

@@ -59,9 +59,8 @@ bool MainWindow::openPath(const QString& input) {
 void MainWindow::openCloud(const QString& path, bool visible) {
   auto result = std::make_shared<std::shared_ptr<widgets::CloudData>>();
   const std::string p = path.toStdString();
-  widgets::Job* job = jobs_->run(tr("Load %1").arg(QFileInfo(path).fileName()), [result, p](core::Progress& progress) {
-    *result = widgets::loadCloudData(p, progress);
-  });
+  widgets::Job* job = jobs_->run(tr("Load %1").arg(QFileInfo(path).fileName()),
+                                 [result, p](core::Progress& progress) { *result = loadCloudData(p, progress); });
   connect(job, &widgets::Job::finished, this, [this, job, result, path, visible](widgets::Job::State s) {
     if (s == widgets::Job::State::Failed) return reportError(tr("Open cloud"), job->error());
     if (s != widgets::Job::State::Succeeded) return info(tr("loading %1 cancelled").arg(path));

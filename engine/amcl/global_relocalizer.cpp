@@ -6,6 +6,7 @@
 
 #include "engine/amcl/amcl_params.hpp"
 #include "engine/amcl/likelihood_field.hpp"
+#include "engine/core/angles.hpp"
 
 namespace adit::amcl {
 namespace {
@@ -125,7 +126,7 @@ std::vector<Candidate> GlobalRelocalizer::search(const std::vector<Eigen::Vector
         if (n.score >= p_.min_score) stack.push_back(n);
       }
   std::sort(stack.begin(), stack.end(), [](const Node& a, const Node& b) { return a.score < b.score; });
-  const double minSep = 1.0, minSepYaw = 15 * M_PI / 180;
+  const double minSep = 1.0, minSepYaw = core::deg2rad(15);
   auto threshold = [&]() {
     return out.size() < static_cast<std::size_t>(p_.candidates) ? p_.min_score : out.back().score;
   };

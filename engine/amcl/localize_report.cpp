@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "engine/core/angles.hpp"
+#include "engine/core/markdown_table.hpp"
 #include "engine/core/report_header.hpp"
 
 namespace adit::amcl {
@@ -80,29 +81,36 @@ std::string localizeMarkdown(const LocalizeResult& r) {
   if (!s.warning.empty()) m << "\n**Warning:** " << s.warning << "\n";
   if (r.accuracy.available) {
     const LocalizeAccuracy& a = r.accuracy;
-    m << "\n## Accuracy against `" << a.truth << "`\n\n| poses | position RMSE | p95 | max | heading RMSE | "
-      << "while localized: position / heading RMSE | longest error > " << num(a.lost_threshold, 1)
-      << " m |\n|---|---|---|---|---|---|---|\n";
-    m << "| " << a.poses << " | " << num(a.position_rmse, 4) << " m | " << num(a.position_p95, 4) << " m | "
-      << num(a.position_max, 3) << " m | " << num(a.heading_rmse_deg, 3) << " deg | "
-      << num(a.tracking_position_rmse, 4) << " m / " << num(a.tracking_heading_rmse_deg, 3) << " deg | "
-      << num(a.longest_episode, 2) << " s |\n";
+    core::MarkdownTable t({{"poses"},
+                           {"position RMSE"},
+                           {"p95"},
+                           {"max"},
+                           {"heading RMSE"},
+                           {"while localized: position / heading RMSE"},
+                           {"longest error > " + num(a.lost_threshold, 1) + " m"}});
+    t.row({std::to_string(a.poses), num(a.position_rmse, 4) + " m", num(a.position_p95, 4) + " m",
+           num(a.position_max, 3) + " m", num(a.heading_rmse_deg, 3) + " deg",
+           num(a.tracking_position_rmse, 4) + " m / " + num(a.tracking_heading_rmse_deg, 3) + " deg",
+           num(a.longest_episode, 2) + " s"});
+    m << "\n## Accuracy against `" << a.truth << "`\n\n" << t.str();
   }
   m << "\n## Events\n\n";
   if (r.events.empty())
     m << "none\n";
   else {
-    m << "| t [s] | event | reason |\n|---|---|---|\n";
-    for (const auto& e : r.events)
-      m << "| " << num((e.stamp - r.log_start).seconds(), 2) << " | " << e.kind << " | " << e.reason << " |\n";
+    core::MarkdownTable t({{"t [s]"}, {"event"}, {"reason"}});
+    for (const auto& e : r.events) t.row({num((e.stamp - r.log_start).seconds(), 2), e.kind, e.reason});
+    m << t.str();
   }
   for (const auto& h : r.histograms) {
-    m << "\n## " << h.quantity << " [" << h.unit << "] (seconds per bin)\n\n| bin | s |\n|---|---|\n";
+    core::MarkdownTable t({{"bin"}, {"s"}});
     for (std::size_t i = 0; i < h.seconds.size(); ++i)
       if (h.seconds[i] > 0)
-        m << "| " << num(h.lo + h.width * static_cast<double>(i), 2) << " - "
-          << num(h.lo + h.width * static_cast<double>(i + 1), 2) << " | " << num(h.seconds[i], 1) << " |\n";
-    if (h.above > 0) m << "| above | " << num(h.above, 1) << " |\n";
+        t.row({num(h.lo + h.width * static_cast<double>(i), 2) + " - " +
+                   num(h.lo + h.width * static_cast<double>(i + 1), 2),
+               num(h.seconds[i], 1)});
+    if (h.above > 0) t.row({"above", num(h.above, 1)});
+    m << "\n## " << h.quantity << " [" << h.unit << "] (seconds per bin)\n\n" << t.str();
   }
   return m.str();
 }

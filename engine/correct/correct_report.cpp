@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "engine/core/atomic_file.hpp"
+#include "engine/core/markdown_table.hpp"
 #include "engine/core/report_header.hpp"
 #include "engine/eval/evaluation.hpp"
 #include "engine/eval/marker_file.hpp"
@@ -68,41 +69,47 @@ void writeAccuracy(const std::string& dir, const MarkerAccuracy& a) {
   j["truth"] = a.truth_name;
   const auto err = [](const TrajectoryError& e) { return Json{{"rmse_m", e.rmse}, {"max_m", e.max}}; };
   j["position_error"] = {{"odometry", err(a.odometry)}, {"live", err(a.live)}, {"corrected", err(a.corrected)}};
+  const auto f3 = [](double v) { return fmt::format("{:.3f}", v); };
+  const auto s3 = [](double v) { return fmt::format("{:+.3f}", v); };
+  core::MarkdownTable errors({{"trajectory"}, {"RMSE [m]"}, {"max [m]"}});
+  errors.row({"odometry only (initial alignment)", f3(a.odometry.rmse), f3(a.odometry.max)})
+      .row({"live output", f3(a.live.rmse), f3(a.live.max)})
+      .row({"corrected (re-composed)", f3(a.corrected.rmse), f3(a.corrected.max)});
   std::ostringstream md;
   md << "# Prior-map correction against the ground truth\n\nTruth `" << a.truth_name
      << "`. Position errors in the map frame, nothing fitted.\n\n"
-     << "| trajectory | RMSE [m] | max [m] |\n|---|---|---|\n"
-     << "| odometry only (initial alignment) | " << fmt::format("{:.3f}", a.odometry.rmse) << " | "
-     << fmt::format("{:.3f}", a.odometry.max) << " |\n| live output | " << fmt::format("{:.3f}", a.live.rmse) << " | "
-     << fmt::format("{:.3f}", a.live.max) << " |\n| corrected (re-composed) | "
-     << fmt::format("{:.3f}", a.corrected.rmse) << " | " << fmt::format("{:.3f}", a.corrected.max) << " |\n";
+     << errors.str();
   if (a.odometry_markers && a.corrected_markers) {
     const eval::MarkerTable &o = *a.odometry_markers, &c = *a.corrected_markers;
     j["markers"] = {
         {"file", a.markers_name}, {"takeoff", o.takeoff_id}, {"odometry", rowsJson(o)}, {"corrected", rowsJson(c)}};
-    md << "\n## Table 1: error at each marker, take-off at " << o.takeoff_id << "\n\n"
-       << "| marker | from take-off [m] | odometry: along | lateral | vertical | 3D [m] | corrected: along | lateral | "
-          "vertical | 3D [m] |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    core::MarkdownTable table1({{"marker"},
+                                {"from take-off [m]"},
+                                {"odometry: along"},
+                                {"lateral"},
+                                {"vertical"},
+                                {"3D [m]"},
+                                {"corrected: along"},
+                                {"lateral"},
+                                {"vertical"},
+                                {"3D [m]"}});
+    core::MarkdownTable table2(
+        {{"marker"}, {"true x"}, {"y"}, {"z"}, {"odometry x"}, {"y"}, {"z"}, {"corrected x"}, {"y"}, {"z"}});
     for (std::size_t i = 0; i < o.rows.size() && i < c.rows.size(); ++i) {
       const eval::MarkerRow &ro = o.rows[i], &rc = c.rows[i];
       if (!ro.reached || !ro.estimated || !rc.estimated) continue;
-      md << "| " << ro.id << " | " << fmt::format("{:.0f}", ro.from_takeoff_m);
+      std::vector<std::string> r1 = {ro.id, fmt::format("{:.0f}", ro.from_takeoff_m)};
       for (const eval::MarkerRow* r : {&ro, &rc})
-        md << " | " << fmt::format("{:+.3f}", r->along) << " | " << fmt::format("{:+.3f}", r->lateral) << " | "
-           << fmt::format("{:+.3f}", r->vertical) << " | " << fmt::format("{:.3f}", r->norm);
-      md << " |\n";
-    }
-    md << "\n## Table 2: marker coordinates [m]\n\n"
-       << "| marker | true x | y | z | odometry x | y | z | corrected x | y | z "
-          "|\n|---|---|---|---|---|---|---|---|---|---|\n";
-    for (std::size_t i = 0; i < o.rows.size() && i < c.rows.size(); ++i) {
-      const eval::MarkerRow &ro = o.rows[i], &rc = c.rows[i];
-      if (!ro.reached || !ro.estimated || !rc.estimated) continue;
-      md << "| " << ro.id;
+        for (const std::string& cell : {s3(r->along), s3(r->lateral), s3(r->vertical), f3(r->norm)}) r1.push_back(cell);
+      table1.row(std::move(r1));
+      std::vector<std::string> r2 = {ro.id};
       for (const Eigen::Vector3d* v : {&ro.marker_true, &ro.marker_estimated, &rc.marker_estimated})
-        for (int k = 0; k < 3; ++k) md << " | " << fmt::format("{:.3f}", (*v)(k));
-      md << " |\n";
+        for (int k = 0; k < 3; ++k) r2.push_back(f3((*v)(k)));
+      table2.row(std::move(r2));
     }
+    md << "\n## Table 1: error at each marker, take-off at " << o.takeoff_id << "\n\n"
+       << table1.str() << "\n## Table 2: marker coordinates [m]\n\n"
+       << table2.str();
   }
   core::writeFileAtomic(dir + "/accuracy.json", j.dump(2) + "\n");
   core::writeFileAtomic(dir + "/accuracy.md", md.str());

@@ -35,7 +35,7 @@ Json vec(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); 
 Json poseJson(const core::Pose3& T) {
   const core::RollPitchYaw r = core::rollPitchYaw(T.linear());
   return {{"xyz", vec(T.translation())},
-          {"rpy_deg", Json::array({r.roll * 180 / M_PI, r.pitch * 180 / M_PI, r.yaw * 180 / M_PI})}};
+          {"rpy_deg", Json::array({core::rad2deg(r.roll), core::rad2deg(r.pitch), core::rad2deg(r.yaw)})}};
 }
 
 Json eventJson(const CorrectionEvent& e) {

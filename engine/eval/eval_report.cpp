@@ -8,6 +8,8 @@
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
+#include "engine/core/markdown_table.hpp"
+#include "engine/core/report_header.hpp"
 
 namespace adit::eval {
 namespace {
@@ -22,17 +24,25 @@ json statsJson(const MetricResult& m, const char* unit) {
 
 json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
-std::string statsRow(const char* name, const char* unit, const Statistics& s) {
-  std::ostringstream o;
-  o << "| " << name << " | " << (*unit ? unit : "-");
-  for (double v : {s.rmse, s.mean, s.median, s.std, s.min, s.max}) o << " | " << fmt::format("{:.6f}", v);
-  o << " | " << s.count << " |\n";
-  return o.str();
-}
-
-const char* statsHeader =
-    "| relation | unit | rmse | mean | median | std | min | max | count |\n"
-    "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+// APE / RPE statistics as a table, one row per relation.
+struct StatsTable {
+  core::MarkdownTable table{{{"relation"},
+                             {"unit"},
+                             {"rmse", core::MarkdownTable::Right},
+                             {"mean", core::MarkdownTable::Right},
+                             {"median", core::MarkdownTable::Right},
+                             {"std", core::MarkdownTable::Right},
+                             {"min", core::MarkdownTable::Right},
+                             {"max", core::MarkdownTable::Right},
+                             {"count", core::MarkdownTable::Right}}};
+  StatsTable& row(const char* name, const char* unit, const Statistics& s) {
+    std::vector<std::string> cells = {name, *unit ? unit : "-"};
+    for (double v : {s.rmse, s.mean, s.median, s.std, s.min, s.max}) cells.push_back(fmt::format("{:.6f}", v));
+    cells.push_back(std::to_string(s.count));
+    table.row(std::move(cells));
+    return *this;
+  }
+};
 
 std::string rpeDeltaText(const EvalParams& p) {
   std::ostringstream o;
@@ -51,8 +61,7 @@ std::string mapLine(const MapAccuracy& a) {
 
 std::string reportJson(const EvalReport& r, const ReportOptions& options) {
   const TrajectoryMetrics& m = r.metrics;
-  json j;
-  j["format"] = "adit-eval/1";
+  json j = core::reportHeader("adit-eval", 1);
   j["reference"] = {{"file", r.ref_name}, {"poses", m.ref_poses}};
   j["estimate"] = {{"file", r.est_name}, {"poses", m.est_poses}};
   j["association"] = {{"max_diff_s", r.params.association.max_diff},
@@ -153,13 +162,17 @@ std::string reportMarkdown(const EvalReport& r) {
     << fmt::format("{:.2f}", m.ref_length_m) << " m of reference path\n"
     << "* alignment: " << toString(m.align_mode);
   if (m.align_mode == AlignMode::Sim3) o << " (scale " << fmt::format("{:.6f}", m.alignment.scale) << ")";
-  o << "\n\n## APE\n\n" << statsHeader;
-  o << statsRow("translation part", "m", m.ape_translation.stats);
-  o << statsRow("rotation angle", "deg", m.ape_rotation.stats);
-  o << statsRow("full transformation", "", m.ape_full.stats);
-  o << "\n## RPE (delta " << rpeDeltaText(r.params) << ", " << m.rpe_pairs.size() << " pairs)\n\n" << statsHeader;
-  o << statsRow("translation part", "m", m.rpe_translation.stats);
-  o << statsRow("rotation angle", "deg", m.rpe_rotation.stats);
+  o << "\n\n## APE\n\n"
+    << StatsTable()
+           .row("translation part", "m", m.ape_translation.stats)
+           .row("rotation angle", "deg", m.ape_rotation.stats)
+           .row("full transformation", "", m.ape_full.stats)
+           .table.str();
+  o << "\n## RPE (delta " << rpeDeltaText(r.params) << ", " << m.rpe_pairs.size() << " pairs)\n\n"
+    << StatsTable()
+           .row("translation part", "m", m.rpe_translation.stats)
+           .row("rotation angle", "deg", m.rpe_rotation.stats)
+           .table.str();
 
   if (r.markers) {
     const MarkerTable& t = *r.markers;
@@ -168,35 +181,48 @@ std::string reportMarkdown(const EvalReport& r) {
       << "Markers from `" << r.markers_name << "`. The estimate is "
       << (t.origin_aligned ? "placed on the reference at its first pose" : "taken as it is, in the reference's frame")
       << ", not fitted: errors are the drift accumulated since take-off. Along is positive when the estimate is "
-         "ahead in the direction of travel, lateral when it is to the left.\n\n"
-      << "| marker | from take-off [m] | along [m] | lateral [m] | vertical [m] | 3D [m] |\n"
-      << "|---|---:|---:|---:|---:|---:|\n";
+         "ahead in the direction of travel, lateral when it is to the left.\n\n";
+    const auto R = core::MarkdownTable::Right;
+    core::MarkdownTable errors({{"marker"},
+                                {"from take-off [m]", R},
+                                {"along [m]", R},
+                                {"lateral [m]", R},
+                                {"vertical [m]", R},
+                                {"3D [m]", R}});
     for (const auto& row : t.rows) {
-      o << "| " << row.id << " | " << fmt::format("{:g}", row.from_takeoff_m);
+      const std::string from = fmt::format("{:g}", row.from_takeoff_m);
       if (!row.reached)
-        o << " | not reached | | | |\n";
+        errors.row({row.id, from, "not reached"});
       else if (!row.estimated)
-        o << " | no estimate | | | |\n";
+        errors.row({row.id, from, "no estimate"});
       else
-        o << " | " << fmt::format("{:+.3f}", row.along) << " | " << fmt::format("{:+.3f}", row.lateral) << " | "
-          << fmt::format("{:+.3f}", row.vertical) << " | " << fmt::format("{:.3f}", row.norm) << " |\n";
+        errors.row({row.id, from, fmt::format("{:+.3f}", row.along), fmt::format("{:+.3f}", row.lateral),
+                    fmt::format("{:+.3f}", row.vertical), fmt::format("{:.3f}", row.norm)});
     }
+    o << errors.str();
     if (const MarkerRow* last = t.last())
       o << "\nAccumulated error at the last marker, " << last->id << " (" << fmt::format("{:g}", last->from_takeoff_m)
         << " m from take-off): " << fmt::format("{:+.3f}", last->along) << " m along, "
         << fmt::format("{:.3f}", last->norm) << " m 3D.\n";
     else
       o << "\nNo marker ahead of the take-off was reached with an estimate.\n";
-    o << "\n### Marker coordinates, true and estimated\n\n"
-      << "| marker | true x | true y | true z | est. x | est. y | est. z | difference [m] |\n"
-      << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+    core::MarkdownTable coords({{"marker"},
+                                {"true x", R},
+                                {"true y", R},
+                                {"true z", R},
+                                {"est. x", R},
+                                {"est. y", R},
+                                {"est. z", R},
+                                {"difference [m]", R}});
     for (const auto& row : t.rows) {
       if (!row.estimated) continue;
-      o << "| " << row.id;
-      for (int i = 0; i < 3; ++i) o << " | " << fmt::format("{:.3f}", row.marker_true(i));
-      for (int i = 0; i < 3; ++i) o << " | " << fmt::format("{:.3f}", row.marker_estimated(i));
-      o << " | " << fmt::format("{:.3f}", (row.marker_estimated - row.marker_true).norm()) << " |\n";
+      std::vector<std::string> cells = {row.id};
+      for (int i = 0; i < 3; ++i) cells.push_back(fmt::format("{:.3f}", row.marker_true(i)));
+      for (int i = 0; i < 3; ++i) cells.push_back(fmt::format("{:.3f}", row.marker_estimated(i)));
+      cells.push_back(fmt::format("{:.3f}", (row.marker_estimated - row.marker_true).norm()));
+      coords.row(std::move(cells));
     }
+    o << "\n### Marker coordinates, true and estimated\n\n" << coords.str();
   }
   if (r.map) o << "\n## 3D map\n\n" << r.map_name << " against " << r.reference_cloud_name << ": " << mapLine(*r.map);
   return o.str();

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "engine/core/angles.hpp"
+
 namespace adit::grid {
 namespace {
 
@@ -50,10 +52,10 @@ MatchResult matchScan(const OccupancyMapper& map, const std::vector<Eigen::Vecto
   const Field f = likelihoodField(map, predicted, p, k, &occupied);
   if (occupied < 50) return best;
   const int win = static_cast<int>(std::ceil(p.search_xy / res));
-  const double step = p.angle_step_deg * M_PI / 180.0;
+  const double step = core::deg2rad(p.angle_step_deg);
   const int na = static_cast<int>(std::ceil(p.search_angle_deg / p.angle_step_deg));
   const double inv = 1.0 / res;
-  const double priorXY = 1.0 / (0.5 * 0.5), priorA = 1.0 / std::pow(5.0 * M_PI / 180.0, 2);
+  const double priorXY = 1.0 / (0.5 * 0.5), priorA = 1.0 / std::pow(core::deg2rad(5.0), 2);
   std::vector<Eigen::Vector2i> cells(points.size());
   double bestScore = -1e300;
   for (int ia = -na; ia <= na; ++ia) {

@@ -1,4 +1,5 @@
 #include "engine/grid/map_report.hpp"
+#include "engine/core/report_header.hpp"
 
 #include <fmt/format.h>
 
@@ -7,14 +8,14 @@
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
+#include "engine/core/markdown_table.hpp"
 #include "engine/grid/map_render.hpp"
 
 namespace adit::grid {
 
 std::string mapCheckJson(const MapCheckReport& r) {
   const MapMetrics& m = r.metrics;
-  nlohmann::json j;
-  j["format"] = "adit-mapcheck/1";
+  nlohmann::json j = core::reportHeader("adit-mapcheck", 1);
   j["map"] = r.map_name;
   j["truth"] = r.truth_name;
   j["params"] = {{"region", r.params.region},
@@ -42,17 +43,19 @@ std::string mapCheckJson(const MapCheckReport& r) {
 
 std::string mapCheckMarkdown(const MapCheckReport& r) {
   const MapMetrics& m = r.metrics;
+  core::MarkdownTable t({{"metric"}, {"value", core::MarkdownTable::Right}});
+  t.row({"occupied-cell precision", fmt::format("{:.4f}", m.precision)})
+      .row({"occupied-cell recall", fmt::format("{:.4f}", m.recall)})
+      .row({"wall distance mean", fmt::format("{:.4f} m ({:.2f} cells)", m.wall_mean, m.wall_mean / m.resolution)})
+      .row({"wall distance p95", fmt::format("{:.4f} m ({:.2f} cells)", m.wall_p95, m.wall_p95 / m.resolution)})
+      .row({"wall distance max", fmt::format("{:.3f} m", m.wall_max)})
+      .row({"double walls", fmt::format("{} ({:.1f} m)", m.double_walls.size(), m.double_wall_length)})
+      .row({"Birk-Carpin omega", fmt::format("{:.4f} ({} agree, {} disagree)", m.omega, m.agree, m.disagree)});
   return fmt::format(
-      "# Map check\n\n* map: `{}`\n* truth: `{}`\n* region: {} (truth walls evaluated: {}), tolerance {} "
-      "cell(s), resolution {:.3f} m\n\n"
-      "| metric | value |\n|---|---:|\n"
-      "| occupied-cell precision | {:.4f} |\n| occupied-cell recall | {:.4f} |\n"
-      "| wall distance mean | {:.4f} m ({:.2f} cells) |\n| wall distance p95 | {:.4f} m ({:.2f} cells) |\n"
-      "| wall distance max | {:.3f} m |\n| double walls | {} ({:.1f} m) |\n"
-      "| Birk-Carpin omega | {:.4f} ({} agree, {} disagree) |\n",
-      r.map_name, r.truth_name, m.region, m.truth_walls, r.params.tolerance, m.resolution, m.precision, m.recall,
-      m.wall_mean, m.wall_mean / m.resolution, m.wall_p95, m.wall_p95 / m.resolution, m.wall_max, m.double_walls.size(),
-      m.double_wall_length, m.omega, m.agree, m.disagree);
+             "# Map check\n\n* map: `{}`\n* truth: `{}`\n* region: {} (truth walls evaluated: {}), tolerance {} "
+             "cell(s), resolution {:.3f} m\n\n",
+             r.map_name, r.truth_name, m.region, m.truth_walls, r.params.tolerance, m.resolution) +
+         t.str();
 }
 
 std::string mapCheckSummary(const MapCheckReport& r) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 
+#include "engine/core/angles.hpp"
 #include "engine/core/error.hpp"
 #include "engine/grid/correlative_matcher.hpp"
 #include "engine/grid/occupancy_mapper.hpp"
@@ -67,7 +68,7 @@ ScanMatchingResult runScanMatching(const io::LogReader& log, const std::vector<s
     s.odom0 = core::toPose2(*o0), s.odom1 = core::toPose2(*o1), s.valid = true;
     last[r->topic] = s;
     const core::Pose2 d = core::between(lastOdom, s.odom0);
-    const double rad = p.update_angle_deg * M_PI / 180.0;
+    const double rad = core::deg2rad(p.update_angle_deg);
     if (started && std::hypot(d.x, d.y) < p.update_distance && std::abs(d.yaw) < rad) continue;
     // Points of the newest scan of every laser, in the body frame now.
     pts.clear();

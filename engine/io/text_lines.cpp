@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "engine/core/angles.hpp"
 #include "engine/core/error.hpp"
 
 namespace adit::io::text {
@@ -129,7 +130,7 @@ std::vector<double> parseFiniteNumbers(std::string_view text, std::size_t count,
 
 core::Pose2 parsePose2Deg(std::string_view text, const std::string& what, const std::string& source) {
   const std::vector<double> v = parseFiniteNumbers(text, 3, "x,y,yaw_deg", source, what);
-  return core::Pose2(v[0], v[1], v[2] * M_PI / 180);
+  return core::Pose2(v[0], v[1], core::deg2rad(v[2]));
 }
 
 }  // namespace adit::io::text

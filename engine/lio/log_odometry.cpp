@@ -2,6 +2,7 @@
 
 #include <deque>
 
+#include "engine/core/angles.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/transform_tree.hpp"
 #include "engine/io/bag_reader.hpp"
@@ -27,8 +28,8 @@ Extrinsics extrinsicsOf(const io::LogReader& log, const OdometryParams& p, const
     }
   };
   if (p.extrinsic.size() == 6) {
-    e.imu_lidar = core::makePose3(p.extrinsic[0], p.extrinsic[1], p.extrinsic[2], p.extrinsic[3] * M_PI / 180,
-                                  p.extrinsic[4] * M_PI / 180, p.extrinsic[5] * M_PI / 180);
+    e.imu_lidar = core::makePose3(p.extrinsic[0], p.extrinsic[1], p.extrinsic[2], core::deg2rad(p.extrinsic[3]),
+                                  core::deg2rad(p.extrinsic[4]), core::deg2rad(p.extrinsic[5]));
   } else if (!p.extrinsic.empty()) {
     throw core::Error("", "key 'odometry.extrinsic'", "expected 6 numbers x y z roll pitch yaw");
   } else {

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "engine/core/angles.hpp"
 #include "engine/lio/imu_propagation.hpp"
 
 namespace adit::lio {
@@ -85,7 +86,7 @@ bool Odometry::initialise(core::Stamp scanEnd) {
   state_.P.setZero();
   // The first scan builds the map in this attitude: the map defines the frame, so a small
   // attitude uncertainty keeps early scans from tilting the frame by noise fitting.
-  const double attitude = params_.initial_attitude_sigma_deg * M_PI / 180;
+  const double attitude = core::deg2rad(params_.initial_attitude_sigma_deg);
   state_.P.block<3, 3>(0, 0).diagonal().setConstant(attitude * attitude);
   state_.P.block<3, 3>(3, 3).diagonal().setConstant(1e-6);
   state_.P.block<3, 3>(6, 6).diagonal().setConstant(1e-4);

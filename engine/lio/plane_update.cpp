@@ -4,6 +4,8 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "engine/core/angles.hpp"
+
 namespace adit::lio {
 namespace {
 
@@ -117,9 +119,9 @@ LioState planeUpdate(const LioState& prior, const std::vector<Eigen::Vector3d>& 
     const Eigen::Matrix3d pt =
         weakDirections(transInfo, sigma, params.degenerate_translation_std, report.degenerate_translation,
                        report.weakest_translation, report.translation_std);
-    const Eigen::Matrix3d pr = weakDirections(rotInfo, sigma, params.degenerate_rotation_std * M_PI / 180,
+    const Eigen::Matrix3d pr = weakDirections(rotInfo, sigma, core::deg2rad(params.degenerate_rotation_std),
                                               report.degenerate_rotation, weakRot, report.rotation_std);
-    report.rotation_std *= 180 / M_PI;
+    report.rotation_std *= core::kDegPerRad;
     report.degenerate = report.degenerate_translation + report.degenerate_rotation > 0;
     if (report.degenerate) {
       // Remove the measurement's information along the weak directions: there the

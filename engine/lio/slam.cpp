@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "engine/core/angles.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/percentile.hpp"
@@ -103,7 +104,7 @@ SlamResult runSlam(const SlamInput& in, core::Progress& progress) {
       inDegenerate = degenerate;
       const core::Pose3 delta = lastKf.inverse() * r.imu_pose;
       if (keyframes.empty() || delta.translation().norm() > params.loop_closure.keyframe_distance ||
-          Eigen::AngleAxisd(delta.linear()).angle() > params.loop_closure.keyframe_angle_deg * M_PI / 180) {
+          Eigen::AngleAxisd(delta.linear()).angle() > core::deg2rad(params.loop_closure.keyframe_angle_deg)) {
         keyframes.push_back({r.stamp, r.imu_pose, odo.lastScan(), path});
         lastKf = r.imu_pose;
       }

@@ -1,4 +1,5 @@
 #include "engine/merge/merge_report.hpp"
+#include "engine/core/report_header.hpp"
 
 #include <fmt/format.h>
 
@@ -60,7 +61,7 @@ void dashed(cv::Mat& img, const std::vector<cv::Point2d>& pts, const cv::Scalar&
 std::string mergeJson(const MergeReport& r) {
   const MergeResult& m = *r.result;
   const Alignment& al = m.alignment;
-  json j;
+  json j = core::reportHeader("adit-merge-diff", 1);
   j["base"] = mapJson(r.base_name, r.base);
   j["update"] = mapJson(r.update_name, r.update);
   j["notes"] = m.notes;

@@ -14,6 +14,8 @@
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
+#include "engine/core/report_header.hpp"
+#include "engine/core/utc_time.hpp"
 #include "engine/io/grid_map_file.hpp"
 
 namespace adit::merge {
@@ -23,15 +25,6 @@ using nlohmann::json;
 namespace {
 
 std::string idOf(int n) { return fmt::format("v{:04d}", n); }
-
-std::string nowUtc() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char s[32];
-  std::strftime(s, sizeof s, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return s;
-}
 
 VersionInfo readInfo(const std::string& folder) {
   const std::string path = folder + "/version.json";
@@ -121,7 +114,7 @@ VersionInfo VersionStore::add(const std::string& kind, const std::string& parent
   v.id = idOf(v.number);
   v.kind = kind;
   v.parent = parent;
-  v.created = nowUtc();
+  v.created = core::utcNow();
   const fs::path tmp = root / (".tmp-" + v.id + "-" + std::to_string(::getpid()));
   fs::remove_all(tmp, ec);
   fs::create_directory(tmp, ec);
@@ -131,8 +124,14 @@ VersionInfo VersionStore::add(const std::string& kind, const std::string& parent
     io::writeGridMap((tmp / "map.yaml").string(), map);
     v.map_hash = mapHash(io::readGridMap((tmp / "map.yaml").string()).map);  // what a reader gets back
     if (extra) extra(tmp.string(), v);
-    json j = {{"id", v.id},           {"number", v.number}, {"kind", v.kind},        {"parent", v.parent},
-              {"created", v.created}, {"map", "map.yaml"},  {"map_hash", v.map_hash}};
+    json j = core::reportHeader("adit-map-version", 1);
+    j.update({{"id", v.id},
+              {"number", v.number},
+              {"kind", v.kind},
+              {"parent", v.parent},
+              {"created", v.created},
+              {"map", "map.yaml"},
+              {"map_hash", v.map_hash}});
     j["details"] = detailsJson.empty() ? json::object() : json::parse(detailsJson);
     core::writeFileAtomic((tmp / "version.json").string(), j.dump(2) + "\n");
     if (::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, final.c_str(), RENAME_NOREPLACE) != 0)
@@ -157,7 +156,8 @@ void VersionStore::publish() const {
                      {"created", v.created},
                      {"map", "versions/" + v.id + "/map.yaml"},
                      {"map_hash", v.map_hash}});
-  json j = {{"current", all.empty() ? "" : all.back().id}, {"versions", index}};
+  json j = core::reportHeader("adit-map-versions", 1);
+  j.update({{"current", all.empty() ? "" : all.back().id}, {"versions", index}});
   if (!all.empty()) io::writeGridMap(dir_ + "/map.yaml", loadMap(all.back()));
   core::writeFileAtomic(dir_ + "/versions.json", j.dump(2) + "\n");
 }

@@ -148,8 +148,8 @@ class Project {
   const std::vector<RunRecord>& runs() const { return runs_; }
   const RunRecord* run(const std::string& id) const;  ///< nullptr if unknown
   /// Records a new running run: assigns the next id and the output folder (not created),
-  /// and hashes the file inputs. inputs: name -> absolute path or value; `fileInputs` names
-  /// those that are files.
+  /// hashes the file inputs and adds the logs among them to the project's logs. inputs: name -> absolute path or value;
+  /// `fileInputs` names those that are files.
   RunRecord beginRun(const std::string& step, const std::string& paramsYaml,
                      const std::vector<std::pair<std::string, std::string>>& inputs,
                      const std::vector<std::string>& fileInputs);

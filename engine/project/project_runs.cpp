@@ -39,6 +39,8 @@ RunRecord Project::beginRun(const std::string& step, const std::string& paramsYa
     if (std::find(fileInputs.begin(), fileInputs.end(), name) != fileInputs.end()) {
       in.value = storedPath(value);
       in.sha256 = hashOf(value);
+      // A log a run reads is a log of the project (referenced, not copied).
+      if (artifactKindOf(value) == ArtifactKind::Log) addLog(value);
     }
     r.inputs.push_back(std::move(in));
   }

@@ -1,4 +1,6 @@
 #include "engine/sim/simulation_products.hpp"
+#include "engine/core/angles.hpp"
+#include "engine/core/report_header.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -38,7 +40,8 @@ core::PointCloud cloudOf(const World& w, double density, double noise, std::uint
 nlohmann::json poseJson(const core::Pose3& T) {
   const core::RollPitchYaw e = core::rollPitchYaw(T.linear());
   const Eigen::Vector3d t = T.translation();
-  return {{"xyz", {t.x(), t.y(), t.z()}}, {"rpy_deg", {e.roll * 180 / M_PI, e.pitch * 180 / M_PI, e.yaw * 180 / M_PI}}};
+  return {{"xyz", {t.x(), t.y(), t.z()}},
+          {"rpy_deg", {core::rad2deg(e.roll), core::rad2deg(e.pitch), core::rad2deg(e.yaw)}}};
 }
 
 }  // namespace
@@ -90,8 +93,7 @@ void writeGroundTruth(const TruthInputs& in, const std::string& dir, core::Progr
 void writeManifest(const TruthInputs& in, const SimulationSummary& summary, const std::string& dir) {
   const Scenario& s = in.scenario;
   const SensorsSpec& sn = s.sensors;
-  nlohmann::json j;
-  j["format"] = "adit-simulation-manifest/1";
+  nlohmann::json j = core::reportHeader("adit-simulation-manifest", 1);
   j["simulator_version"] = kSimulatorVersion;
   j["scenario"] = {
       {"name", s.name}, {"description", s.description}, {"file", s.source}, {"seed", s.seed}, {"text", s.text}};

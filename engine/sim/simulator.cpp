@@ -8,6 +8,7 @@
 
 #include <unistd.h>
 
+#include "engine/core/angles.hpp"
 #include "engine/core/error.hpp"
 #include "engine/io/bag_writer.hpp"
 #include "engine/sim/noise.hpp"
@@ -185,8 +186,8 @@ std::vector<SectorOccluder> frontOccluders(const Scenario& s, const LhdMotion* l
   const auto& legs = s.vehicle.mission.legs;
   for (std::size_t i = 0; i < legs.size() && i < lhd->legs.size(); ++i)
     if (legs[i].occlude_front.size() == 2)
-      out.push_back({lhd->legs[i].from, lhd->legs[i].to, legs[i].occlude_front[0] * M_PI / 180.0,
-                     legs[i].occlude_front[1] * M_PI / 180.0, legs[i].occluder_range});
+      out.push_back({lhd->legs[i].from, lhd->legs[i].to, core::deg2rad(legs[i].occlude_front[0]),
+                     core::deg2rad(legs[i].occlude_front[1]), legs[i].occluder_range});
   return out;
 }
 

@@ -77,13 +77,14 @@ struct Scene {
 
 constexpr std::size_t kPoints = 20'000'000;
 
-// Open a 20 M-point binary PCD: read (engine/io) + full-resolution poly data + overview.
+// Open a 20 M-point binary PCD: read (engine/io) + full-resolution poly data + overview, as
+// the studio's loadCloudData does.
 void BM_LoadPcd20M(benchmark::State& state) {
   Scene& s = Scene::get();
   adit::io::writePointCloud(s.pcd, mineCloud(kPoints));
   for (auto _ : state) {
     adit::core::Progress p;
-    s.data = adit::widgets::loadCloudData(s.pcd, p);
+    s.data = adit::widgets::makeCloudData(adit::io::readPointCloud(s.pcd), "cloud.pcd", p);
   }
   state.counters["overview_points"] = static_cast<double>(s.data->overview_points);
   state.counters["voxel_m"] = s.data->voxel;

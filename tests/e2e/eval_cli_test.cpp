@@ -76,7 +76,7 @@ TEST_F(EvalCli, WritesJsonAndMarkdownAndPrintsTheApeOfARigidlyMovedEstimate) {
   EXPECT_NE(r.out.find("associated 500 of 500"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("APE translation: rmse 0.0000 m"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("RPE translation (delta 1 frames)"), std::string::npos) << r.out;
-  EXPECT_NE(core::readFile(out + "/eval.json").find("\"format\": \"adit-eval/1\""), std::string::npos);
+  EXPECT_NE(core::readFile(out + "/eval.json").find("\"format\": \"adit-eval\""), std::string::npos);
   EXPECT_NE(core::readFile(out + "/eval.md").find("## APE"), std::string::npos);
 }
 

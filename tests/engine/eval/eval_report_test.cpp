@@ -39,7 +39,8 @@ eval::EvalReport sampleReport() {
 TEST(EvalReport, JsonHoldsEveryStatisticTheAlignmentAndTheMarkerRows) {
   const auto r = sampleReport();
   const auto j = nlohmann::json::parse(eval::reportJson(r));
-  EXPECT_EQ(j["format"], "adit-eval/1");
+  EXPECT_EQ(j["format"], "adit-eval");
+  EXPECT_EQ(j["format_version"], 1);
   EXPECT_EQ(j["estimate"]["file"], "odometry.tum");
   EXPECT_EQ(j["association"]["pairs"], 301);
   EXPECT_EQ(j["alignment"]["mode"], "none");

@@ -14,7 +14,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 
 # ROS1 bag storage. Its pkg-config file is broken and its CMake config drags in ROS 2
-# ament machinery, so we locate the libraries and headers directly (BUILD-NOTES.md).
+# ament machinery, so we locate the libraries and headers directly (docs/building.md).
 find_library(ROSBAG_STORAGE_LIB rosbag_storage REQUIRED)
 find_library(ROSLZ4_LIB roslz4 REQUIRED)
 find_library(CONSOLE_BRIDGE_LIB console_bridge REQUIRED)

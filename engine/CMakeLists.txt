@@ -1,4 +1,4 @@
-# The engine: headless, no Qt. One static library per module (DESIGN.md).
+# The engine: headless, no Qt. One static library per module (docs/architecture.md).
 add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(sim)

@@ -10,7 +10,9 @@
 # flight in the coal roadway corrected against the roadway's survey map (prior-map
 # correction); finally the map update after a blast: the before/after-blast pair (heading N3
 # advanced 8 m) gridded from the simulator's true trajectories and the update merged into the
-# map from a guess 0.7 m / 3 degrees off (adit merge).
+# map from a guess 0.7 m / 3 degrees off (adit merge); and that map update once more inside a
+# commissioning project (zone.adit: runs, map versions, the merged map's provenance back to
+# both logs' SHA-256).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=$1
@@ -80,5 +82,16 @@ guess=$(awk 'BEGIN { sx = 49.5; sy = 60; t = 3 * atan2(0, -1) / 180; c = cos(t);
 rm -rf "$out/merge"
 "$adit" merge --base "$out/grid-before/map.yaml" --update "$out/grid-after/map.yaml" --initial="$guess" \
   --truth "$after/truth_map.yaml" --out "$out/merge"
+
+step "the same map update in a commissioning project: map versions and provenance (adit --project)"
+rm -rf "$out/zone.adit"
+"$adit" project create "$out/zone" --name "zone N3"
+"$adit" grid "$before/log.bag" --trajectory "$before/truth_front_body.tum" --project "$out/zone.adit" --map-id zone \
+  >/dev/null
+"$adit" grid "$after/log.bag" --trajectory "$after/truth_front_body.tum" --project "$out/zone.adit" >/dev/null
+"$adit" merge --update "$out/zone.adit/runs/0002-grid/map.yaml" --initial="$guess" --truth "$after/truth_map.yaml" \
+  --project "$out/zone.adit" --map-id zone
+"$adit" project show "$out/zone.adit"
+"$adit" project show "$out/zone.adit" --provenance zone@v0002
 
 step "done: results in $out"

@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
     parser.process(core);  // prints and exits
     return 0;
   }
-  // VTK's view needs its OpenGL format before the application exists (BUILD-NOTES.md).
+  // VTK's view needs its OpenGL format before the application exists (docs/building.md).
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
   name(app);

@@ -11,6 +11,7 @@
 #include <QMessageBox>
 #include <QSettings>
 #include <QToolBar>
+#include <QToolButton>
 #include <QUndoStack>
 
 #include "app/studio/main_window.hpp"
@@ -131,7 +132,19 @@ void MainWindow::buildMenus() {
   bar->addAction(undo);
   bar->addAction(redo);
   bar->addSeparator();
-  for (const project::Step& s : project::steps()) bar->addAction(action("step:" + QString::fromStdString(s.name)));
+  // One drop-down button for the steps (the registry may grow; the tool bar must not).
+  auto* steps = new QToolButton(bar);
+  steps->setObjectName("stepsButton");
+  steps->setText(tr("Steps"));
+  steps->setIcon(widgets::icon("run"));
+  steps->setToolTip(tr("Show an engine step's inputs and parameters"));
+  steps->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  steps->setPopupMode(QToolButton::InstantPopup);
+  auto* stepsMenu = new QMenu(steps);
+  for (const project::Step& s : project::steps())
+    stepsMenu->addAction(action("step:" + QString::fromStdString(s.name)));
+  steps->setMenu(stepsMenu);
+  bar->addWidget(steps);
   bar->addAction(action("runStep"));
   bar->addAction(action("cancelJobs"));
 }

@@ -8,9 +8,9 @@ out=$3
 rm -rf "$out"
 bash "$root/packaging/main-job.sh" "$build" "$out"
 
-/usr/bin/python3 - "$out" "$root" <<'PY'
-import sys, math
-out, root = sys.argv[1], sys.argv[2]
+/usr/bin/python3 - "$out" "$root" "$build/app/adit" <<'PY'
+import sys, math, os, subprocess
+out, root, adit = sys.argv[1], sys.argv[2], sys.argv[3]
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, f"{root}/tests/support")
 from pgm_file import read_pgm
@@ -94,5 +94,25 @@ regions = d["diff"]["regions"]
 assert len(regions) >= 1 and max(r["bbox"]["y_max"] for r in regions) > 95, regions
 assert d["truth"]["wall_distance_mean_cells"] < 1.5, d["truth"]
 assert d["merge"]["kept_cells_differing_from_base"] == 0
+# The project: map "zone" has the grid of the drive before the blast and the merge of the
+# drive after it, whose transform is the plain folder's; both logs are recorded with their
+# SHA-256, and the merged version's provenance reaches both.
+import hashlib
+
+proj = json.load(open(f"{out}/zone.adit/project.json"))
+assert proj["format"] == "adit-project" and proj["format_version"] == 2, proj["format_version"]
+zone = next(m for m in proj["maps"] if m["id"] == "zone")
+assert [v["operation"] for v in zone["versions"]] == ["mapping", "merge"], zone["versions"]
+assert zone["versions"][1]["parent"] == "v0001"
+assert zone["versions"][1]["details"]["transform"] == t, (zone["versions"][1]["details"]["transform"], t)
+sha = {}
+for log in proj["logs"]:
+    with open(os.path.join(f"{out}/zone.adit", log["path"]), "rb") as f:
+        sha[log["path"]] = hashlib.sha256(f.read()).hexdigest()
+    assert log["sha256"] == sha[log["path"]], log
+assert len(sha) == 2, proj["logs"]
+prov = subprocess.run([adit, "project", "show", f"{out}/zone.adit", "--provenance", "zone@v0002"],
+                      capture_output=True, text=True, check=True).stdout
+assert all(h in prov for h in sha.values()), prov
 print("main job round trips: OK", len(a), "poses,", n1, "points,", size0[0], "x", size0[1], "map")
 PY

@@ -68,6 +68,13 @@ target_compile_definitions(StudioE2e PRIVATE ADIT_STUDIO="$<TARGET_FILE:adit-stu
 add_dependencies(StudioE2e adit-studio)
 set_tests_properties(StudioE2e PROPERTIES TIMEOUT 900)
 
+# The studio runs every registered step as the CLI does (same outputs); on the sample logs.
+adit_qtest(StudioSteps GL SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/studio_steps_test.cpp
+           DEPS adit_studio adit_test_sample_logs)
+target_compile_definitions(StudioSteps PRIVATE ADIT_CLI="$<TARGET_FILE:adit>" ADIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(StudioSteps adit)
+set_tests_properties(StudioSteps PROPERTIES TIMEOUT 1200)
+
 # The Debian package (cpack) installs and starts. Slow (it strips and packs both programs).
 add_test(NAME Packaging.DebInstallsAndStarts
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/studio/deb_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}

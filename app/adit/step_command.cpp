@@ -49,11 +49,14 @@ project::StepInputs inputsOf(const project::Step& step, const StepRequest& r) {
   for (const auto& [name, value] : r.inputs) {
     if (value.empty()) continue;
     const project::StepInput* in = step.input(name);
-    if (in && in->check) try {
+    if (in && in->check) {
+      // A malformed value is a usage error, said before anything runs.
+      try {
         in->check(value);
       } catch (const core::Error& e) {
         throw CLI::ValidationError(in->positional.empty() ? "--" + name : in->positional, e.reason());
       }
+    }
     inputs.set(name, in && in->isFile() ? fs::absolute(value).lexically_normal().string() : value);
   }
   std::string missing;

@@ -205,9 +205,7 @@ LocalizeResult runLocalize(const LocalizeInput& in, core::Progress& progress) {
 }
 
 void writeLocalizeOutputs(const LocalizeResult& r, const std::string& outDir) {
-  std::error_code ec;
-  fs::create_directories(outDir, ec);
-  if (ec) throw core::Error(outDir, "", "cannot create the folder: " + ec.message());
+  core::createFolder(outDir);
   io::writeTum(outDir + "/poses.tum", r.poses);
   core::writeFileAtomic(outDir + "/covariance.csv", [&](std::ostream& csv) {
     csv << "time,x,y,yaw_deg,std_x,std_y,std_yaw_deg,cov_xy,particles,updated,agreement,state\n";

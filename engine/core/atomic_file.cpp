@@ -74,6 +74,12 @@ void writeFileAtomic(const std::string& path, std::string_view bytes) {
                   [&](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); });
 }
 
+void createFolder(const std::string& path) {
+  std::error_code ec;
+  fs::create_directories(path, ec);
+  if (ec) throw Error(path, "", "cannot create the folder: " + ec.message());
+}
+
 std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path, "", fs::exists(path) ? "cannot be read" : "no such file");

@@ -25,6 +25,10 @@ void writeViaTempPath(const std::string& path, const std::function<void(const st
 std::string tempPathFor(const std::string& path);
 void commitTempFile(const std::string& tmp, const std::string& path);
 
+/// Creates a folder and its parents (nothing when it exists); throws core::Error naming it
+/// and the system's reason when it cannot.
+void createFolder(const std::string& path);
+
 /// Reads a whole file; throws core::Error naming `path` if it cannot be read.
 std::string readFile(const std::string& path);
 

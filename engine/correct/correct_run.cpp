@@ -228,9 +228,7 @@ CorrectionResult runCorrection(const CorrectInput& in, core::Progress& progress)
 }
 
 void writeCorrectionOutputs(const CorrectionResult& r, const CorrectInput& in, const std::string& outDir) {
-  std::error_code ec;
-  std::filesystem::create_directories(outDir, ec);
-  if (ec) throw core::Error(outDir, "", "cannot create the folder: " + ec.message());
+  core::createFolder(outDir);
   io::writeTum(outDir + "/corrected.tum", r.corrected);
   io::writeTum(outDir + "/live.tum", r.live);
   io::writeTum(outDir + "/odometry.tum", r.odometry);

@@ -155,9 +155,7 @@ void writeGridOutputs(const GridResult& r, const GridInput& in, const std::strin
   const GridSummary& sum = r.summary;
   const core::GridMap& map = r.map;
   const core::Pose2& A = r.alignment;
-  std::error_code ec;
-  fs::create_directories(outDir, ec);
-  if (ec) throw core::Error(outDir, "", "cannot create the folder: " + ec.message());
+  core::createFolder(outDir);
   io::MapWriteOptions trinary;
   trinary.occupied_thresh = p.mapping.occupied_thresh;
   trinary.free_thresh = p.mapping.free_thresh;

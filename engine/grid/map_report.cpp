@@ -68,9 +68,7 @@ std::string mapCheckSummary(const MapCheckReport& r) {
 
 void writeMapCheck(const std::string& dir, const MapCheckReport& r, const core::GridMap& map,
                    const core::GridMap& truth) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw core::Error(dir, "", "cannot create the folder: " + ec.message());
+  core::createFolder(dir);
   core::writeFileAtomic(dir + "/mapcheck.json", mapCheckJson(r));
   core::writeFileAtomic(dir + "/mapcheck.md", mapCheckMarkdown(r));
   renderComparison(dir + "/comparison.png", map, truth);

@@ -2,7 +2,8 @@
 // Locale-independent text helpers for the line-based file formats of engine/io (TUM,
 // KITTI, times files): splitting into data lines with their line numbers, exact number
 // parsing (std::from_chars, unaffected by the C locale a GUI may set), exact decimal
-// seconds -> nanoseconds, and shortest round-trip number printing. Internal to engine/io.
+// seconds -> nanoseconds, shortest round-trip number printing, and the values users type
+// (number lists, "x,y,yaw_deg" poses) for the steps.
 
 #include <functional>
 #include <optional>

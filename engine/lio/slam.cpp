@@ -155,9 +155,7 @@ SlamResult runSlam(const SlamInput& in, core::Progress& progress) {
 }
 
 void writeSlamOutputs(const SlamResult& r, const std::string& outDir) {
-  std::error_code ec;
-  fs::create_directories(outDir, ec);
-  if (ec) throw core::Error(outDir, "", "cannot create the folder: " + ec.message());
+  core::createFolder(outDir);
   io::writePointCloud(outDir + "/map.pcd", r.map);
   io::writeTum(outDir + "/odometry.tum", r.odometry);
   io::writeTum(outDir + "/optimised.tum", r.optimised);

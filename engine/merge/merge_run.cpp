@@ -38,9 +38,7 @@ void merge(Merged& m, const MergeInput& in, core::Progress& progress) {
 
 // A refusal is a result: diff.json says why, nothing is merged.
 [[noreturn]] void refuse(const Merged& m, const std::string& dir, const std::string& update) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw core::Error(dir, "", "cannot create the folder: " + ec.message());
+  core::createFolder(dir);
   core::writeFileAtomic(dir + "/diff.json", mergeJson(m.report));
   throw core::Refused(update, "",
                       "merge refused: " + m.result.reason + "; nothing was merged (" + dir +
@@ -92,9 +90,7 @@ MergeOutcome mergeIntoFolder(const MergeInput& in, const std::string& dir, core:
   merge(m, in, progress);
   if (m.result.refused) refuse(m, dir, in.update);
   measure(m, in);
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw core::Error(dir, "", "cannot create the folder: " + ec.message());
+  core::createFolder(dir);
   progress.begin("writing the merged map");
   writeMergeFiles(m, dir);
   return {mergeSummary(m.report), versionDetails(m, in.update)};

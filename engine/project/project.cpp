@@ -67,8 +67,7 @@ Project Project::create(const std::string& folder, const std::string& name) {
   if (fs::exists(dir, ec) && !(fs::is_directory(dir, ec) && fs::is_empty(dir, ec)))
     throw core::Error(dir.string(), "", "exists and is not an empty folder; a new project needs a new or empty folder");
   if (name.empty()) throw core::Error(dir.string(), "", "a project needs a name");
-  fs::create_directories(dir / "runs", ec);
-  if (ec) throw core::Error(dir.string(), "", "cannot create the folder: " + ec.message());
+  core::createFolder((dir / "runs").string());
   Project p;
   p.folder_ = dir.string();
   p.lock_ = ProjectLock::acquire(p.folder_);

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/utc_time.hpp"
 #include "engine/project/project.hpp"
@@ -82,8 +83,7 @@ const MapVersion& Project::importMap(const std::string& id, const std::string& p
   const fs::path dir = fs::path(folder_) / "maps" / id / vid;
   std::error_code ec;
   if (fs::exists(dir, ec)) throw core::Error(dir.string(), "", "exists already; the project's maps folder was edited");
-  fs::create_directories(dir, ec);
-  if (ec) throw core::Error(dir.string(), "", "cannot create the folder: " + ec.message());
+  core::createFolder(dir.string());
   std::string copied;
   for (const std::string& f : artifactFiles(path)) {
     const fs::path to = dir / fs::path(f).filename();

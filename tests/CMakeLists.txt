@@ -46,6 +46,8 @@ endif()
 file(GLOB amcl_tests RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS engine/amcl/*_test.cpp)
 adit_gtest(adit_amcl_tests amcl DEPS adit_amcl SOURCES ${amcl_tests} engine/amcl/test_world.cpp)
 adit_gtest(adit_correct_tests correct DEPS adit_correct adit_io_files)
+adit_gtest(adit_review_tests review DEPS adit_review adit_io_files adit_test_sample_logs)
+adit_gtest(adit_bundle_tests bundle DEPS adit_bundle adit_io_files adit_io_pcl nlohmann_json::nlohmann_json)
 adit_gtest(adit_grid_tests grid DEPS adit_grid adit_io_ros adit_io_files adit_test_sample_logs)
 file(GLOB merge_tests RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS engine/merge/*_test.cpp)
 adit_gtest(adit_merge_tests merge DEPS adit_merge adit_sim adit_io_files nlohmann_json::nlohmann_json

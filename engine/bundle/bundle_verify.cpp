@@ -1,0 +1,153 @@
+// Reading bundles: verify (everything a vehicle checks before it trusts a bundle), the
+// summary, and extraction into a folder.
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "engine/bundle/archive.hpp"
+#include "engine/bundle/bundle.hpp"
+#include "engine/bundle/bundle_manifest.hpp"
+#include "engine/core/atomic_file.hpp"
+#include "engine/core/error.hpp"
+#include "engine/core/report_header.hpp"
+#include "engine/core/sha256.hpp"
+#include "engine/core/temp_folder.hpp"
+#include "engine/io/grid_map_file.hpp"
+
+namespace adit::bundle {
+namespace {
+
+using nlohmann::json;
+
+const Member* find(const std::vector<Member>& members, const std::string& name) {
+  for (const Member& m : members)
+    if (m.name == name) return &m;
+  return nullptr;
+}
+
+json parsed(const std::string& bytes, const std::string& file, const std::string& member) {
+  try {
+    return json::parse(bytes);
+  } catch (const json::parse_error& e) {
+    throw core::Error(file, member, "not valid JSON (byte " + std::to_string(e.byte) + ")");
+  }
+}
+
+// The whole check; returns the manifest.
+json verified(const std::string& file, const std::vector<Member>& members, const PublicKey& trusted) {
+  const Member* manifest = find(members, kManifestName);
+  const Member* sig = find(members, kSignatureName);
+  if (!manifest) throw core::Error(file, "", "has no manifest.json (not an Adit bundle)");
+  if (!sig) throw core::Error(file, "", "has no manifest.sig: the bundle is not signed");
+  const json s = parsed(sig->bytes, file, kSignatureName);
+  if (!s.is_object() || s.value("algorithm", "") != "ed25519" || !s.contains("signature") ||
+      !s["signature"].is_string())
+    throw core::Error(file, kSignatureName, "is not an Ed25519 signature");
+  if (s.value("key_id", "") != trusted.id() || s.value("public_key", "") != trusted.text())
+    throw core::Error(file, kSignatureName,
+                      "was signed with key " + s.value("key_id", std::string("?")) + ", not the trusted key " +
+                          trusted.id() + " (" + trusted.name + ")");
+  if (!verifyHex(trusted, manifest->bytes, s["signature"].get<std::string>()))
+    throw core::Error(file, kManifestName, "does not match its signature: the manifest was changed after signing");
+  const json j = parsed(manifest->bytes, file, kManifestName);
+  core::checkReportHeader(j, kManifestFormat, kBundleSchemaVersion, file + ": manifest.json");
+  if (!j.contains("files") || !j["files"].is_array()) throw core::Error(file, "manifest.json: files", "missing");
+  std::set<std::string> listed = {kManifestName, kSignatureName};
+  for (const json& f : j["files"]) {
+    const std::string name = f.value("path", "");
+    const Member* m = find(members, name);
+    if (!m) throw core::Error(file, "member " + name, "is in the manifest but not in the bundle");
+    if (m->bytes.size() != f.value("size", std::uint64_t(0)))
+      throw core::Error(file, "member " + name,
+                        fmt::format("is {} bytes, the manifest says {}", m->bytes.size(), f.value("size", 0)));
+    if (core::sha256Hex(m->bytes) != f.value("sha256", ""))
+      throw core::Error(file, "member " + name, "does not match its SHA-256 in the manifest (changed or damaged)");
+    listed.insert(name);
+  }
+  for (const Member& m : members)
+    if (!listed.count(m.name)) throw core::Error(file, "member " + m.name, "is not in the manifest");
+  // The map loads as map_server would load it, and the masks lie on it.
+  core::TempFolder tmp("adit-verify");
+  for (const Member& m : members) {
+    if (m.name.find('/') != std::string::npos) continue;
+    core::writeFileAtomic(tmp.file(m.name), m.bytes);
+  }
+  const core::GridMap map = io::readGridMap(tmp.file("map.yaml")).map;
+  const json& jm = j["map"];
+  if (map.width != jm.value("width", 0) || map.height != jm.value("height", 0))
+    throw core::Error(file, "map.yaml", "does not have the size the manifest says");
+  for (const char* mask : {"keepout_mask.yaml", "speed_mask.yaml"}) {
+    if (!find(members, mask)) continue;
+    const core::GridMap m = io::readGridMap(tmp.file(mask)).map;
+    if (m.width != map.width || m.height != map.height || std::abs(m.resolution - map.resolution) > 1e-9 ||
+        std::abs(m.origin.x - map.origin.x) > 1e-6 || std::abs(m.origin.y - map.origin.y) > 1e-6)
+      throw core::Error(file, mask, "does not have the map's geometry (size, resolution, origin)");
+  }
+  return j;
+}
+
+}  // namespace
+
+BundleSummary summaryOf(const json& j, const std::string& file) {
+  BundleSummary s;
+  s.file = file;
+  if (!j.contains("map") || !j["map"].is_object()) throw core::Error(file, "manifest.json: map", "missing");
+  const json& m = j["map"];
+  s.map_id = m.value("id", ""), s.map_version = m.value("version", ""), s.parent = m.value("parent", "");
+  s.width = m.value("width", 0), s.height = m.value("height", 0), s.resolution = m.value("resolution", 0.0);
+  s.created = j.value("created", ""), s.tool = j.value("tool", "");
+  s.review_signed = j.value("review_signed", false), s.forced = j.value("forced", false);
+  if (j.contains("review") && j["review"].is_object() && j["review"].contains("signoff") &&
+      j["review"]["signoff"].is_object())
+    s.signed_by = j["review"]["signoff"].value("name", "") + " (" + j["review"]["signoff"].value("role", "") + ")";
+  for (const json& f : j.value("files", json::array()))
+    s.files.push_back({f.value("path", ""), f.value("size", std::uint64_t(0)), f.value("sha256", "")});
+  return s;
+}
+
+BundleSummary verifyBundle(const std::string& file, const PublicKey& trusted) {
+  const std::vector<Member> members = readArchive(file);
+  BundleSummary s = summaryOf(verified(file, members, trusted), file);
+  s.key_id = trusted.id();
+  std::error_code ec;
+  s.bytes = std::filesystem::file_size(file, ec);
+  return s;
+}
+
+BundleSummary readBundleSummary(const std::string& file) {
+  const std::vector<Member> members = readArchive(file);
+  const Member* manifest = find(members, kManifestName);
+  if (!manifest) throw core::Error(file, "", "has no manifest.json (not an Adit bundle)");
+  BundleSummary s = summaryOf(parsed(manifest->bytes, file, kManifestName), file);
+  if (const Member* sig = find(members, kSignatureName))
+    s.key_id = parsed(sig->bytes, file, kSignatureName).value("key_id", "");
+  std::error_code ec;
+  s.bytes = std::filesystem::file_size(file, ec);
+  return s;
+}
+
+BundleSummary extractBundle(const std::string& file, const PublicKey& trusted, const std::string& dir) {
+  const std::vector<Member> members = readArchive(file);
+  BundleSummary s = summaryOf(verified(file, members, trusted), file);
+  s.key_id = trusted.id();
+  core::createFolder(dir);
+  for (const Member& m : members) core::writeFileAtomic(dir + "/" + m.name, m.bytes);
+  return s;
+}
+
+std::string bundleSummaryText(const BundleSummary& s) {
+  std::string out = fmt::format("bundle {}: map {}@{} (parent {}), {} x {} cells at {} m, {} files, {:.1f} MB\n",
+                                s.file, s.map_id, s.map_version, s.parent.empty() ? "none" : s.parent, s.width,
+                                s.height, s.resolution, s.files.size(), static_cast<double>(s.bytes) / 1e6);
+  out += fmt::format("created {} by {}; signed with key {}; review: {}\n", s.created, s.tool, s.key_id,
+                     s.review_signed ? "signed by " + s.signed_by
+                     : s.forced      ? "NOT signed (export forced)"
+                                     : "none");
+  for (const BundleFile& f : s.files)
+    out += fmt::format("  {:<20} {:>10} B  sha256 {}\n", f.name, f.size, f.sha256.substr(0, 16));
+  return out;
+}
+
+}  // namespace adit::bundle

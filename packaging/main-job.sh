@@ -12,7 +12,8 @@
 # advanced 8 m) gridded from the simulator's true trajectories and the update merged into the
 # map from a guess 0.7 m / 3 degrees off (adit merge); and that map update once more inside a
 # commissioning project (zone.adit: runs, map versions, the merged map's provenance back to
-# both logs' SHA-256).
+# both logs' SHA-256), its review and sign-off, the vehicle layers, a signed bundle of it
+# (exported and verified) and AMCL replayed on that bundle.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=$1
@@ -93,5 +94,24 @@ rm -rf "$out/zone.adit"
   --project "$out/zone.adit" --map-id zone
 "$adit" project show "$out/zone.adit"
 "$adit" project show "$out/zone.adit" --provenance zone@v0002
+
+step "the merged map's review (adit review): automatic findings, then a sign-off"
+"$adit" review "$out/zone.adit" --version zone@v0002 --report "$out/review"
+# The demo signs for the engineer; the statement says so. A blocking finding would refuse it.
+"$adit" review "$out/zone.adit" --version zone@v0002 --sign --name "Adit main job" --role "demo" \
+  --statement "demo sign-off: the findings listed were not checked by a person"
+
+step "vehicle layers and a signed bundle of the merged map (adit zones, adit keys, adit bundle)"
+export ADIT_CONFIG_DIR="$out/config"  # the demo's signing keys stay in the output folder
+[[ -f "$ADIT_CONFIG_DIR/keys/demo.key" ]] || "$adit" keys create demo
+"$adit" zones "$out/zone.adit" --map zone --import "$root/sample_logs/zones/zone_n3.json"
+rm -f "$out/zone-v0002.aditbundle"
+"$adit" bundle export "$out/zone.adit" --version zone@v0002 --key demo --out "$out/zone-v0002.aditbundle"
+"$adit" bundle verify "$out/zone-v0002.aditbundle" --key demo
+
+step "localization replayed on the bundle, as the vehicle will run it (adit localize --bundle)"
+rm -rf "$out/localize-bundle"
+"$adit" localize "$after/log.bag" --bundle "$out/zone-v0002.aditbundle" --bundle-key demo --initial-pose-from "$after" \
+  --truth "$after" --out "$out/localize-bundle"
 
 step "done: results in $out"

@@ -18,6 +18,10 @@ int runCli(int argc, const char* const* argv, Streams io) {
   addStepCommands(app, io);
   addRunCommand(app, io);
   addProjectCommand(app, io);
+  addReviewCommand(app, io);
+  addZonesCommand(app, io);
+  addBundleCommand(app, io);
+  addKeysCommand(app, io);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version

@@ -8,6 +8,7 @@ namespace adit::cli {
 
 void addStepCommands(CLI::App& app, Streams io) {
   for (const project::Step& step : project::steps()) {
+    if (!step.cli_command) continue;
     StepCommandExtras extras;
     if (step.name == "simulate") extras = simulateExtras();
     if (step.name == "merge") extras = mergeExtras();

@@ -27,6 +27,10 @@ void addInfoCommand(CLI::App& app, Streams io);
 void addConvertCommand(CLI::App& app, Streams io);
 void addExportCommand(CLI::App& app, Streams io);
 void addProjectCommand(CLI::App& app, Streams io);
+void addReviewCommand(CLI::App& app, Streams io);
+void addZonesCommand(CLI::App& app, Streams io);
+void addBundleCommand(CLI::App& app, Streams io);
+void addKeysCommand(CLI::App& app, Streams io);
 /// Every registered step, with the extras of simulate (--cache) and merge (history).
 void addStepCommands(CLI::App& app, Streams io);
 

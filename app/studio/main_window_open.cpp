@@ -7,6 +7,7 @@
 #include "app/studio/info_page.hpp"
 #include "app/studio/main_window.hpp"
 #include "app/studio/step_page.hpp"
+#include "engine/bundle/bundle.hpp"
 #include "engine/core/error.hpp"
 #include "engine/io/grid_map_file.hpp"
 #include "engine/io/trajectory_file.hpp"
@@ -48,6 +49,17 @@ bool MainWindow::openPath(const QString& input) {
     case K::Scenario: return openScenario(path);
     case K::Manifest: return openRunFolder(QFileInfo(path).absolutePath());
     case K::RunFolder: return openRunFolder(path);
+    case K::Bundle:
+      // What a bundle holds (its manifest, unverified; `adit bundle verify` checks it).
+      try {
+        for (const QString& line : q(bundle::bundleSummaryText(bundle::readBundleSummary(path.toStdString())))
+                                       .split('\n', Qt::SkipEmptyParts))
+          info(line);
+        return true;
+      } catch (const core::Error& e) {
+        reportError(tr("Open"), q(e.what()));
+        return false;
+      }
     case K::Other: break;
   }
   reportError(tr("Open"), tr("%1: not a file Adit opens (logs .bag, clouds .pcd/.ply, maps .yaml, trajectories "

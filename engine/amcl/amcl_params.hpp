@@ -224,7 +224,7 @@ struct StatsParams {
 };
 
 struct AmclParams {
-  std::uint64_t seed = 1;  ///< random seed (not a key: the CLI sets it)
+  int seed = 1;  ///< random seed of the particle filter (a run with the same seed is the same run)
   FilterParams filter;
   MotionParams motion;
   LaserParams laser;
@@ -235,6 +235,7 @@ struct AmclParams {
 
   template <class V>
   void visit(V& v) {
+    v.field("seed", seed, {"", "random seed of the particle filter", 0, 2147483647});
     visitGroup(v, "filter", filter, "particle filter");
     visitGroup(v, "motion", motion, "odometry motion model");
     visitGroup(v, "laser", laser, "laser measurement model");

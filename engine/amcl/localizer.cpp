@@ -24,7 +24,10 @@ std::string fmt(double v, int digits = 2) {
 }  // namespace
 
 Localizer::Localizer(const core::GridMap& map, const AmclParams& p)
-    : p_(p), field_(map, p.laser), rng_(p.seed), z_(kldZ(p.filter.kld_z, p.filter.kld_z_mode)) {}
+    : p_(p),
+      field_(map, p.laser),
+      rng_(static_cast<std::uint64_t>(p.seed)),
+      z_(kldZ(p.filter.kld_z, p.filter.kld_z_mode)) {}
 
 const GlobalRelocalizer& Localizer::relocalizer() {
   if (!reloc_)

@@ -38,7 +38,8 @@ struct BundleContents {
   core::GridMap map;
   std::vector<std::pair<std::string, std::string>> logs;  ///< source logs: path, SHA-256
   std::string provenance_json;                            ///< the provenance tree (JSON object)
-  std::string review_json;                                ///< the review (JSON object), "" when none
+  std::string runs_json;    ///< the runs behind it with their parameters (JSON array), "" for none
+  std::string review_json;  ///< the review (JSON object), "" when none
   bool review_signed = false;
   bool forced = false;  ///< exported without a signed review, on purpose
   ZoneSet zones;

@@ -74,7 +74,8 @@ BundleSummary exportBundle(const BundleContents& c, const KeyPair& key, const st
   json logs = json::array();
   for (const auto& [path, sha] : c.logs) logs.push_back({{"path", path}, {"sha256", sha}});
   j["sources"] = {{"logs", logs}, {"provenance", c.provenance_json.empty() ? json() : json::parse(c.provenance_json)}};
-  j["parameters"] = {{"amcl", {{"file", "amcl.yaml"}, {"source", c.amcl_source}}}};
+  j["parameters"] = {{"amcl", {{"file", "amcl.yaml"}, {"source", c.amcl_source}}},
+                     {"runs", c.runs_json.empty() ? json::array() : json::parse(c.runs_json)}};
   j["review"] = c.review_json.empty() ? json() : json::parse(c.review_json);
   j["review_signed"] = c.review_signed;
   j["forced"] = c.forced;

@@ -138,9 +138,9 @@ BundleSummary extractBundle(const std::string& file, const PublicKey& trusted, c
 }
 
 std::string bundleSummaryText(const BundleSummary& s) {
-  std::string out = fmt::format("bundle {}: map {}@{} (parent {}), {} x {} cells at {} m, {} files, {:.1f} MB\n",
+  std::string out = fmt::format("bundle {}: map {}@{} (parent {}), {} x {} cells at {} m, {} files, {:.1f} kB\n",
                                 s.file, s.map_id, s.map_version, s.parent.empty() ? "none" : s.parent, s.width,
-                                s.height, s.resolution, s.files.size(), static_cast<double>(s.bytes) / 1e6);
+                                s.height, s.resolution, s.files.size(), static_cast<double>(s.bytes) / 1e3);
   out += fmt::format("created {} by {}; signed with key {}; review: {}\n", s.created, s.tool, s.key_id,
                      s.review_signed ? "signed by " + s.signed_by
                      : s.forced      ? "NOT signed (export forced)"

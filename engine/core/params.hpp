@@ -31,6 +31,12 @@ struct FieldInfo {
   const char* choices = nullptr;  ///< for strings: allowed values separated by '|'
 };
 
+/// The parameters of a step that has none.
+struct NoParams {
+  template <class V>
+  void visit(V&) {}
+};
+
 /// Implemented by the YAML reader/writer and by the GUI's parameter panel.
 class ParamVisitor {
  public:

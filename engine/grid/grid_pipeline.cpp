@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -89,6 +90,8 @@ GridResult runGrid(const GridInput& in, core::Progress& progress) {
   }
   const PoseChain chain(log, traj, sum.base_frame, topics, p.chain);
   result.joint = chain.usesJoint() ? p.chain.joint_name : "";
+  if (const auto laser = chain.laserPose3(log.topic(topics.front())->frame_id, traj.startTime()))
+    result.laser_height = laser->translation().z();
 
   core::Progress::Stage stage(progress, 1.0, "occupancy mapping");
   core::GridMap& map = result.map;
@@ -171,6 +174,7 @@ void writeGridOutputs(const GridResult& r, const GridInput& in, const std::strin
   j["trajectory"] = r.trajectory_name;
   j["frames"] = {{"trajectory", sum.base_frame}, {"joint", r.joint}};
   j["lasers"] = r.lasers;
+  j["laser_height_m"] = std::isfinite(r.laser_height) ? nlohmann::json(r.laser_height) : nlohmann::json(nullptr);
   j["alignment"] =
       in.align_to.empty()
           ? nlohmann::json(nullptr)

@@ -13,6 +13,7 @@
 //   trajectory.tum            the trajectory the map was built from (aligned)
 //   grid.json                 summary: method, frames, coverage, beam counts, timing
 
+#include <limits>
 #include <string>
 
 #include "engine/core/grid_map.hpp"
@@ -49,6 +50,10 @@ struct GridResult {
   core::Pose2 alignment;        ///< applied to the trajectory (identity without align_to)
   std::vector<std::string> lasers;
   std::string joint;  ///< the articulation joint the pose chain used, "" when none
+  /// [m] the first 2D LiDAR's height at the trajectory's start, in the trajectory's frame
+  /// (the 3D map's, for a SLAM trajectory): where a review cuts the 3D map's wall band. NaN
+  /// when the chain cannot say.
+  double laser_height = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Throws core::Error for unusable input (naming the file and what is wrong), early when it

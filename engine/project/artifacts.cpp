@@ -41,6 +41,7 @@ const char* toString(ArtifactKind k) {
     case ArtifactKind::Manifest: return "manifest";
     case ArtifactKind::Project: return "project";
     case ArtifactKind::RunFolder: return "run_folder";
+    case ArtifactKind::Bundle: return "bundle";
     case ArtifactKind::Other: break;
   }
   return "other";
@@ -49,7 +50,7 @@ const char* toString(ArtifactKind k) {
 ArtifactKind artifactKindNamed(const std::string& name) {
   for (ArtifactKind k :
        {ArtifactKind::Log, ArtifactKind::Cloud, ArtifactKind::GridMap, ArtifactKind::Trajectory, ArtifactKind::Scenario,
-        ArtifactKind::Manifest, ArtifactKind::Project, ArtifactKind::RunFolder})
+        ArtifactKind::Manifest, ArtifactKind::Project, ArtifactKind::RunFolder, ArtifactKind::Bundle})
     if (name == toString(k)) return k;
   return ArtifactKind::Other;
 }
@@ -66,6 +67,7 @@ ArtifactKind artifactKindOf(const std::string& path) {
   if (ext == ".bag") return ArtifactKind::Log;
   if (ext == ".pcd" || ext == ".ply") return ArtifactKind::Cloud;
   if (ext == ".tum" || ext == ".kitti") return ArtifactKind::Trajectory;
+  if (ext == ".aditbundle") return ArtifactKind::Bundle;
   if (p.filename() == "project.json") return ArtifactKind::Project;
   if (p.filename() == "manifest.json") return ArtifactKind::Manifest;
   if (ext == ".yaml" || ext == ".yml") return yamlKind(p);

@@ -11,9 +11,9 @@
 
 namespace adit::project {
 
-enum class ArtifactKind { Log, Cloud, GridMap, Trajectory, Scenario, Manifest, Project, RunFolder, Other };
+enum class ArtifactKind { Log, Cloud, GridMap, Trajectory, Scenario, Manifest, Project, RunFolder, Bundle, Other };
 
-/// "log", "cloud", "grid_map", "trajectory", "scenario", "manifest", "project", "run_folder", "other".
+/// "log", "cloud", "grid_map", "trajectory", "scenario", "manifest", "project", "run_folder", "bundle", "other".
 const char* toString(ArtifactKind k);
 /// The inverse of toString; Other for anything else.
 ArtifactKind artifactKindNamed(const std::string& name);

@@ -4,8 +4,9 @@
 // asked), records every run of an engine step (its parameters as YAML, named inputs and
 // outputs with their hashes, the tool version, times, status and the error message),
 // and keeps the versions of every map (2D grids and 3D maps: parent, the operation that
-// made it, the merge's transform and metrics). Reviews and bundles come with their own
-// issue; the file already has their lists. docs/architecture.md describes the format.
+// made it, the merge's transform and metrics), the review of each map version (findings,
+// statuses, sign-off), the vehicle layers of each map id (zone-set versions) and the
+// bundles exported. docs/architecture.md describes the format.
 //
 // Runs write into <project>/runs/<id>-<step>/ and are never rewritten; a map version
 // points at a run's output, so nothing the user made is overwritten. Paths inside the
@@ -21,6 +22,7 @@
 #include <vector>
 
 #include "engine/project/artifacts.hpp"
+#include "engine/review/review.hpp"
 
 namespace adit::project {
 
@@ -86,6 +88,25 @@ struct MapRecord {
   std::vector<MapVersion> versions;           ///< oldest first; the last is the current one
   const MapVersion* version(const std::string& id) const;
   const MapVersion& current() const { return versions.back(); }
+};
+
+/// One version of the vehicle layers of a map (zones and target poses, engine/bundle/zones.hpp).
+struct ZoneSetVersion {
+  std::string id;       ///< "z0001"
+  std::string created;  ///< UTC
+  std::string json;     ///< the zone set as a JSON object's text
+};
+
+struct ZoneSetRecord {
+  std::string map_id;
+  std::vector<ZoneSetVersion> versions;  ///< the last is the current one
+};
+
+/// A bundle exported from the project.
+struct BundleRecord {
+  std::string file;  ///< absolute (bundles leave the project)
+  std::string sha256, map_id, version, key_id, created;
+  bool forced = false;
 };
 
 /// How a run ended, as the step runner reports it.
@@ -173,6 +194,23 @@ class Project {
   /// Brings a map file made outside the project in as a new map (or a remap of `id`).
   const MapVersion& importMap(const std::string& id, const std::string& path);
 
+  const std::vector<review::Review>& reviews() const { return reviews_; }
+  /// The review of a map version; nullptr when it has none.
+  const review::Review* reviewOf(const std::string& mapId, const std::string& version) const;
+  review::Review* reviewOf(const std::string& mapId, const std::string& version);
+  /// Adds a review, or replaces the unsigned one of its version. Throws core::Error for an
+  /// unknown map version and when the version's review is signed (a signed review stays).
+  review::Review& putReview(review::Review r);
+
+  /// The zone sets of a map id (nullptr when none).
+  const ZoneSetRecord* zoneSets(const std::string& mapId) const;
+  /// A new zone-set version for map `mapId` (the JSON text of a zone set, already checked);
+  /// the current one when the content is the same.
+  const ZoneSetVersion& addZoneSet(const std::string& mapId, const std::string& json);
+
+  const std::vector<BundleRecord>& bundles() const { return bundles_; }
+  void addBundle(BundleRecord b);
+
   /// The content hash Adit records for a file or folder (a grid map's YAML with its image;
   /// a folder's files by relative path). Remembered by path, size and time, so that a
   /// log is hashed once per process.
@@ -189,7 +227,9 @@ class Project {
   std::vector<LogEntry> logs_;
   std::vector<RunRecord> runs_;
   std::vector<MapRecord> maps_;
-  std::string reviews_json_ = "[]", bundles_json_ = "[]";  // kept as they are until their issue
+  std::vector<review::Review> reviews_;
+  std::vector<ZoneSetRecord> zones_;
+  std::vector<BundleRecord> bundles_;
   bool modified_ = false;
   int opened_version_ = kProjectFormatVersion;
   std::unique_ptr<ProjectLock> lock_;

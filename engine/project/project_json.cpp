@@ -123,8 +123,24 @@ std::string ProjectJson::write(const Project& p) {
                           {"details", json::parse(v.details.empty() ? "{}" : v.details)}});
     j["maps"].push_back({{"id", m.id}, {"kind", toString(m.kind)}, {"versions", versions}});
   }
-  j["reviews"] = json::parse(p.reviews_json_);
-  j["bundles"] = json::parse(p.bundles_json_);
+  j["reviews"] = json::array();
+  for (const review::Review& r : p.reviews_) j["reviews"].push_back(json::parse(review::reviewJson(r)));
+  j["zones"] = json::array();
+  for (const ZoneSetRecord& z : p.zones_) {
+    json versions = json::array();
+    for (const ZoneSetVersion& v : z.versions)
+      versions.push_back({{"id", v.id}, {"created", v.created}, {"set", json::parse(v.json)}});
+    j["zones"].push_back({{"map", z.map_id}, {"versions", versions}});
+  }
+  j["bundles"] = json::array();
+  for (const BundleRecord& b : p.bundles_)
+    j["bundles"].push_back({{"file", b.file},
+                            {"sha256", b.sha256},
+                            {"map", b.map_id},
+                            {"version", b.version},
+                            {"key_id", b.key_id},
+                            {"created", b.created},
+                            {"forced", b.forced}});
   return j.dump(2) + "\n";
 }
 
@@ -209,8 +225,37 @@ int ProjectJson::read(Project& p, const std::string& text, const std::string& fi
       if (m.versions.empty()) throw core::Error(file, "key '" + path + "versions'", "a map needs at least one version");
       p.maps_.push_back(std::move(m));
     }
-    p.reviews_json_ = r.array(j, "reviews").dump();
-    p.bundles_json_ = r.array(j, "bundles").dump();
+    const json& reviews = r.array(j, "reviews");
+    for (std::size_t i = 0; i < reviews.size(); ++i)
+      p.reviews_.push_back(review::reviewFromJson(reviews[i].dump(), file + ": reviews[" + std::to_string(i) + "]"));
+    // Zone sets came with the review and bundle layer: a file from before has none.
+    const json zones = j.value("zones", json::array());
+    if (!zones.is_array()) throw core::Error(file, "key 'zones'", "expected an array");
+    for (std::size_t i = 0; i < zones.size(); ++i) {
+      const std::string path = at("zones", i);
+      const json& o = r.object(zones, i, "zones");
+      ZoneSetRecord z;
+      z.map_id = r.text(o, "map", path);
+      const json& vs = r.array(o, "versions", path);
+      for (std::size_t k = 0; k < vs.size(); ++k) {
+        const std::string vp = path + at("versions", k);
+        const json& v = r.object(vs, k, path + "versions");
+        z.versions.push_back(
+            {r.text(v, "id", vp), r.text(v, "created", vp), r.member(v, "set", vp, json::value_t::object).dump()});
+      }
+      p.zones_.push_back(std::move(z));
+    }
+    const json& bundles = r.array(j, "bundles");
+    for (std::size_t i = 0; i < bundles.size(); ++i) {
+      const std::string path = at("bundles", i);
+      const json& o = r.object(bundles, i, "bundles");
+      BundleRecord b;
+      b.file = r.text(o, "file", path), b.sha256 = r.text(o, "sha256", path), b.map_id = r.text(o, "map", path);
+      b.version = r.text(o, "version", path), b.key_id = r.text(o, "key_id", path),
+      b.created = r.text(o, "created", path);
+      b.forced = r.member(o, "forced", path, json::value_t::boolean).get<bool>();
+      p.bundles_.push_back(std::move(b));
+    }
   }
   return version;
 }

@@ -105,7 +105,7 @@ void Project::finishRun(const std::string& id, const RunOutcome& outcome, const 
       v.operation = "remap";  // a fresh full map under an id that has versions: a new chain
       v.details = nlohmann::json{{"replaces", existing->current().id}}.dump();
     }
-    if (v.operation == "merge") {
+    if (v.operation == "merge" || v.operation == "edit") {
       if (v.parent.empty() && existing) v.parent = existing->current().id;
       v.details = outcome.map_details.empty() ? "{}" : outcome.map_details;
     }

@@ -166,6 +166,9 @@ struct Step {
   /// The parameters come from a file given as this positional argument (simulate's
   /// SCENARIO); "" when they come from --params.
   std::string params_positional;
+  /// False for a step whose `adit <name>` is a project workflow built on it (review): it is
+  /// reached as `adit run <name>` and from the studio.
+  bool cli_command = true;
   std::function<std::unique_ptr<StepParams>()> makeParams;  ///< the defaults
   std::function<StepReport(const StepContext&)> run;
 

@@ -9,11 +9,13 @@
 
 #include "engine/core/error.hpp"
 #include "engine/project/correct_step.hpp"
+#include "engine/project/edit_step.hpp"
 #include "engine/project/eval_step.hpp"
 #include "engine/project/grid_step.hpp"
 #include "engine/project/localize_step.hpp"
 #include "engine/project/mapcheck_step.hpp"
 #include "engine/project/merge_step.hpp"
+#include "engine/project/review_step.hpp"
 #include "engine/project/simulate_step.hpp"
 #include "engine/project/slam_step.hpp"
 
@@ -43,7 +45,8 @@ StepInput* Step::input(const std::string& n) {
 
 const std::vector<Step>& steps() {
   static const std::vector<Step> registry = {makeSimulateStep(), makeSlamStep(),     makeCorrectStep(), makeGridStep(),
-                                             makeMapcheckStep(), makeLocalizeStep(), makeMergeStep(),   makeEvalStep()};
+                                             makeMapcheckStep(), makeLocalizeStep(), makeMergeStep(),   makeEvalStep(),
+                                             makeReviewStep(),   makeEditStep()};
   return registry;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // The one registry of engine steps: simulate, slam, correct, grid, mapcheck, localize,
-// merge, eval (in the order menus show them). The CLI builds `adit <step>` and `adit run`
+// merge, eval, review, edit (in the order menus show them). The CLI builds `adit <step>` and `adit run`
 // from it, the studio its Run menu and step forms; nothing else lists steps.
 
 #include <string>

@@ -25,6 +25,19 @@ cv::Mat disc(int radius) {
   return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * radius + 1, 2 * radius + 1));
 }
 
+cv::Mat polygonMask(const std::vector<std::vector<Eigen::Vector2d>>& polygons, const core::GridMap& map, int margin) {
+  cv::Mat mask = cv::Mat::zeros(map.height, map.width, CV_8U);
+  for (const auto& poly : polygons) {
+    std::vector<cv::Point> pts;
+    for (const Eigen::Vector2d& v : poly)
+      pts.emplace_back(static_cast<int>(std::floor((v.x() - map.origin.x) / map.resolution)),
+                       static_cast<int>(std::floor((v.y() - map.origin.y) / map.resolution)));
+    if (pts.size() >= 3) cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{pts}, 255);
+  }
+  if (margin > 0) cv::dilate(mask, mask, disc(margin));
+  return mask;
+}
+
 double areaOf(int cells, const core::GridMap& map) { return cells * map.resolution * map.resolution; }
 
 void outline(Finding& f, const cv::Mat& mask, const core::GridMap& map) {

@@ -24,6 +24,9 @@ cv::Mat disc(int radius);
 /// and its bounding box (of the whole mask) in map coordinates.
 void outline(Finding& f, const cv::Mat& mask, const core::GridMap& map);
 
+/// The cells of the polygons (map coordinates) and `margin` cells around them.
+cv::Mat polygonMask(const std::vector<std::vector<Eigen::Vector2d>>& polygons, const core::GridMap& map, int margin);
+
 /// [m^2] of a count of cells.
 double areaOf(int cells, const core::GridMap& map);
 

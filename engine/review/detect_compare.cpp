@@ -42,7 +42,7 @@ void addRuns(std::vector<Finding>& out, const cv::Mat& cells, const core::GridMa
 }  // namespace
 
 std::vector<Finding> findMismatch3d(const core::GridMap& map, const CellMasks& m, const WallBand& band,
-                                    const ReviewParams& p) {
+                                    const cv::Mat& excluded, const ReviewParams& p) {
   // The 3D map's wall band as cells of the grid.
   cv::Mat counts = cv::Mat::zeros(map.height, map.width, CV_32S);
   const double c = std::cos(band.cloud_to_map.yaw), s = std::sin(band.cloud_to_map.yaw);
@@ -59,17 +59,16 @@ std::vector<Finding> findMismatch3d(const core::GridMap& map, const CellMasks& m
   const cv::Mat covered = near(wall3d, static_cast<int>(std::lround(p.coverage_radius / map.resolution)));
   std::vector<Finding> out;
   // A wall the 3D map has where the grid says free: a vehicle would drive into rock.
-  const cv::Mat missing = wall3d & ~near(m.occupied, tol) & near(m.free, 1) & ~m.occupied;
+  const cv::Mat missing = wall3d & ~near(m.occupied, tol) & near(m.free, 1) & ~m.occupied & ~excluded;
   addRuns(out, missing, map, p, "blocking", "the 3D map has a wall where the grid is free", p.mismatch_min_length);
   // A grid wall the 3D map does not have (where it covers): a phantom or a misplaced wall.
-  const cv::Mat phantom = m.occupied & ~near(wall3d, tol) & covered;
+  const cv::Mat phantom = m.occupied & ~near(wall3d, tol) & covered & ~excluded;
   addRuns(out, phantom, map, p, "warning", "a grid wall the 3D map does not have", p.mismatch_min_length);
   return out;
 }
 
 std::vector<Finding> findVersionDisagreement(const core::GridMap& map, const CellMasks& m,
-                                             const core::GridMap& previous,
-                                             const std::vector<std::vector<Eigen::Vector2d>>& changed,
+                                             const core::GridMap& previous, const cv::Mat& excluded,
                                              const ReviewParams& p) {
   // The previous version on this map's cells (same resolution; cell offsets only).
   if (std::abs(previous.resolution - map.resolution) > 1e-9) return {};
@@ -82,16 +81,6 @@ std::vector<Finding> findVersionDisagreement(const core::GridMap& map, const Cel
   const cv::Rect inPrev(inMap.x - dx, inMap.y - dy, inMap.width, inMap.height);
   prev.occupied(inPrev).copyTo(prevOcc(inMap));
   prev.free(inPrev).copyTo(prevFree(inMap));
-  // Not compared: the changed regions and a margin around them.
-  cv::Mat excluded = cv::Mat::zeros(m.occupied.size(), CV_8U);
-  for (const auto& poly : changed) {
-    std::vector<cv::Point> pts;
-    for (const Eigen::Vector2d& v : poly)
-      pts.emplace_back(static_cast<int>(std::floor((v.x() - map.origin.x) / map.resolution)),
-                       static_cast<int>(std::floor((v.y() - map.origin.y) / map.resolution)));
-    if (pts.size() >= 3) cv::fillPoly(excluded, std::vector<std::vector<cv::Point>>{pts}, 255);
-  }
-  excluded = near(excluded, static_cast<int>(std::lround(p.change_margin / map.resolution)));
   const cv::Mat bothKnow = (m.occupied | m.free) & (prevOcc | prevFree) & ~excluded;
   const cv::Mat agree = bothKnow & ((m.occupied & prevOcc) | (m.free & prevFree));
   const int t = std::max(1, static_cast<int>(std::lround(p.tile_size / map.resolution)));

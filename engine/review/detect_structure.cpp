@@ -126,9 +126,13 @@ std::vector<Finding> findSeeThrough(const core::GridMap& map, const CellMasks& m
 std::vector<Finding> findDoubleWalls(const core::GridMap& map, const CellMasks& m, const ReviewParams& p) {
   // A wall seen twice leaves a thin sliver between two parallel walls: the cells a closing
   // of the walls fills that were free or unknown, where the sliver is long and narrow.
-  cv::Mat closed;
-  cv::morphologyEx(m.occupied, closed, cv::MORPH_CLOSE, disc(cellsOf(p.double_wall_max / 2, map)));
-  const cv::Mat gap = closed & ~m.occupied;
+  // Padded with empty cells first: OpenCV's closing treats the image's edge as wall, which
+  // would make a sliver of every wall near the map's border.
+  const int r = cellsOf(p.double_wall_max / 2, map);
+  cv::Mat padded, closed;
+  cv::copyMakeBorder(m.occupied, padded, r + 1, r + 1, r + 1, r + 1, cv::BORDER_CONSTANT, 0);
+  cv::morphologyEx(padded, closed, cv::MORPH_CLOSE, disc(r));
+  const cv::Mat gap = closed(cv::Rect(r + 1, r + 1, m.occupied.cols, m.occupied.rows)) & ~m.occupied;
   const Components slivers = components(gap, 8);
   std::vector<Finding> out;
   cv::Mat ring;

@@ -19,11 +19,11 @@ std::vector<Finding> findSpeckle(const core::GridMap& map, const CellMasks& m, c
 std::vector<Finding> findUnknownHoles(const core::GridMap& map, const CellMasks& m, const ReviewParams& p);
 std::vector<Finding> findSeeThrough(const core::GridMap& map, const CellMasks& m, const ReviewParams& p);
 std::vector<Finding> findDoubleWalls(const core::GridMap& map, const CellMasks& m, const ReviewParams& p);
+/// `excluded`: the cells an update changed (and a margin), where older maps say nothing.
 std::vector<Finding> findMismatch3d(const core::GridMap& map, const CellMasks& m, const WallBand& band,
-                                    const ReviewParams& p);
+                                    const cv::Mat& excluded, const ReviewParams& p);
 std::vector<Finding> findVersionDisagreement(const core::GridMap& map, const CellMasks& m,
-                                             const core::GridMap& previous,
-                                             const std::vector<std::vector<Eigen::Vector2d>>& changed,
+                                             const core::GridMap& previous, const cv::Mat& excluded,
                                              const ReviewParams& p);
 
 }  // namespace adit::review

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "engine/review/detectors.hpp"
 
 namespace adit::review {
@@ -21,8 +23,11 @@ std::vector<Finding> findFindings(const ReviewInput& in) {
   add(findUnknownHoles(map, m, p));
   add(findSeeThrough(map, m, p));
   add(findSpeckle(map, m, p));
-  if (in.cloud) add(findMismatch3d(map, m, WallBand{in.cloud, in.cloud_to_map, in.lidar_height}, p));
-  if (in.previous) add(findVersionDisagreement(map, m, *in.previous, in.changed, p));
+  // What the update changed is newer than the previous version and the 3D map: not compared.
+  const cv::Mat excluded =
+      polygonMask(in.changed, map, static_cast<int>(std::lround(p.change_margin / map.resolution)));
+  if (in.cloud) add(findMismatch3d(map, m, WallBand{in.cloud, in.cloud_to_map, in.lidar_height}, excluded, p));
+  if (in.previous) add(findVersionDisagreement(map, m, *in.previous, excluded, p));
   for (std::size_t i = 0; i < all.size(); ++i) all[i].id = fmt::format("F{:03d}", i + 1);
   return all;
 }

@@ -12,6 +12,7 @@ endfunction()
 adit_bench(adit_bench_io SOURCES io_bench.cpp DEPS adit_io_ros adit_io_files)
 adit_bench(adit_bench_sim SOURCES sim_bench.cpp DEPS adit_sim)
 adit_bench(adit_bench_eval SOURCES eval_bench.cpp DEPS adit_eval)
+adit_bench(adit_bench_bundle SOURCES bundle_bench.cpp DEPS adit_bundle)
 
 # The LIO benchmark with PCL's GICP odometry as the baseline (PCL registration stays in
 # pcl_gicp_odometry.cpp, its own library).

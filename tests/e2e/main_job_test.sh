@@ -114,5 +114,21 @@ assert len(sha) == 2, proj["logs"]
 prov = subprocess.run([adit, "project", "show", f"{out}/zone.adit", "--provenance", "zone@v0002"],
                       capture_output=True, text=True, check=True).stdout
 assert all(h in prov for h in sha.values()), prov
+# The review is signed for the merged version's hash; the bundle verifies, holds the masks,
+# and AMCL on it tracks the update drive.
+review = json.load(open(f"{out}/review/review.json"))
+assert review["format"] == "adit-review" and review["version"] == "v0002", review["version"]
+proj = json.load(open(f"{out}/zone.adit/project.json"))
+signed = next(r for r in proj["reviews"] if r["version"] == "v0002")
+assert signed["signoff"]["map_sha256"] == zone["versions"][1]["sha256"], signed["signoff"]
+assert proj["bundles"][0]["map"] == "zone" and not proj["bundles"][0]["forced"], proj["bundles"]
+env = dict(os.environ, ADIT_CONFIG_DIR=f"{out}/config")
+shown = subprocess.run([adit, "bundle", "verify", f"{out}/zone-v0002.aditbundle", "--key", "demo"], env=env,
+                       capture_output=True, text=True, check=True).stdout
+for member in ("map.yaml", "keepout_mask.yaml", "speed_mask.yaml", "filter_info.yaml", "targets.yaml", "amcl.yaml"):
+    assert member in shown, (member, shown)
+loc = json.load(open(f"{out}/localize-bundle/localize.json"))
+assert loc["inputs"]["map"].endswith("localize-bundle/bundle/map.yaml"), loc["inputs"]
+assert loc["accuracy"]["tracking_position_rmse_m"] < 0.1, loc["accuracy"]
 print("main job round trips: OK", len(a), "poses,", n1, "points,", size0[0], "x", size0[1], "map")
 PY

@@ -4,6 +4,7 @@
 // logs; each pair of run folders holds the same files with the same content (JSON equal
 // except the run's own times: tests/support/compare_outputs.py).
 #include <QVTKOpenGLNativeWidget.h>
+#include <QFile>
 #include <QProcess>
 #include <QSurfaceFormat>
 #include <QtTest>
@@ -105,6 +106,11 @@ class StudioStepsTest : public QObject {
     // Each case's later inputs may name an earlier run's outputs: they are the studio's, and
     // the CLI project's run of the same number holds the same files.
     const QString studioRuns = q(w.project()->folder()) + "/runs";
+    const QString editsFile = q(dir_.file("edits.json"));
+    QFile edits(editsFile);
+    QVERIFY(edits.open(QIODevice::WriteOnly));
+    edits.write(R"({"edits": [{"op": "wall", "polyline": [[48, 58], [51, 58]], "width": 0.2, "note": "a door"}]})");
+    edits.close();
     const std::vector<Case> cases = {
         {"simulate", {}, QString(ADIT_TEST_DATA_DIR) + "/scenarios/tiny_lhd.yaml"},
         {"slam", {{"log", loop + "/log.bag"}}, ""},
@@ -122,7 +128,9 @@ class StudioStepsTest : public QObject {
         {"correct", {{"log", roadway + "/log.bag"}, {"map", roadway + "/world_survey.pcd"}, {"truth", roadway}}, ""},
         {"merge",
          {{"base", before + "/truth_map.yaml"}, {"update", after + "/truth_map.yaml"}, {"initial", mergeGuess()}},
-         ""}};
+         ""},
+        {"review", {{"map", studioRuns + "/0008-merge/map.yaml"}, {"previous", before + "/truth_map.yaml"}}, ""},
+        {"edit", {{"map", studioRuns + "/0008-merge/map.yaml"}, {"edits", editsFile}}, ""}};
     for (std::size_t i = 0; i < cases.size(); ++i) {
       const Case& c = cases[i];
       const QString studio = runInStudio(w, c);

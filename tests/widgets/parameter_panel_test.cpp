@@ -192,8 +192,9 @@ class ParameterPanelTest : public QObject {
       // One editor per field the step's parameters visit (the map check has the fewest).
       FieldCount count;
       params->visit(count);
-      QVERIFY2(panel.keys().size() >= 3, step.name.c_str());
+      // Every field gets its editor (lists of rows aside); a step without parameters (edit) an empty panel.
       QVERIFY2(panel.keys().size() <= count.fields, step.name.c_str());
+      QVERIFY2(count.fields == 0 || !panel.keys().isEmpty(), step.name.c_str());
       // The simulate step's seed, for instance, maps to its struct.
       if (step.name == "simulate") {
         QVERIFY(panel.setValue("seed", 42));

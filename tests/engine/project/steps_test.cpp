@@ -193,8 +193,8 @@ TEST(Steps, TheRegistryListsEveryEngineStepWithItsInputsAndOutputs) {
     EXPECT_TRUE(s.makeParams && s.run) << s.name;
     for (const project::ParamOption& o : s.options) EXPECT_EQ(o.flag.rfind("--", 0), 0u) << s.name << " " << o.flag;
   }
-  EXPECT_EQ(names,
-            (std::vector<std::string>{"simulate", "slam", "correct", "grid", "mapcheck", "localize", "merge", "eval"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"simulate", "slam", "correct", "grid", "mapcheck", "localize", "merge",
+                                             "eval", "review", "edit"}));
   const project::Step& correct = project::stepNamed("correct");
   ASSERT_NE(correct.input("initial-pose"), nullptr);
   EXPECT_FALSE(correct.input("initial-pose")->isFile());

@@ -10,7 +10,7 @@ packages=(
   # engine
   libeigen3-dev libpcl-dev libopencv-dev libyaml-cpp-dev nlohmann-json3-dev
   libtbb-dev libembree-dev libceres-dev libsodium-dev libarchive-dev libcli11-dev
-  libfmt-dev
+  libfmt-dev libmstch-dev libboost-dev
   # ROS1 bag storage and message headers
   librosbag-storage-dev libroslz4-dev libstd-msgs-dev libsensor-msgs-dev
   libnav-msgs-dev libgeometry-msgs-dev libtf2-msgs-dev

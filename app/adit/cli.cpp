@@ -22,6 +22,7 @@ int runCli(int argc, const char* const* argv, Streams io) {
   addZonesCommand(app, io);
   addBundleCommand(app, io);
   addKeysCommand(app, io);
+  addPipelineCommand(app, io);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version

@@ -31,6 +31,8 @@ void addReviewCommand(CLI::App& app, Streams io);
 void addZonesCommand(CLI::App& app, Streams io);
 void addBundleCommand(CLI::App& app, Streams io);
 void addKeysCommand(CLI::App& app, Streams io);
+/// `adit pipeline` and `adit report`.
+void addPipelineCommand(CLI::App& app, Streams io);
 /// Every registered step, with the extras of simulate (--cache) and merge (history).
 void addStepCommands(CLI::App& app, Streams io);
 

@@ -41,7 +41,8 @@ struct BundleContents {
   std::string runs_json;    ///< the runs behind it with their parameters (JSON array), "" for none
   std::string review_json;  ///< the review (JSON object), "" when none
   bool review_signed = false;
-  bool forced = false;  ///< exported without a signed review, on purpose
+  bool forced = false;    ///< exported without a signed review, on purpose
+  bool demo_key = false;  ///< signed with a demo key made inside a project (the manifest says so)
   ZoneSet zones;
   std::string zone_set;  ///< its version in the project ("z0001"), "" when none
   std::string amcl_yaml, amcl_source;
@@ -60,6 +61,7 @@ struct BundleSummary {
   std::string file;
   std::string map_id, map_version, parent, created, tool, key_id;
   bool review_signed = false, forced = false;
+  bool demo_key = false;  ///< the manifest says it was signed with a demo key
   std::string signed_by;  ///< the reviewer, when signed
   std::vector<BundleFile> files;
   std::uint64_t bytes = 0;  ///< the bundle file's size

@@ -181,6 +181,7 @@ bundle::BundleSummary exportVersion(Project& p, const std::string& mapId, const 
     c.review_signed = r->signoff && r->signoff->map_sha256 == v.sha256;
   }
   c.forced = o.force && !c.review_signed;
+  c.demo_key = o.demo_key;
   if (const ZoneSetRecord* z = p.zoneSets(mapId); z && !z->versions.empty()) {
     c.zones = bundle::readZoneSet(z->versions.back().json, p.file() + ": zones of " + mapId);
     c.zone_set = z->versions.back().id;

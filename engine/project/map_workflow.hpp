@@ -40,6 +40,7 @@ std::string editVersion(Project& p, const std::string& mapId, const std::string&
 
 struct ExportOptions {
   bool force = false;        ///< without a signed review
+  bool demo_key = false;     ///< the key is a demo key made in the project (the manifest says so)
   std::string amcl_params;   ///< a parameter file; "" for Adit's defaults (the paper's Table 3)
   std::string cloud;         ///< a drone bundle: the global map (file or MAP@VERSION), "" for none
   double cloud_voxel = 0.2;  ///< [m]

@@ -1,0 +1,13 @@
+# engine/report: a pipeline run's report: report.json (the numbers of every step's results,
+# the map versions, reviews and bundles) and its HTML page from a mustache template (mstch).
+find_package(mstch REQUIRED)
+# The template is built into the program (the report works from an installed package too).
+set(template ${CMAKE_CURRENT_SOURCE_DIR}/report.html.mustache)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${template})
+file(READ ${template} ADIT_REPORT_TEMPLATE)
+configure_file(report_template.hpp.in ${PROJECT_BINARY_DIR}/generated/engine/report/report_template.hpp @ONLY)
+
+adit_library(adit_report
+  SOURCES report_data.cpp report_html.cpp
+  DEPS adit_core adit_project adit_bundle nlohmann_json::nlohmann_json
+  PRIVATE_DEPS mstch::mstch Boost::headers)

@@ -55,3 +55,8 @@ adit_gtest(adit_merge_tests merge DEPS adit_merge adit_sim adit_io_files nlohman
 target_compile_definitions(adit_merge_tests PRIVATE ADIT_MERGE_CACHE_DIR="${PROJECT_BINARY_DIR}/sample_cache/merge_zone")
 target_include_directories(adit_merge_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(adit_merge_tests PRIVATE opencv_core opencv_imgproc)
+adit_gtest(adit_pipeline_tests pipeline DEPS adit_pipeline adit_bundle adit_io_files
+           SOURCES engine/pipeline/recipe_test.cpp engine/pipeline/pipeline_run_test.cpp engine/pipeline/room_recipe.cpp)
+target_compile_definitions(adit_pipeline_tests PRIVATE ADIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+adit_gtest(adit_report_tests report DEPS adit_report adit_pipeline adit_io_files nlohmann_json::nlohmann_json
+           SOURCES engine/report/report_test.cpp engine/pipeline/room_recipe.cpp)

@@ -141,6 +141,10 @@ void MainWindow::buildDocks() {
       openRunFolder(path);
       return;
     }
+    if (kind == "report") {
+      openReport(path);
+      return;
+    }
     openPath(path);
   });
   connect(tree_, &ProjectTree::openAsOverlayRequested, this, &MainWindow::openOverlayMap);

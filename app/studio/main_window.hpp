@@ -117,6 +117,8 @@ class MainWindow : public QMainWindow {
   bool openMap(const QString& path);
   bool openScenario(const QString& path);
   bool openRunFolder(const QString& folder);
+  /// The pipeline report (index.html) in the system browser.
+  void openReport(const QString& indexHtml);
   // Dialog-backed actions (main_window_menus.cpp)
   void newProjectDialog();
   void openProjectDialog();

@@ -3,6 +3,7 @@
 #include <vtkVersion.h>
 #include <QActionGroup>
 #include <QApplication>
+#include <QDesktopServices>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -13,6 +14,7 @@
 #include <QToolBar>
 #include <QToolButton>
 #include <QUndoStack>
+#include <QUrl>
 
 #include "app/studio/main_window.hpp"
 #include "engine/project/step_registry.hpp"
@@ -21,6 +23,7 @@
 #include "widgets/grid_map_view.hpp"
 #include "widgets/icons.hpp"
 #include "widgets/job_panel.hpp"
+#include "widgets/log_panel.hpp"
 
 namespace adit::studio {
 namespace {
@@ -121,6 +124,21 @@ void MainWindow::buildMenus() {
   buildStepMenu(run);
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
+  make(help, tr("Pipeline &Report"), "openReport", nullptr, QKeySequence(), [this] {
+    if (!project_) {
+      QMessageBox::information(this, tr("Pipeline report"), tr("Open a project first: its report is in the project."));
+      return;
+    }
+    const QString report = QString::fromStdString(project_->folder()) + "/report/index.html";
+    if (!QFileInfo::exists(report)) {
+      QMessageBox::information(this, tr("Pipeline report"),
+                               tr("This project has no report yet: adit pipeline RECIPE.yaml --project %1 writes one.")
+                                   .arg(QString::fromStdString(project_->folder())));
+      return;
+    }
+    openReport(report);
+  });
+  help->addSeparator();
   make(help, tr("&About Adit Studio"), "about", "about", QKeySequence(), [this] { about(); });
   make(help, tr("About &Qt"), "aboutQt", nullptr, QKeySequence(), [] { QApplication::aboutQt(); });
 
@@ -223,6 +241,13 @@ void MainWindow::compareMapDialog() {
   if (path.isEmpty()) return;
   setLastDir(path);
   openOverlayMap(path);
+}
+
+void MainWindow::openReport(const QString& indexHtml) {
+  if (QDesktopServices::openUrl(QUrl::fromLocalFile(indexHtml)))
+    log_->info(tr("Opened the report %1 in the browser").arg(indexHtml));
+  else
+    log_->error(tr("No browser could open %1").arg(indexHtml));
 }
 
 void MainWindow::about() {

@@ -2,6 +2,7 @@
 
 #include <QApplication>
 #include <QClipboard>
+#include <QDateTime>
 #include <QDesktopServices>
 #include <QFileInfo>
 #include <QHeaderView>
@@ -134,6 +135,14 @@ void ProjectTree::refresh() {
       item->setText(0, text);
     }
   }
+  // The last pipeline report (adit pipeline writes <project>/report/index.html): opens in the
+  // system browser.
+  const QString report = q(project_->folder()) + "/report/index.html";
+  if (QFileInfo::exists(report)) {
+    auto* reports = makeSection("reports", tr("Report"), "file");
+    auto* item = fileItem(reports, report, "report", {});
+    item->setText(0, tr("Pipeline report (%1)").arg(QFileInfo(report).lastModified().toString("yyyy-MM-dd hh:mm")));
+  }
   for (int i = 0; i < topLevelItemCount(); ++i)
     topLevelItem(i)->setExpanded(!collapsed.contains(topLevelItem(i)->data(0, PathRole).toString()));
 }
@@ -146,7 +155,8 @@ void ProjectTree::contextMenu(const QPoint& pos) {
   const QString run = item->data(0, RunRole).toString();
   if (kind == "section") return;
   QMenu menu(this);
-  menu.addAction(tr("Open"), this, [=] { emit openRequested(path, kind); });
+  menu.addAction(kind == "report" ? tr("Open in the browser") : tr("Open"), this,
+                 [=] { emit openRequested(path, kind); });
   if (kind == "grid_map")
     menu.addAction(tr("Compare with the shown map"), this, [=] { emit openAsOverlayRequested(path); });
   if (kind == "run") menu.addAction(tr("Run again with these parameters"), this, [=] { emit rerunRequested(run); });

@@ -24,10 +24,11 @@ class ProjectTree : public QTreeWidget {
   /// Shows `project` (nullptr: nothing); call again after the project changed.
   void setProject(const project::Project* project);
   void refresh();
-  QTreeWidgetItem* section(const QString& name) const;  ///< "logs", "runs", "maps"
+  QTreeWidgetItem* section(const QString& name) const;  ///< "logs", "runs", "maps", "reports"
 
  signals:
-  /// Double click / Enter on a file, or "Open" from the context menu.
+  /// Double click / Enter on a file, or "Open" from the context menu (kind "report": the
+  /// pipeline report's index.html, for the system browser).
   void openRequested(const QString& path, const QString& kind);
   void openAsOverlayRequested(const QString& path);
   void removeLogRequested(const QString& path);

@@ -1,5 +1,7 @@
 #include "engine/report/report_data.hpp"
 
+#include <fmt/format.h>
+
 #include <filesystem>
 #include <map>
 
@@ -70,8 +72,8 @@ json evalOf(const json& j) {
               {"ape_rotation_rmse_deg", j.at("ape").at("rotation_angle").at("rmse")},
               {"rpe_rmse_m", j.at("rpe").at("translation_part").at("rmse")},
               {"rpe_rotation_rmse_deg", j.at("rpe").at("rotation_angle").at("rmse")},
-              {"rpe_delta", std::to_string(j.at("rpe").at("delta").get<double>()) + " " +
-                                j.at("rpe").at("delta_unit").get<std::string>()}};
+              {"rpe_delta", fmt::format("{:g} {}", j.at("rpe").at("delta").get<double>(),
+                                        j.at("rpe").at("delta_unit").get<std::string>())}};
   if (j.contains("map_accuracy") && j["map_accuracy"].is_object()) {
     const json& m = j["map_accuracy"];
     out["map"] = {{"mean_m", m.at("mean_m")},
@@ -229,6 +231,11 @@ json buildReport(const project::Project& p, const std::string& stateFile) {
   r["recipe"] = state.at("recipe");
   r["started"] = state.at("started"), r["finished"] = state.at("finished");
   r["tasks"] = state.at("tasks");
+  // A skipped task took no time now; what its run took when it ran is said beside it.
+  for (json& t : r["tasks"]) {
+    const project::RunRecord* run = p.run(t.value("run", ""));
+    t["run_seconds"] = run ? json(run->duration_s) : json();
+  }
   r["logs"] = state.at("logs");
   bool ok = true;
   for (const json& t : r["tasks"]) ok = ok && (t.at("status") == "ran" || t.at("status") == "skipped");

@@ -101,13 +101,13 @@ json tasksSection(const json& r) {
                    "Every task of the recipe: skipped tasks had the inputs (by content hash) and parameters of a run "
                    "the project had already finished.");
   json p = part();
-  Table t("Tasks", {"task", "step", "status", "seconds", "run", "output", "message"});
+  Table t("Tasks", {"task", "step", "status", "seconds", "run", "its run took [s]", "output", "message"});
   double total = 0;
   for (const json& k : r.at("tasks")) {
     const std::string status = k.at("status");
     total += k.at("seconds").get<double>();
     t.row({cell(k.at("id")), cell(k.at("what")), cell(status), numCell(k.at("seconds"), 1), cell(k.at("run")),
-           cell(k.at("output")), cell(k.at("message"))},
+           numCell(k.value("run_seconds", json()), 1), cell(k.at("output")), cell(k.at("message"))},
           status == "failed" || status == "cancelled" ? "bad"
           : status == "skipped"                       ? "skipped"
           : status == "not reached"                   ? "warn"

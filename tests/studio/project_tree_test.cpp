@@ -94,6 +94,25 @@ class ProjectTreeTest : public QObject {
     QCOMPARE(open.count(), 1);
   }
 
+  void aPipelineReportIsListedAndOpensAsAReport() {
+    adit::test::TempDir dir;
+    const Project p = makeProject(dir);
+    ProjectTree tree;
+    tree.setProject(&p);
+    QVERIFY(!tree.section("reports"));  // none before a pipeline ran
+    std::filesystem::create_directories(p.folder() + "/report");
+    adit::test::writeText(p.folder() + "/report/index.html", "<html></html>");
+    tree.refresh();
+    QVERIFY(tree.section("reports"));
+    QTreeWidgetItem* report = tree.section("reports")->child(0);
+    QVERIFY(report->text(0).startsWith("Pipeline report ("));
+    QSignalSpy open(&tree, &ProjectTree::openRequested);
+    emit tree.itemActivated(report, 0);
+    QCOMPARE(open.count(), 1);
+    QCOMPARE(open[0][0].toString(), QString::fromStdString(p.folder()) + "/report/index.html");
+    QCOMPARE(open[0][1].toString(), QString("report"));
+  }
+
   void refreshingAfterAChangeShowsIt() {
     adit::test::TempDir dir;
     Project p = makeProject(dir);

@@ -23,6 +23,7 @@ int runCli(int argc, const char* const* argv, Streams io) {
   addBundleCommand(app, io);
   addKeysCommand(app, io);
   addPipelineCommand(app, io);
+  addBenchCommand(app, io);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version

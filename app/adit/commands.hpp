@@ -33,6 +33,8 @@ void addBundleCommand(CLI::App& app, Streams io);
 void addKeysCommand(CLI::App& app, Streams io);
 /// `adit pipeline` and `adit report`.
 void addPipelineCommand(CLI::App& app, Streams io);
+/// `adit bench`: the benchmark programs' table.
+void addBenchCommand(CLI::App& app, Streams io);
 /// Every registered step, with the extras of simulate (--cache) and merge (history).
 void addStepCommands(CLI::App& app, Streams io);
 

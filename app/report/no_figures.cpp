@@ -8,4 +8,8 @@ FigureSet drawReportFigures(const nlohmann::json&, const std::string&) {
   return {{}, {"figures were not drawn: this adit was built without Qt, QCustomPlot and VTK (ADIT_BUILD_GUI=OFF)"}};
 }
 
+FigureSet drawRunFigures(const std::string&, const nlohmann::json&, const std::string&, bool) {
+  return {{}, {"figures were not drawn: this adit was built without Qt, QCustomPlot and VTK (ADIT_BUILD_GUI=OFF)"}};
+}
+
 }  // namespace adit::report

@@ -76,7 +76,8 @@ CovarianceRows readCovariance(const std::string& path) {
 
 class Drawer {
  public:
-  Drawer(const std::string& dir, FigureSet& out) : dir_(dir), out_(out), display_(hasDisplay()) {}
+  Drawer(const std::string& dir, FigureSet& out, bool views3d = true)
+      : dir_(dir), out_(out), views3d_(views3d), display_(views3d && hasDisplay()) {}
 
   /// Runs one figure; a failure becomes a note, the report goes on.
   template <class F>
@@ -226,16 +227,34 @@ class Drawer {
   }
 
   void noDisplay(const std::string& task) {
+    if (!views3d_) return;  // not asked for
     out_.notes.push_back("3D views of " + task +
                          " were not drawn: VTK needs an X display (run adit under xvfb-run on a machine without one)");
   }
 
   std::string dir_;
   FigureSet& out_;
+  bool views3d_;
   bool display_;
 };
 
 }  // namespace
+
+FigureSet drawRunFigures(const std::string& section, const json& item, const std::string& dir, bool views3d) {
+  ensureApplication();
+  FigureSet out;
+  Drawer d(dir, out, views3d);
+  try {
+    if (section == "slam") d.slam(item);
+    if (section == "grids") d.grid(item);
+    if (section == "localization") d.localize(item);
+    if (section == "corrections") d.correct(item);
+    if (section == "merges") d.merge(item);
+  } catch (const std::exception& e) {
+    out.notes.push_back("figures of " + item.value("task", std::string("?")) + " were not drawn: " + e.what());
+  }
+  return out;
+}
 
 FigureSet drawReportFigures(const json& report, const std::string& dir) {
   ensureApplication();

@@ -22,4 +22,9 @@ struct FigureSet {
 /// platform) when the process has none.
 FigureSet drawReportFigures(const nlohmann::json& report, const std::string& dir);
 
+/// The figures of one report item (`section` as in report.json: "grids", "localization", ...;
+/// the item with its "task"), without the 3D views when `views3d` is false.
+FigureSet drawRunFigures(const std::string& section, const nlohmann::json& item, const std::string& dir,
+                         bool views3d = true);
+
 }  // namespace adit::report

@@ -62,9 +62,16 @@ void InfoPage::showLog(const LogContents& log) {
   topics->setExpanded(true);
 }
 
-void InfoPage::showRun(const project::RunRecord& run, const QString& outputFolder) {
+void InfoPage::showRun(const project::RunRecord& run, const QString& outputFolder, int warnings, int failures) {
   begin(tr("Run %1: %2").arg(q(run.id), q(run.step)));
-  row(tree_, tr("status"), q(project::toString(run.status)));
+  // A run that succeeded can still carry warnings (a delocalization): said beside its status.
+  QString status = q(project::toString(run.status));
+  if (warnings > 0) status += tr(" with %n warning(s) (see Results)", "", warnings);
+  auto* statusRow = row(tree_, tr("status"), status);
+  if (failures > 0)
+    statusRow->setForeground(1, QBrush(QColor(198, 40, 40)));
+  else if (warnings > 0)
+    statusRow->setForeground(1, QBrush(QColor(160, 100, 0)));
   if (!run.error.empty()) row(tree_, tr("error"), q(run.error))->setForeground(1, QBrush(QColor(198, 40, 40)));
   row(tree_, tr("started"), q(run.started));
   row(tree_, tr("finished"), q(run.finished));

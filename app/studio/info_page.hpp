@@ -20,7 +20,8 @@ class InfoPage : public QWidget {
  public:
   explicit InfoPage(QWidget* parent = nullptr);
   void showLog(const LogContents& log);
-  void showRun(const project::RunRecord& run, const QString& outputFolder);
+  /// `warnings` of its results (results_page.hpp), `failures` of them failures of the result.
+  void showRun(const project::RunRecord& run, const QString& outputFolder, int warnings = 0, int failures = 0);
   void showFile(const QString& path, const QString& kind);
   QTreeWidget* tree() const { return tree_; }
 

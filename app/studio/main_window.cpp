@@ -19,6 +19,7 @@
 
 #include "app/studio/info_page.hpp"
 #include "app/studio/project_tree.hpp"
+#include "app/studio/results_page.hpp"
 #include "app/studio/step_page.hpp"
 #include "app/studio/undo_commands.hpp"
 #include "app/studio/welcome_page.hpp"
@@ -40,6 +41,7 @@ MainWindow::MainWindow(Options options)
       cloud_(new widgets::CloudView),
       grid_(new widgets::GridMapView),
       welcome_(new WelcomePage),
+      results_(new ResultsPage),
       tabs_(new QTabWidget),
       tree_(new ProjectTree),
       properties_(new QStackedWidget),
@@ -57,6 +59,7 @@ MainWindow::MainWindow(Options options)
   tabs_->addTab(welcome_, widgets::icon("adit-studio"), tr("Welcome"));
   tabs_->addTab(cloud_, widgets::icon("cloud"), tr("3D View"));
   tabs_->addTab(grid_, widgets::icon("grid"), tr("Grid Map"));
+  tabs_->addTab(results_, widgets::icon("file"), tr("Results"));
   setCentralWidget(tabs_);
   cursor_->setObjectName("cursorCoordinates");
   cursor_->setMinimumWidth(360);
@@ -280,6 +283,7 @@ bool MainWindow::closeProject() {
   project_.reset();
   ++project_generation_;
   undo_->clear();
+  results_->clear();
   refreshProject();
   return true;
 }
@@ -321,6 +325,7 @@ bool MainWindow::saveImage(const QString& path) {
     case View::Cloud: img = cloud_->grabImage(); break;
     case View::Grid: img = grid_->renderImage(); break;
     case View::Welcome: img = welcome_->grab().toImage(); break;
+    case View::Results: img = results_->grab().toImage(); break;
   }
   if (img.isNull() || !img.save(path)) {
     reportError(tr("Save image"), tr("%1: cannot be written").arg(path));
@@ -345,7 +350,8 @@ void MainWindow::showItem(const QString& path, const QString& kind, const QStrin
   if (path.isEmpty() || kind == "section") return;
   if (kind == "run" && project_) {
     if (const auto* r = project_->run(runId.toStdString())) {
-      infoPage_->showRun(*r, path);
+      results_->showRun(*r, *project_);
+      infoPage_->showRun(*r, path, results_->warnings(), results_->failures());
       properties_->setCurrentWidget(infoPage_);
     }
     return;

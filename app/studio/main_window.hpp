@@ -29,6 +29,7 @@ namespace adit::studio {
 class ProjectTree;
 
 class InfoPage;
+class ResultsPage;
 class StepPage;
 class WelcomePage;
 struct LogContents;
@@ -40,7 +41,7 @@ class MainWindow : public QMainWindow {
     bool interactive = true;      ///< dialogs for errors and questions
     bool persistSettings = true;  ///< restore / save layout and recent projects (QSettings)
   };
-  enum class View { Welcome, Cloud, Grid };
+  enum class View { Welcome, Cloud, Grid, Results };
 
   explicit MainWindow(Options options);
   MainWindow() : MainWindow(Options{}) {}
@@ -86,6 +87,7 @@ class MainWindow : public QMainWindow {
 
   widgets::CloudView* cloudView() const { return cloud_; }
   widgets::GridMapView* gridView() const { return grid_; }
+  ResultsPage* resultsPage() const { return results_; }
   widgets::JobPanel* jobPanel() const { return jobs_; }
   widgets::LogPanel* logPanel() const { return log_; }
   ProjectTree* projectTree() const { return tree_; }
@@ -134,6 +136,7 @@ class MainWindow : public QMainWindow {
   widgets::CloudView* cloud_;
   widgets::GridMapView* grid_;
   WelcomePage* welcome_;
+  ResultsPage* results_;
   QTabWidget* tabs_;
   ProjectTree* tree_;
   QStackedWidget* properties_;

@@ -6,6 +6,7 @@
 #include "app/studio/documents.hpp"
 #include "app/studio/info_page.hpp"
 #include "app/studio/main_window.hpp"
+#include "app/studio/results_page.hpp"
 #include "app/studio/step_page.hpp"
 #include "engine/bundle/bundle.hpp"
 #include "engine/core/error.hpp"
@@ -62,8 +63,18 @@ bool MainWindow::openPath(const QString& input) {
       }
     case K::Other: break;
   }
+  // Reports: Markdown rendered, a step's result JSON as its folder's results page.
+  const QFileInfo file(path);
+  if (file.suffix() == "md" && results_->showMarkdown(path)) {
+    showView(View::Results);
+    return true;
+  }
+  if (file.suffix() == "json" && results_->showFolder(file.absolutePath())) {
+    showView(View::Results);
+    return true;
+  }
   reportError(tr("Open"), tr("%1: not a file Adit opens (logs .bag, clouds .pcd/.ply, maps .yaml, trajectories "
-                             ".tum/.kitti, scenarios, projects)")
+                             ".tum/.kitti, scenarios, projects, reports .md, a step's .json results)")
                               .arg(path));
   return false;
 }

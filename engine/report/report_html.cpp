@@ -4,7 +4,8 @@
 
 #include <mstch/mstch.hpp>
 
-#include "engine/report/report_template.hpp"  // generated: kReportTemplate
+#include "engine/report/report_template.hpp"  // generated: kReportTemplate, kResultsTemplate
+#include "engine/report/run_results.hpp"
 
 namespace adit::report {
 using nlohmann::json;
@@ -446,6 +447,39 @@ json reportView(const json& r, const std::vector<Figure>& figures, const std::ve
 std::string renderReportHtml(const json& report, const std::vector<Figure>& figures,
                              const std::vector<std::string>& figureNotes) {
   return mstch::render(kReportTemplate, toNode(reportView(report, figures, figureNotes)));
+}
+
+std::string runResultsHtml(const RunResults& results, const std::string& title, const std::string& subtitle,
+                           const std::vector<Figure>& figures, int figureWidth) {
+  // The section builders read a report: one with just this run in its list.
+  json r = {{"slam", json::array()},      {"eval", json::array()},         {"grids", json::array()},
+            {"mapchecks", json::array()}, {"localization", json::array()}, {"corrections", json::array()},
+            {"merges", json::array()}};
+  json item = results.item;
+  if (!item.contains("task")) item["task"] = "run";
+  if (!item.contains("output")) item["output"] = "";
+  const std::string key = results.section;
+  const std::vector<Figure>& placed = figures;
+  json s = section("results", title);
+  if (!key.empty()) {
+    r[key].push_back(item);
+    if (key == "slam" || key == "eval") slamParts(r, s, placed);
+    if (key == "grids" || key == "mapchecks") gridParts(r, s, placed);
+    if (key == "localization") localizationParts(r, s, placed);
+    if (key == "corrections") correctionParts(r, s, placed);
+    if (key == "merges") mergeParts(r, s, placed);
+  }
+  json parts = s["parts"];
+  for (json& p : parts)
+    for (json& f : p["figures"]) f["width"] = std::to_string(figureWidth);
+  json warnings = json::array();
+  for (const Warning& w : results.warnings) warnings.push_back({{"text", w.text}, {"class", w.bad ? "bad" : "warn"}});
+  const json v = {{"title", title},
+                  {"subtitle", subtitle},
+                  {"warnings", warnings},
+                  {"parts", parts},
+                  {"problems", results.read_problems}};
+  return mstch::render(kResultsTemplate, toNode(v));
 }
 
 }  // namespace adit::report

@@ -26,4 +26,12 @@ nlohmann::json reportView(const nlohmann::json& report, const std::vector<Figure
 std::string renderReportHtml(const nlohmann::json& report, const std::vector<Figure>& figures,
                              const std::vector<std::string>& figureNotes = {});
 
+struct RunResults;
+
+/// One run's results page (the studio's Results tab): its warnings first, then the same
+/// tables as the pipeline report's, and the figures given (keyed by the item's "task", as
+/// the pipeline report's are; `width` in pixels).
+std::string runResultsHtml(const RunResults& results, const std::string& title, const std::string& subtitle,
+                           const std::vector<Figure>& figures, int figureWidth = 640);
+
 }  // namespace adit::report

@@ -48,7 +48,12 @@ adit_qtest(JobPanel SOURCES job_panel_test.cpp DEPS adit_widgets
             destroyingARunningJobCancelsAndWaitsForIt durationsPrintAsMinutesAndSeconds)
 adit_qtest(ProjectTree SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/project_tree_test.cpp DEPS adit_studio
   FUNCTIONS showsTheLogsRunsAndMapsOfAProjectFolder aMissingLogIsMarked activatingAnItemAsksToOpenItsFile
-            refreshingAfterAChangeShowsIt)
+            aPipelineReportIsListedAndOpensAsAReport refreshingAfterAChangeShowsIt)
+adit_qtest(ResultsPage SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/results_page_test.cpp
+                               ${PROJECT_SOURCE_DIR}/tests/engine/pipeline/room_recipe.cpp
+  DEPS adit_studio adit_test_sample_logs adit_io_files
+  FUNCTIONS aMapcheckRunShowsTheNumbersOfItsOwnFile aKidnappedLocalizationSaysItsDelocalizationFirstAndShowsItsFigures
+            aStepWithoutResultsSaysSo aMarkdownReportRendersWithItsTable)
 adit_qtest(GridMapView SOURCES grid_map_view_test.cpp DEPS adit_widgets
   FUNCTIONS showsAKnownMapCellByCellAtItsWorldPosition oneToOneShowsOneCellPerScreenPixel
             theCursorReportsWorldCoordinatesCellAndValue theMeasureToolGivesTheDistanceOfADrag layersCanBeHiddenAndFaded

@@ -16,6 +16,7 @@
 #include <vtkTextProperty.h>
 
 #include <QComboBox>
+#include <QStandardItemModel>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QSpinBox>
@@ -413,6 +414,17 @@ void CloudView::updateColoring() {
   }
   if (!anyCloud) range[0] = 0, range[1] = 1;
   const bool byIntensity = intensity && anyIntensity;
+  // Intensity is offered only when a shown cloud has it; otherwise the box says "Height",
+  // which is what is drawn.
+  if (auto* model = qobject_cast<QStandardItemModel*>(d_->colour->model())) {
+    QStandardItem* item = model->item(1);
+    item->setEnabled(hasIntensity());
+    item->setToolTip(hasIntensity() ? QString() : tr("No cloud shown has an intensity field"));
+  }
+  {
+    const QSignalBlocker block(d_->colour);
+    d_->colour->setCurrentIndex(byIntensity ? 1 : 0);
+  }
   vtkLookupTable* lut = byIntensity ? d_->intensityLut : d_->heightLut;
   for (auto& c : d_->clouds) {
     const char* array = byIntensity && c.data->has_intensity ? "intensity" : "height";
@@ -465,6 +477,11 @@ void CloudView::setColorMode(ColorMode mode) {
   d_->colour->setCurrentIndex(mode == ColorMode::Height ? 0 : 1);
   updateColoring();
   render();
+}
+
+bool CloudView::hasIntensity() const {
+  return std::any_of(d_->clouds.begin(), d_->clouds.end(),
+                     [](const auto& c) { return c.visible && c.data->has_intensity; });
 }
 
 void CloudView::setTrajectoryTimeColoring(bool on) {

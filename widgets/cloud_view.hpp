@@ -58,6 +58,8 @@ class CloudView : public QWidget {
 
   void setColorMode(ColorMode mode);
   ColorMode colorMode() const { return color_mode_; }
+  /// A shown cloud has an intensity field (colouring by intensity is offered only then).
+  bool hasIntensity() const;
   void setTrajectoryTimeColoring(bool on);
   bool trajectoryTimeColoring() const { return time_coloring_; }
   void setPointSize(int px);

@@ -302,13 +302,14 @@ void ParameterPanel::clear() {
 
 void ParameterPanel::setParams(Visit visit) {
   clear();
+  // A new form starts unfiltered: a filter typed for another step would hide this one's fields.
+  filter_->clear();
   visit_ = std::move(visit);
   auto* layout = static_cast<QVBoxLayout*>(body_->layout());
   auto* top = new QVBoxLayout;
   layout->insertLayout(0, top);
   Builder b(*this, top);
   visit_(b);
-  if (!filter_->text().isEmpty()) setFilter(filter_->text());
 }
 
 void ParameterPanel::refresh() {

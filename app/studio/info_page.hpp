@@ -23,6 +23,8 @@ class InfoPage : public QWidget {
   /// `warnings` of its results (results_page.hpp), `failures` of them failures of the result.
   void showRun(const project::RunRecord& run, const QString& outputFolder, int warnings = 0, int failures = 0);
   void showFile(const QString& path, const QString& kind);
+  /// Nothing selected.
+  void clear() { begin(QString()); }
   QTreeWidget* tree() const { return tree_; }
 
  signals:

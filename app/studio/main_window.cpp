@@ -283,7 +283,15 @@ bool MainWindow::closeProject() {
   project_.reset();
   ++project_generation_;
   undo_->clear();
+  // Nothing of the closed project stays on screen: its layers, its step form, its results.
+  cloud_->clear();
+  grid_->clear();
+  logs_.clear();
   results_->clear();
+  stepPage_->setStep(nullptr);
+  infoPage_->clear();
+  properties_->setCurrentWidget(infoPage_);
+  showView(View::Welcome);
   refreshProject();
   return true;
 }
@@ -312,7 +320,15 @@ void MainWindow::refreshRecent() {
   welcome_->setRecentProjects(recent);
   if (!recentMenu_) return;
   recentMenu_->clear();
-  for (const QString& p : recent) recentMenu_->addAction(p, this, [this, p] { openProject(p); });
+  for (const QString& p : recent) {
+    QString text = p;
+    try {
+      text = QString::fromStdString(project::Project::open(p.toStdString(), project::Project::Access::ReadOnly).name()) +
+             " — " + p;
+    } catch (const std::exception&) {
+    }
+    recentMenu_->addAction(text, this, [this, p] { openProject(p); });
+  }
   recentMenu_->setEnabled(!recent.isEmpty());
 }
 

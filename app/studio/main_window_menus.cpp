@@ -100,6 +100,12 @@ void MainWindow::buildMenus() {
     colours->addAction(a);
   }
   byHeight->setChecked(true);
+  // Intensity only for clouds that have it; the checked entry is what is drawn.
+  connect(colour, &QMenu::aboutToShow, this, [this, byIntensity, byHeight] {
+    byIntensity->setEnabled(cloud_->hasIntensity());
+    const bool intensity = cloud_->colorMode() == widgets::CloudView::ColorMode::Intensity && cloud_->hasIntensity();
+    (intensity ? byIntensity : byHeight)->setChecked(true);
+  });
   colour->addSeparator();
   QAction* byTime = make(colour, tr("Trajectories by &Time"), "trajectoryTime", "time", QKeySequence(),
                          [this](bool on) { cloud_->setTrajectoryTimeColoring(on); });

@@ -10,6 +10,7 @@
 #include <QVBoxLayout>
 
 #include "engine/core/error.hpp"
+#include "engine/project/project.hpp"
 #include "engine/sim/scenario.hpp"
 #include "widgets/icons.hpp"
 
@@ -105,7 +106,14 @@ WelcomePage::WelcomePage(QWidget* parent) : QWidget(parent), recent_(new QListWi
 void WelcomePage::setRecentProjects(const QStringList& paths) {
   recent_->clear();
   for (const QString& p : paths) {
-    auto* i = new QListWidgetItem(widgets::icon("project-open"), QFileInfo(p).fileName() + "\n" + p, recent_);
+    // The project's own name (project.json), the folder beneath it; a project that is gone is said so.
+    QString name = QFileInfo(p).fileName();
+    try {
+      name = QString::fromStdString(project::Project::open(p.toStdString(), project::Project::Access::ReadOnly).name());
+    } catch (const std::exception&) {
+      name += tr(" (cannot be opened)");
+    }
+    auto* i = new QListWidgetItem(widgets::icon("project-open"), name + "\n" + p, recent_);
     i->setData(Qt::UserRole, p);
     i->setToolTip(p);
   }

@@ -109,8 +109,11 @@ class StudioE2eTest : public QObject {
     QVERIFY(fs::exists(w.project()->outputFolder(w.project()->runs()[2]) + "/map.yaml"));
     QVERIFY(w.gridView()->hasMap());
     QCOMPARE(w.errorCount(), 0);
-    // The project on disk has the runs.
+    // Closing the project leaves nothing of it on screen; the project on disk has the runs.
     QVERIFY(w.closeProject());
+    QVERIFY(w.cloudView()->isEmpty());
+    QVERIFY(!w.gridView()->hasMap());
+    QVERIFY(!w.stepPage()->step());
     QVERIFY(w.openProject(QString::fromStdString(dir_.file("mine"))));
     QVERIFY(w.project()->runs().at(0).status == RunStatus::Succeeded);
     QVERIFY(w.project()->runs().at(1).status == RunStatus::Succeeded);

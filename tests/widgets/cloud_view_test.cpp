@@ -10,6 +10,8 @@
 #include <vtkRenderer.h>
 #include <QSignalSpy>
 #include <QSurfaceFormat>
+#include <QComboBox>
+#include <QStandardItemModel>
 #include <QtTest>
 
 #include "tests/widgets/gui_test_support.hpp"
@@ -137,6 +139,16 @@ class CloudViewTest : public QObject {
     QCOMPARE(s.view.colorMode(), CloudView::ColorMode::Intensity);
     const QImage img = s.view.grabImage();
     QVERIFY(adit::test::contentShare(img) > 0.1);
+    auto* box = s.view.findChild<QComboBox*>("colorMode");
+    QCOMPARE(box->currentText(), QString("Intensity"));
+    // A cloud without intensity: the box says what is drawn (height) and offers no intensity.
+    adit::core::PointCloud plain = knownCloud();
+    plain.intensity.clear();
+    adit::core::Progress p;
+    s.view.setCloud("ramp", adit::widgets::makeCloudData(plain, "plain.pcd", p, {3'000'000, 5'000}));
+    QVERIFY(!s.view.hasIntensity());
+    QCOMPARE(box->currentText(), QString("Height"));
+    QVERIFY(!qobject_cast<QStandardItemModel*>(box->model())->item(1)->isEnabled());
     s.view.clear();
     QVERIFY(s.view.isEmpty());
   }

@@ -182,6 +182,13 @@ class ParameterPanelTest : public QObject {
     QVERIFY(!panel.editor("resolution")->isVisible());
     panel.setFilter("");
     QVERIFY(panel.editor("resolution")->isVisible());
+    // Another form (another step) starts without the filter typed for this one.
+    panel.setFilter("range");
+    GridParams other;
+    panel.edit(other);
+    QCoreApplication::processEvents();  // new editors are shown from the event loop
+    QVERIFY(panel.findChild<QLineEdit*>("parameterFilter")->text().isEmpty());
+    QVERIFY(panel.editor("resolution")->isVisible());
   }
 
   void everyRegisteredStepGetsAPanel() {

@@ -16,11 +16,11 @@
 #include <vtkTextProperty.h>
 
 #include <QComboBox>
-#include <QStandardItemModel>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QSpinBox>
 #include <QSplitter>
+#include <QStandardItemModel>
 #include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>

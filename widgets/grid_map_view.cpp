@@ -13,6 +13,7 @@
 #include <QWheelEvent>
 #include <cmath>
 
+#include "engine/core/grid_map_reduce.hpp"
 #include "widgets/grid_map_images.hpp"
 #include "widgets/icons.hpp"
 #include "widgets/layer_list.hpp"
@@ -154,6 +155,7 @@ void GridMapView::setMap(const core::GridMap& map, const QString& name) {
   delete occupancy_;
   delete probability_;
   occupancy_ = scene_->addPixmap(QPixmap::fromImage(occupancyImage(map)));
+  occupancyLevel_ = 0;
   probability_ = scene_->addPixmap(QPixmap::fromImage(probabilityImage(map)));
   for (QGraphicsPixmapItem* item : {occupancy_, probability_}) {
     item->setTransform(imageToWorld(map));
@@ -170,6 +172,24 @@ void GridMapView::setMap(const core::GridMap& map, const QString& name) {
   const QRectF extent(map.origin.x, map.origin.y, map.width * r, map.height * r);
   scene_->setSceneRect(extent.adjusted(-extent.width(), -extent.height(), extent.width(), extent.height()));
   if (!sameExtent) fitToWindow();
+  updateDetail();
+}
+
+void GridMapView::updateDetail() {
+  if (!map_ || !occupancy_) return;
+  // Below one screen pixel per cell, a reduced image where a wall cell wins its pixel.
+  int level = 0;
+  for (double ppc = pixelsPerCell(); ppc < 1.0 && level < 12; ppc *= 2) ++level;
+  if (level == occupancyLevel_) return;
+  occupancyLevel_ = level;
+  if (level == 0) {
+    occupancy_->setPixmap(QPixmap::fromImage(occupancyImage(*map_)));
+    occupancy_->setTransform(imageToWorld(*map_));
+    return;
+  }
+  const core::GridMap reduced = core::reducedForDisplay(*map_, 1 << level);
+  occupancy_->setPixmap(QPixmap::fromImage(occupancyImage(reduced)));
+  occupancy_->setTransform(imageToWorld(reduced));
 }
 
 void GridMapView::setOverlay(const core::GridMap& map, const QString& name, const QColor& colour) {
@@ -292,6 +312,7 @@ void GridMapView::fitToWindow() {
   if (!map_) return;
   const double r = map_->resolution;
   view_->fitInView(QRectF(map_->origin.x, map_->origin.y, map_->width * r, map_->height * r), Qt::KeepAspectRatio);
+  updateDetail();
 }
 
 double GridMapView::pixelsPerCell() const {
@@ -305,12 +326,14 @@ void GridMapView::zoomOneToOne() {
   const QPointF centre = view_->mapToScene(view_->viewport()->rect().center());
   view_->setTransform(QTransform::fromScale(s, -s));
   view_->centerOn(centre);
+  updateDetail();
 }
 
 void GridMapView::zoomBy(double factor) {
   const double next = std::abs(view_->transform().m11()) * factor;
   if (next < 1e-3 || next > 1e4) return;  // px per metre
   view_->scale(factor, factor);
+  updateDetail();
 }
 
 void GridMapView::setTool(Tool tool) {

@@ -93,6 +93,9 @@ class GridMapView : public QWidget {
   void applyLayer(const QString& id);
   QList<QGraphicsItem*> itemsOf(const QString& id) const;
   void addLayerRow(const QString& id, const QString& name);
+  /// Picks the occupancy image for the zoom: below one pixel per cell a reduced one whose
+  /// walls stay visible (core::reducedForDisplay).
+  void updateDetail();
 
   QGraphicsScene* scene_;
   View* view_;
@@ -101,6 +104,7 @@ class GridMapView : public QWidget {
   std::unique_ptr<core::GridMap> map_;
   QString map_name_;
   QGraphicsPixmapItem* occupancy_ = nullptr;
+  int occupancyLevel_ = 0;  ///< the shown image has 2^level x 2^level cells per pixel
   QGraphicsPixmapItem* probability_ = nullptr;
   QGraphicsPixmapItem* overlay_ = nullptr;
   QList<QGraphicsItem*> trajectories_;

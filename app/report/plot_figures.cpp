@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "engine/core/error.hpp"
+#include "engine/core/grid_map_reduce.hpp"
 
 namespace adit::report {
 namespace {
@@ -24,26 +25,6 @@ void addTitle(QCustomPlot& plot, const std::string& title) {
 void save(QCustomPlot& plot, const std::string& png, int w, int h) {
   if (!plot.savePng(QString::fromStdString(png), w, h, 1.0))
     throw core::Error(png, "", "could not be written (QCustomPlot::savePng failed)");
-}
-
-/// The map reduced by `k` (k x k cells to one): occupied wins, then free, else unknown; as
-/// 0 free, 0.5 unknown, 1 occupied.
-std::vector<float> reduced(const core::GridMap& m, int k, int& w, int& h) {
-  w = (m.width + k - 1) / k, h = (m.height + k - 1) / k;
-  std::vector<float> out(static_cast<std::size_t>(w) * h, 0.5f);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      bool occ = false, free = false;
-      for (int dy = 0; dy < k && !occ; ++dy)
-        for (int dx = 0; dx < k && !occ; ++dx) {
-          const int cx = x * k + dx, cy = y * k + dy;
-          if (!m.inside(cx, cy)) continue;
-          const std::int8_t c = m.at(cx, cy);
-          occ = c >= 65, free = free || (c >= 0 && c <= 25);
-        }
-      out[static_cast<std::size_t>(y) * w + x] = occ ? 1.f : free ? 0.f : 0.5f;
-    }
-  return out;
 }
 
 void legendSquare(QCustomPlot& plot, const QString& name, const QColor& fill) {
@@ -67,16 +48,20 @@ void plotGridMap(const std::string& png, const core::GridMap& map, const std::ve
   const int plotH = aspect > 1 ? maxSide : std::max(420, static_cast<int>(maxSide * aspect));
   const int k = std::max(1, static_cast<int>(std::ceil(std::max(static_cast<double>(map.width) / plotW,
                                                                 static_cast<double>(map.height) / plotH))));
-  int w = 0, h = 0;
-  const std::vector<float> cells = reduced(map, k, w, h);
+  const core::GridMap shown = core::reducedForDisplay(map, k);
+  const int w = shown.width, h = shown.height;
   auto* cm = new QCPColorMap(plot.xAxis, plot.yAxis);
   cm->setInterpolate(false);
   cm->data()->setSize(w, h);
   const double step = map.resolution * k;
   const double x0 = map.origin.x + step / 2, y0 = map.origin.y + step / 2;
   cm->data()->setRange(QCPRange(x0, x0 + step * (w - 1)), QCPRange(y0, y0 + step * (h - 1)));
+  // 0 free, 0.5 unknown, 1 occupied.
   for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) cm->data()->setCell(x, y, cells[static_cast<std::size_t>(y) * w + x]);
+    for (int x = 0; x < w; ++x) {
+      const std::int8_t c = shown.at(x, y);
+      cm->data()->setCell(x, y, c >= 65 ? 1.0 : c >= 0 && c <= 25 ? 0.0 : 0.5);
+    }
   QCPColorGradient g;
   g.clearColorStops();
   g.setColorStopAt(0, Qt::white);

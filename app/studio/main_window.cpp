@@ -323,8 +323,9 @@ void MainWindow::refreshRecent() {
   for (const QString& p : recent) {
     QString text = p;
     try {
-      text = QString::fromStdString(project::Project::open(p.toStdString(), project::Project::Access::ReadOnly).name()) +
-             " — " + p;
+      text =
+          QString::fromStdString(project::Project::open(p.toStdString(), project::Project::Access::ReadOnly).name()) +
+          " — " + p;
     } catch (const std::exception&) {
     }
     recentMenu_->addAction(text, this, [this, p] { openProject(p); });

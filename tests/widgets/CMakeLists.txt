@@ -55,7 +55,8 @@ adit_qtest(ResultsPage SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/results_page_t
   FUNCTIONS aMapcheckRunShowsTheNumbersOfItsOwnFile aKidnappedLocalizationSaysItsDelocalizationFirstAndShowsItsFigures
             aStepWithoutResultsSaysSo aMarkdownReportRendersWithItsTable)
 adit_qtest(GridMapView SOURCES grid_map_view_test.cpp DEPS adit_widgets
-  FUNCTIONS showsAKnownMapCellByCellAtItsWorldPosition oneToOneShowsOneCellPerScreenPixel
+  FUNCTIONS showsAKnownMapCellByCellAtItsWorldPosition oneCellWallsStayVisibleWhenTheMapIsSmallerThanThePixels
+            oneToOneShowsOneCellPerScreenPixel
             theCursorReportsWorldCoordinatesCellAndValue theMeasureToolGivesTheDistanceOfADrag layersCanBeHiddenAndFaded
             anotherVersionShowsItsOccupiedCellsOverTheMap zoneAndTrajectoryLayersAppearOnlyWhenPresent)
 adit_qtest(CloudLod SOURCES cloud_lod_test.cpp DEPS adit_widgets

@@ -8,10 +8,10 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
-#include <QSignalSpy>
-#include <QSurfaceFormat>
 #include <QComboBox>
+#include <QSignalSpy>
 #include <QStandardItemModel>
+#include <QSurfaceFormat>
 #include <QtTest>
 
 #include "tests/widgets/gui_test_support.hpp"

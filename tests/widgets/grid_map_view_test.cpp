@@ -64,6 +64,44 @@ class GridMapViewTest : public QObject {
     QVERIFY(adit::test::contentShare(s.view.renderImage()) > 0.02);
   }
 
+  void oneCellWallsStayVisibleWhenTheMapIsSmallerThanThePixels() {
+    // 2000 x 1600 cells of 0.05 m (a zone's map) with one-cell walls, fitted into 800 x 600:
+    // about 0.35 pixels per cell. Ten walls each way, 7 cells apart: each falls on another
+    // phase of the screen's pixel grid, so that sampling one cell per pixel would drop some.
+    GridMap m(2000, 1600, 0.05, adit::core::Pose2(0, 0, 0), 0);
+    for (int k = 0; k < 10; ++k) {
+      for (int x = 0; x < 2000; ++x) m.at(x, 700 + 7 * k) = 100;
+      for (int y = 0; y < 1600; ++y) m.at(1000 + 7 * k, y) = 100;
+    }
+    GridMapView view;
+    view.resize(800, 600);
+    view.show();
+    view.setMap(m, "zone.yaml");
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    view.fitToWindow();
+    QVERIFY(view.pixelsPerCell() < 0.5);
+    const QImage img = view.renderImage();
+    const auto darkNear = [&](QPoint p, QPoint step) {
+      for (int d = -1; d <= 1; ++d)
+        if (qGray(img.pixel(p + d * step)) < 80) return true;
+      return false;
+    };
+    // Each wall, at a point away from the others' crossings, is dark on screen.
+    int seen = 0;
+    for (int k = 0; k < 10; ++k) {
+      seen += darkNear(view.viewPosOf(QPointF(300.5 * 0.05, (700 + 7 * k + 0.5) * 0.05)), QPoint(0, 1));
+      seen += darkNear(view.viewPosOf(QPointF((1000 + 7 * k + 0.5) * 0.05, 300.5 * 0.05)), QPoint(1, 0));
+    }
+    QCOMPARE(seen, 20);
+    // Zoomed in, the map itself is shown again, cell for cell (4 pixels per cell).
+    view.zoomOneToOne();
+    view.zoomBy(4);
+    const QImage full = view.renderImage();
+    const QPoint wall = view.viewPosOf(QPointF(1007.5 * 0.05, 800.5 * 0.05));  // the view keeps its centre
+    QCOMPARE(full.pixel(wall), qRgb(0, 0, 0));
+    QCOMPARE(full.pixel(wall + QPoint(6, 0)), qRgb(255, 255, 255));
+  }
+
   void oneToOneShowsOneCellPerScreenPixel() {
     Shown s;
     s.view.zoomOneToOne();

@@ -184,6 +184,10 @@ CloudView::CloudView(QWidget* parent)
     setLayerVisible(id, on);
     render();
   });
+  connect(layers_, &LayerList::removeRequested, this, [this](const QString& id) {
+    removeLayer(id);
+    render();
+  });
 }
 
 CloudView::~CloudView() {
@@ -266,7 +270,7 @@ void CloudView::setCloud(const QString& id, std::shared_ptr<CloudData> data, boo
   d_->renderer->AddActor(c.full);
   if (c.data->hasOverview()) d_->renderer->AddActor(c.overview);
   d_->clouds.push_back(c);
-  layers_->setLayer(id, QString::fromStdString(c.data->name), visible, 1.0, false);
+  layers_->setLayer(id, QString::fromStdString(c.data->name), visible, 1.0, false, QColor(), true);
   // A large cloud appears at once as its overview; the full cloud follows when still.
   const bool overviewFirst = lod_ == Lod::Auto && c.data->hasOverview();
   showOverview(lod_ == Lod::AlwaysOverview || overviewFirst);
@@ -289,7 +293,7 @@ void CloudView::addTrajectory(const QString& id, const QString& name, const core
   tr.t_end = t.endTime().seconds() - d_->time_origin;
   d_->renderer->AddActor(tr.actor);
   d_->trajs.push_back(tr);
-  layers_->setLayer(id, name, true, 1.0, false);
+  layers_->setLayer(id, name, true, 1.0, false, colorOf(kind), true);
   updateColoring();
   if (wasEmpty) setCamera(Camera::Free);
 }

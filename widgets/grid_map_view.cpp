@@ -24,7 +24,6 @@ namespace {
 const char* const kLayerNames[][2] = {{"occupancy", "Occupancy"},
                                       {"probability", "Probability"},
                                       {"overlay", "Other version"},
-                                      {"trajectories", "Trajectories"},
                                       {"zones", "Keepout / speed zones"}};
 
 QGraphicsSimpleTextItem* label(QGraphicsScene* scene, const QString& text, const QPointF& at, const QColor& colour) {
@@ -138,12 +137,14 @@ GridMapView::GridMapView(QWidget* parent)
   layout->addWidget(split, 1);
   connect(layerList_, &LayerList::visibilityChanged, this, &GridMapView::setLayerVisible);
   connect(layerList_, &LayerList::opacityChanged, this, &GridMapView::setLayerOpacity);
+  connect(layerList_, &LayerList::removeRequested, this, &GridMapView::removeLayer);
 }
 
 GridMapView::~GridMapView() = default;
 
 void GridMapView::addLayerRow(const QString& id, const QString& name) {
-  layerList_->setLayer(id, name, visible_.value(id), opacity_.value(id));
+  const bool removable = id == "overlay" || id == "zones";  // the map itself goes with Close
+  layerList_->setLayer(id, name, visible_.value(id), opacity_.value(id), true, QColor(), removable);
 }
 
 void GridMapView::setMap(const core::GridMap& map, const QString& name) {
@@ -223,15 +224,32 @@ void GridMapView::addTrajectory(const core::Trajectory& t, const QString& name, 
   start->setFlag(QGraphicsItem::ItemIgnoresTransformations);
   start->setPos(p0.x(), p0.y());
   start->setZValue(11);
-  trajectories_ << item << start;
-  addLayerRow("trajectories", tr("Trajectories (%1)").arg(trajectories_.size() / 2));
-  applyLayer("trajectories");
+  // One layer per trajectory, with its colour as the legend and a switch of its own.
+  const QString id = QString("trajectory:%1").arg(++trajectoryCount_);
+  trajectories_[id] = {item, start};
+  visible_[id] = true;
+  opacity_[id] = 1.0;
+  layerList_->setLayer(id, name, true, 1.0, true, colour, true);
+  applyLayer(id);
 }
 
 void GridMapView::clearTrajectories() {
-  qDeleteAll(trajectories_);
+  for (auto it = trajectories_.begin(); it != trajectories_.end(); ++it) {
+    qDeleteAll(it.value());
+    layerList_->removeLayer(it.key());
+  }
   trajectories_.clear();
-  layerList_->removeLayer("trajectories");
+}
+
+void GridMapView::removeLayer(const QString& id) {
+  if (trajectories_.contains(id)) {
+    qDeleteAll(trajectories_.take(id));
+    layerList_->removeLayer(id);
+  } else if (id == "overlay") {
+    clearOverlay();
+  } else if (id == "zones") {
+    setZones({});
+  }
 }
 
 void GridMapView::setZones(const std::vector<Zone>& zones) {
@@ -281,7 +299,7 @@ QList<QGraphicsItem*> GridMapView::itemsOf(const QString& id) const {
   if (id == "occupancy" && occupancy_) return {occupancy_};
   if (id == "probability" && probability_) return {probability_};
   if (id == "overlay" && overlay_) return {overlay_};
-  if (id == "trajectories") return trajectories_;
+  if (trajectories_.contains(id)) return trajectories_.value(id);
   if (id == "zones") return zones_;
   return {};
 }

@@ -48,13 +48,16 @@ class GridMapView : public QWidget {
   void clearOverlay();
   void addTrajectory(const core::Trajectory& t, const QString& name, const QColor& colour);
   void clearTrajectories();
+  /// Removes a trajectory, the other version or the zones (the map itself stays).
+  void removeLayer(const QString& id);
   void setZones(const std::vector<Zone>& zones);
   void clear();
   bool hasMap() const { return map_ != nullptr; }
   const core::GridMap* map() const { return map_.get(); }
   QString mapName() const { return map_name_; }
 
-  /// Layer ids: "occupancy", "probability", "overlay", "trajectories", "zones".
+  /// Layer ids: "occupancy", "probability", "overlay", "zones", and "trajectory:N" for each
+  /// trajectory (one layer each, with its colour).
   QStringList layers() const;
   void setLayerVisible(const QString& id, bool visible);
   bool isLayerVisible(const QString& id) const;
@@ -107,7 +110,8 @@ class GridMapView : public QWidget {
   int occupancyLevel_ = 0;  ///< the shown image has 2^level x 2^level cells per pixel
   QGraphicsPixmapItem* probability_ = nullptr;
   QGraphicsPixmapItem* overlay_ = nullptr;
-  QList<QGraphicsItem*> trajectories_;
+  QHash<QString, QList<QGraphicsItem*>> trajectories_;  // by layer id
+  int trajectoryCount_ = 0;
   QList<QGraphicsItem*> zones_;
   QList<QGraphicsItem*> measurement_;
   QHash<QString, bool> visible_;

@@ -1,6 +1,9 @@
 #pragma once
-// LayerList: the layers of a view, each with a visibility check box and an opacity
-// slider (0..100 %). Views own one and react to its signals.
+// LayerList: the layers of a view, each with a visibility check box, an opacity slider
+// (0..100 %), a colour swatch for layers drawn in one colour (a trajectory's legend), and
+// "Remove layer" in its context menu for layers that can go. Two layers of the same name
+// (map.pcd of two runs) are told apart by the folder they come from. Views own one and react
+// to its signals.
 
 #include <QTreeWidget>
 
@@ -11,8 +14,12 @@ class LayerList : public QTreeWidget {
  public:
   explicit LayerList(QWidget* parent = nullptr);
 
-  /// Adds or updates a layer row (keeps its place).
-  void setLayer(const QString& id, const QString& name, bool visible, double opacity, bool hasOpacity = true);
+  /// Adds or updates a layer row (keeps its place). `swatch`: the colour it is drawn in (shown
+  /// as its legend), invalid for none; `removable`: offered in the context menu.
+  void setLayer(const QString& id, const QString& name, bool visible, double opacity, bool hasOpacity = true,
+                const QColor& swatch = QColor(), bool removable = false);
+  /// The name shown (made unique).
+  QString layerName(const QString& id) const;
   void removeLayer(const QString& id);
   bool hasLayer(const QString& id) const;
   bool isLayerVisible(const QString& id) const;
@@ -26,9 +33,12 @@ class LayerList : public QTreeWidget {
  signals:
   void visibilityChanged(const QString& id, bool visible);
   void opacityChanged(const QString& id, double opacity);
+  /// "Remove layer" chosen for a removable layer (the view removes it).
+  void removeRequested(const QString& id);
 
  private:
   QTreeWidgetItem* item(const QString& id) const;
+  void makeNamesUnique();
 };
 
 }  // namespace adit::widgets

@@ -59,6 +59,8 @@ adit_qtest(GridMapView SOURCES grid_map_view_test.cpp DEPS adit_widgets
             oneToOneShowsOneCellPerScreenPixel
             theCursorReportsWorldCoordinatesCellAndValue theMeasureToolGivesTheDistanceOfADrag layersCanBeHiddenAndFaded
             anotherVersionShowsItsOccupiedCellsOverTheMap zoneAndTrajectoryLayersAppearOnlyWhenPresent)
+adit_qtest(LayerList SOURCES layer_list_test.cpp DEPS adit_widgets
+  FUNCTIONS layersOfTheSameNameAreToldApartByTheirFolder aSwatchIsTheLayersLegend removalIsAskedOnlyForRemovableLayers)
 adit_qtest(CloudLod SOURCES cloud_lod_test.cpp DEPS adit_widgets
   FUNCTIONS decimationKeepsTheFirstPointOfEachVoxel theOverviewMeetsItsTargetOnASurfaceCloud smallCloudsKeepEveryPoint
             cloudDataHasAnOverviewOnlyAboveTheThreshold)

@@ -9,6 +9,7 @@
 
 #include "tests/widgets/gui_test_support.hpp"
 #include "widgets/grid_map_images.hpp"
+#include "widgets/layer_list.hpp"
 
 using adit::core::GridMap;
 using adit::widgets::GridMapView;
@@ -187,7 +188,29 @@ class GridMapViewTest : public QObject {
     t.push_back({adit::core::Stamp::fromSeconds(0), adit::core::makePose3(-0.5, 2.5, 0, 0, 0, 0)});
     t.push_back({adit::core::Stamp::fromSeconds(1), adit::core::makePose3(2.5, 4.5, 0, 0, 0, 0)});
     s.view.addTrajectory(t, "odometry", QColor(0, 0, 255));
-    QVERIFY(s.view.layers().contains("trajectories"));
+    s.view.addTrajectory(t, "ground truth", QColor(0, 160, 0));
+    // One layer each, named after it, with its colour as the legend.
+    QVERIFY(s.view.layers().contains("trajectory:1") && s.view.layers().contains("trajectory:2"));
+    auto* list = s.view.findChild<adit::widgets::LayerList*>();
+    QCOMPARE(list->layerName("trajectory:2"), QString("ground truth"));
+    QVERIFY(!list->topLevelItem(list->layerIds().indexOf("trajectory:1"))->icon(0).isNull());
+    // Its switch hides it alone: near the middle of both lines, green before, blue after.
+    const QPoint mid = s.view.viewPosOf(QPointF(1.0, 3.5));
+    const auto near = [&](const QImage& img, auto test) {
+      for (int dy = -3; dy <= 3; ++dy)
+        for (int dx = -3; dx <= 3; ++dx)
+          if (test(img.pixel(mid + QPoint(dx, dy)))) return true;
+      return false;
+    };
+    const auto green = [](QRgb c) { return qGreen(c) > 120 && qRed(c) < 80 && qBlue(c) < 80; };
+    const auto blue = [](QRgb c) { return qBlue(c) > 200 && qRed(c) < 80 && qGreen(c) < 80; };
+    QVERIFY(near(s.view.renderImage(), green));
+    s.view.setLayerVisible("trajectory:2", false);
+    const QImage hidden = s.view.renderImage();
+    QVERIFY(!near(hidden, green));
+    QVERIFY(near(hidden, blue));
+    emit list->removeRequested("trajectory:1");
+    QVERIFY(!s.view.layers().contains("trajectory:1"));
     s.view.clear();
     QVERIFY(s.view.layers().isEmpty());
     QVERIFY(!s.view.hasMap());

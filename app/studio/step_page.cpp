@@ -32,6 +32,7 @@ StepPage::StepPage(QWidget* parent)
       yamlError_(new QLabel),
       run_(new QPushButton(widgets::icon("run"), tr("Run"))) {
   title_->setObjectName("stepTitle");
+  title_->setWordWrap(true);
   description_->setWordWrap(true);
   run_->setObjectName("runButton");
   run_->setToolTip(tr("Run this step with these parameters into the project (Ctrl+R)"));
@@ -115,6 +116,10 @@ void StepPage::rebuild() {
   for (const project::StepInput& in : step_->inputs) {
     auto* combo = new QComboBox;
     combo->setEditable(true);
+    // A long path must not widen the form (and the window): the box elides, its tool tip and
+    // list show the whole path.
+    combo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    combo->setMinimumContentsLength(12);
     combo->setToolTip(QString::fromStdString(in.help));
     combo->setObjectName(QString("input:%1").arg(QString::fromStdString(in.name)));
     if (in.isFile()) {

@@ -18,6 +18,7 @@
 #include "app/studio/project_tree.hpp"
 #include "app/studio/step_page.hpp"
 #include "engine/core/atomic_file.hpp"
+#include "engine/project/step_registry.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tests/widgets/gui_test_support.hpp"
 #include "widgets/cloud_view.hpp"
@@ -188,6 +189,24 @@ class StudioE2eTest : public QObject {
     w.action("redo")->trigger();
     QCOMPARE(w.stepPage()->panel()->value("seed").toInt(), 11);
     QVERIFY(w.stepPage()->params()->toYaml().find("seed: 11") != std::string::npos);
+  }
+
+  void stepFormsKeepTheWindowSizeAndTheRunButtonOnScreen() {
+    // The first test's project: its runs' files (long paths) are what the forms offer.
+    MainWindow w(MainWindow::Options{false, false});
+    w.resize(1280, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openProject(QString::fromStdString(dir_.file("mine"))));
+    for (const auto& step : adit::project::steps()) {
+      w.action(QString("step:%1").arg(QString::fromStdString(step.name)))->trigger();
+      QCoreApplication::processEvents();
+      QVERIFY2(w.width() <= 1280, qPrintable(QString("%1: %2 px").arg(QString::fromStdString(step.name)).arg(w.width())));
+      const QRect run(w.stepPage()->runButton()->mapTo(&w, QPoint(0, 0)), w.stepPage()->runButton()->size());
+      QVERIFY2(w.rect().contains(run), step.name.c_str());
+    }
+    // The views keep most of the screen.
+    QVERIFY2(w.cloudView()->width() >= 600, qPrintable(QString::number(w.cloudView()->width())));
   }
 
   void everyMenuEntryHasAnObjectNameAndTheStandardShortcutsAreThere() {

@@ -19,6 +19,11 @@ struct Options {
   QCommandLineOption shot{"screenshot", "Render the files, write the window to OUT.png and exit.", "OUT.png"};
   QCommandLineOption view{"view", "View to show: 3d or grid (default: the one the files fill).", "3d|grid"};
   QCommandLineOption size{"size", "Window size for --screenshot (default 1280x800).", "WxH", "1280x800"};
+  QCommandLineOption page{"page",
+                          "Page to show instead of a view: results (a project run's results; the newest "
+                          "with results unless --run).",
+                          "results"};
+  QCommandLineOption run{"run", "With --page results: the run of the project to show (its id, e.g. 0005).", "ID"};
 };
 
 void describe(QCommandLineParser& parser, const Options& o) {
@@ -29,7 +34,7 @@ void describe(QCommandLineParser& parser, const Options& o) {
                                "Logs (.bag), maps (.yaml), clouds (.pcd/.ply), trajectories, scenarios, "
                                "run folders or a project to open",
                                "[FILE...]");
-  parser.addOptions({o.shot, o.view, o.size});
+  parser.addOptions({o.shot, o.view, o.size, o.page, o.run});
 }
 
 void name(QCoreApplication&) {
@@ -68,6 +73,8 @@ int main(int argc, char** argv) {
   options.screenshot = parser.value(o.shot);
   options.view = parser.value(o.view);
   options.size = parser.value(o.size);
+  options.page = parser.value(o.page);
+  options.run = parser.value(o.run);
   QString error;
   if (!adit::studio::validate(options, &error)) {
     std::fprintf(stderr, "adit-studio: %s\n", qPrintable(error));

@@ -6,6 +6,8 @@
 #include <cstdio>
 
 #include "app/studio/main_window.hpp"
+#include "app/studio/results_page.hpp"
+#include "engine/report/run_results.hpp"
 #include "widgets/cloud_view.hpp"
 #include "widgets/grid_map_view.hpp"
 #include "widgets/icons.hpp"
@@ -40,6 +42,45 @@ bool validate(const LaunchOptions& o, QString* error) {
     *error = "--view needs --screenshot";
     return false;
   }
+  if (!o.page.isEmpty() && o.page != "results") {
+    *error = QString("--page must be results, not '%1'").arg(o.page);
+    return false;
+  }
+  if (!o.page.isEmpty() && !o.view.isEmpty()) {
+    *error = "--page and --view exclude each other";
+    return false;
+  }
+  if (!o.run.isEmpty() && o.page != "results") {
+    *error = "--run needs --page results";
+    return false;
+  }
+  return true;
+}
+
+bool showPage(MainWindow& w, const QString& page, const QString& runId, QString* error) {
+  if (page != "results") return true;
+  const project::Project* p = w.project();
+  if (!p) {
+    *error = "--page results needs a project on the command line";
+    return false;
+  }
+  const project::RunRecord* chosen = nullptr;
+  if (!runId.isEmpty()) {
+    chosen = p->run(runId.toStdString());
+    if (!chosen) {
+      *error = QString("the project has no run %1").arg(runId);
+      return false;
+    }
+  } else {
+    for (auto it = p->runs().rbegin(); it != p->runs().rend() && !chosen; ++it)
+      if (it->status == project::RunStatus::Succeeded && !report::resultsSection(it->step).empty()) chosen = &*it;
+    if (!chosen) {
+      *error = "the project has no run with results";
+      return false;
+    }
+  }
+  w.resultsPage()->showRun(*chosen, *p);
+  w.showView(MainWindow::View::Results);
   return true;
 }
 
@@ -49,6 +90,21 @@ int writeScreenshot(MainWindow& w, const LaunchOptions& o, bool openedAll) {
     return 1;
   }
   openedAll = openedAll && w.errorCount() == 0;
+  if (!o.page.isEmpty()) {
+    QString error;
+    if (!showPage(w, o.page, o.run, &error)) {
+      std::fprintf(stderr, "adit-studio: %s\n", qPrintable(error));
+      return 1;
+    }
+    settle(300);
+    const QImage img = w.grab().toImage();
+    if (img.isNull() || !img.save(o.screenshot)) {
+      std::fprintf(stderr, "adit-studio: %s: cannot be written\n", qPrintable(o.screenshot));
+      return 1;
+    }
+    std::printf("%s\n", qPrintable(o.screenshot));
+    return openedAll ? 0 : 1;
+  }
   // By default the view the files fill: clouds -> 3D, else a map -> grid, else 3D.
   const bool grid =
       o.view == "grid" || (o.view.isEmpty() && w.cloudView()->visiblePoints() == 0 && w.gridView()->hasMap());
@@ -78,6 +134,8 @@ int launch(QApplication& app, const LaunchOptions& o) {
   w.show();
   const bool opened = w.openPaths(o.files);
   if (shot) return writeScreenshot(w, o, opened);
+  QString error;
+  if (!showPage(w, o.page, o.run, &error)) std::fprintf(stderr, "adit-studio: %s\n", qPrintable(error));
   return app.exec();
 }
 

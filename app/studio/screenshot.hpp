@@ -14,11 +14,15 @@ struct LaunchOptions {
   QStringList files;
   QString screenshot;  ///< "" = interactive
   QString view;        ///< "", "3d", "grid"
+  QString page;        ///< "" or "results": a page instead of a view
+  QString run;         ///< with page "results": the project's run ("" for the newest with results)
   QString size = "1280x800";
 };
 
-/// Checks --view and --size; false and *error for bad values.
+/// Checks --view, --page, --run and --size; false and *error for bad values.
 bool validate(const LaunchOptions& o, QString* error);
+/// Shows a page (LaunchOptions::page) of the opened project; false and *error when it cannot.
+bool showPage(MainWindow& w, const QString& page, const QString& runId, QString* error);
 /// Runs the application; returns the exit code.
 int launch(QApplication& app, const LaunchOptions& o);
 /// --screenshot on an open window: waits for jobs, renders, writes `out`. 0 if written

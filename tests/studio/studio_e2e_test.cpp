@@ -201,7 +201,8 @@ class StudioE2eTest : public QObject {
     for (const auto& step : adit::project::steps()) {
       w.action(QString("step:%1").arg(QString::fromStdString(step.name)))->trigger();
       QCoreApplication::processEvents();
-      QVERIFY2(w.width() <= 1280, qPrintable(QString("%1: %2 px").arg(QString::fromStdString(step.name)).arg(w.width())));
+      QVERIFY2(w.width() <= 1280,
+               qPrintable(QString("%1: %2 px").arg(QString::fromStdString(step.name)).arg(w.width())));
       const QRect run(w.stepPage()->runButton()->mapTo(&w, QPoint(0, 0)), w.stepPage()->runButton()->size());
       QVERIFY2(w.rect().contains(run), step.name.c_str());
     }
@@ -235,6 +236,25 @@ class StudioE2eTest : public QObject {
       QCOMPARE(img.size(), QSize(1280, 800));
       QVERIFY2(adit::test::contentShare(img) > 0.05, qPrintable(name));
     }
+    // The results page of the project's newest run with results (the grid run), and of a
+    // run named; a run the project lacks is said so.
+    for (const auto& [run, name] :
+         std::vector<std::pair<QString, QString>>{{"", "cli_results.png"}, {"0002", "cli_results_slam.png"}}) {
+      QProcess p;
+      QStringList args{QString::fromStdString(dir_.file("mine.adit")), "--screenshot", out(name), "--page", "results"};
+      if (!run.isEmpty()) args << "--run" << run;
+      p.start(ADIT_STUDIO, args);
+      QVERIFY(p.waitForFinished(120000));
+      QVERIFY2(p.exitStatus() == QProcess::NormalExit && p.exitCode() == 0,
+               qPrintable(name + ": " + QString::fromUtf8(p.readAllStandardError())));
+      QVERIFY2(adit::test::contentShare(QImage(out(name))) > 0.05, qPrintable(name));
+    }
+    QProcess noRun;
+    noRun.start(ADIT_STUDIO, {QString::fromStdString(dir_.file("mine.adit")), "--screenshot", out("cli_no_run.png"),
+                              "--page", "results", "--run", "0099"});
+    QVERIFY(noRun.waitForFinished(60000));
+    QCOMPARE(noRun.exitCode(), 1);
+    QVERIFY(QString::fromUtf8(noRun.readAllStandardError()).contains("the project has no run 0099"));
     QProcess bad;
     bad.start(ADIT_STUDIO, {QString::fromStdString(dir_.file("nothing.bag")), "--screenshot", out("cli_bad.png")});
     QVERIFY(bad.waitForFinished(60000));

@@ -20,9 +20,9 @@ struct Options {
   QCommandLineOption view{"view", "View to show: 3d or grid (default: the one the files fill).", "3d|grid"};
   QCommandLineOption size{"size", "Window size for --screenshot (default 1280x800).", "WxH", "1280x800"};
   QCommandLineOption page{"page",
-                          "Page to show instead of a view: results (a project run's results; the newest "
+                          "Page to show instead of a view: results or plots (of a project's run: the newest "
                           "with results unless --run).",
-                          "results"};
+                          "results|plots"};
   QCommandLineOption run{"run", "With --page results: the run of the project to show (its id, e.g. 0005).", "ID"};
 };
 

@@ -20,6 +20,7 @@
 #include "app/studio/info_page.hpp"
 #include "app/studio/project_tree.hpp"
 #include "app/studio/results_page.hpp"
+#include "app/studio/run_plots.hpp"
 #include "app/studio/step_page.hpp"
 #include "app/studio/undo_commands.hpp"
 #include "app/studio/welcome_page.hpp"
@@ -29,6 +30,7 @@
 #include "widgets/icons.hpp"
 #include "widgets/job_panel.hpp"
 #include "widgets/log_panel.hpp"
+#include "widgets/plot_view.hpp"
 
 namespace adit::studio {
 namespace {
@@ -42,6 +44,7 @@ MainWindow::MainWindow(Options options)
       grid_(new widgets::GridMapView),
       welcome_(new WelcomePage),
       results_(new ResultsPage),
+      plots_(new widgets::PlotView),
       tabs_(new QTabWidget),
       tree_(new ProjectTree),
       properties_(new QStackedWidget),
@@ -60,6 +63,7 @@ MainWindow::MainWindow(Options options)
   tabs_->addTab(cloud_, widgets::icon("cloud"), tr("3D View"));
   tabs_->addTab(grid_, widgets::icon("grid"), tr("Grid Map"));
   tabs_->addTab(results_, widgets::icon("file"), tr("Results"));
+  tabs_->addTab(plots_, widgets::icon("time"), tr("Plots"));
   setCentralWidget(tabs_);
   cursor_->setObjectName("cursorCoordinates");
   cursor_->setMinimumWidth(360);
@@ -288,6 +292,7 @@ bool MainWindow::closeProject() {
   grid_->clear();
   logs_.clear();
   results_->clear();
+  plots_->clear();
   stepPage_->setStep(nullptr);
   infoPage_->clear();
   properties_->setCurrentWidget(infoPage_);
@@ -343,6 +348,7 @@ bool MainWindow::saveImage(const QString& path) {
     case View::Grid: img = grid_->renderImage(); break;
     case View::Welcome: img = welcome_->grab().toImage(); break;
     case View::Results: img = results_->grab().toImage(); break;
+    case View::Plots: img = plots_->grab().toImage(); break;
   }
   if (img.isNull() || !img.save(path)) {
     reportError(tr("Save image"), tr("%1: cannot be written").arg(path));
@@ -363,11 +369,20 @@ bool MainWindow::waitForJobs(int timeoutMs) {
   return true;
 }
 
+bool MainWindow::showRunResults(const QString& runId) {
+  const project::RunRecord* r = project_ ? project_->run(runId.toStdString()) : nullptr;
+  if (!r) return false;
+  showItem(q(project_->outputFolder(*r)), "run", runId);
+  return true;
+}
+
 void MainWindow::showItem(const QString& path, const QString& kind, const QString& runId) {
   if (path.isEmpty() || kind == "section") return;
   if (kind == "run" && project_) {
     if (const auto* r = project_->run(runId.toStdString())) {
       results_->showRun(*r, *project_);
+      const RunPlots plots = runPlots(r->step, q(project_->outputFolder(*r)));
+      plots_->setPlots(plots.plots, plots.note);
       infoPage_->showRun(*r, path, results_->warnings(), results_->failures());
       properties_->setCurrentWidget(infoPage_);
     }

@@ -23,6 +23,7 @@ class GridMapView;
 class Job;
 class JobPanel;
 class LogPanel;
+class PlotView;
 }  // namespace adit::widgets
 
 namespace adit::studio {
@@ -41,7 +42,7 @@ class MainWindow : public QMainWindow {
     bool interactive = true;      ///< dialogs for errors and questions
     bool persistSettings = true;  ///< restore / save layout and recent projects (QSettings)
   };
-  enum class View { Welcome, Cloud, Grid, Results };
+  enum class View { Welcome, Cloud, Grid, Results, Plots };
 
   explicit MainWindow(Options options);
   MainWindow() : MainWindow(Options{}) {}
@@ -88,6 +89,9 @@ class MainWindow : public QMainWindow {
   widgets::CloudView* cloudView() const { return cloud_; }
   widgets::GridMapView* gridView() const { return grid_; }
   ResultsPage* resultsPage() const { return results_; }
+  widgets::PlotView* plotView() const { return plots_; }
+  /// A project run's results and plots, as selecting it in the project tree shows them.
+  bool showRunResults(const QString& runId);
   widgets::JobPanel* jobPanel() const { return jobs_; }
   widgets::LogPanel* logPanel() const { return log_; }
   ProjectTree* projectTree() const { return tree_; }
@@ -137,6 +141,7 @@ class MainWindow : public QMainWindow {
   widgets::GridMapView* grid_;
   WelcomePage* welcome_;
   ResultsPage* results_;
+  widgets::PlotView* plots_;
   QTabWidget* tabs_;
   ProjectTree* tree_;
   QStackedWidget* properties_;

@@ -82,6 +82,7 @@ void MainWindow::buildMenus() {
   make(view, tr("&3D View"), "view3d", "cloud", QKeySequence("Ctrl+1"), [this] { showView(View::Cloud); });
   make(view, tr("&Grid Map"), "viewGrid", "grid", QKeySequence("Ctrl+2"), [this] { showView(View::Grid); });
   make(view, tr("&Results"), "viewResults", "file", QKeySequence("Ctrl+3"), [this] { showView(View::Results); });
+  make(view, tr("&Plots"), "viewPlots", "time", QKeySequence("Ctrl+4"), [this] { showView(View::Plots); });
   view->addSeparator();
   QMenu* camera = view->addMenu(tr("3D &Camera"));
   using C = widgets::CloudView::Camera;

@@ -42,26 +42,26 @@ bool validate(const LaunchOptions& o, QString* error) {
     *error = "--view needs --screenshot";
     return false;
   }
-  if (!o.page.isEmpty() && o.page != "results") {
-    *error = QString("--page must be results, not '%1'").arg(o.page);
+  if (!o.page.isEmpty() && o.page != "results" && o.page != "plots") {
+    *error = QString("--page must be results or plots, not '%1'").arg(o.page);
     return false;
   }
   if (!o.page.isEmpty() && !o.view.isEmpty()) {
     *error = "--page and --view exclude each other";
     return false;
   }
-  if (!o.run.isEmpty() && o.page != "results") {
-    *error = "--run needs --page results";
+  if (!o.run.isEmpty() && o.page.isEmpty()) {
+    *error = "--run needs --page";
     return false;
   }
   return true;
 }
 
 bool showPage(MainWindow& w, const QString& page, const QString& runId, QString* error) {
-  if (page != "results") return true;
+  if (page.isEmpty()) return true;
   const project::Project* p = w.project();
   if (!p) {
-    *error = "--page results needs a project on the command line";
+    *error = QString("--page %1 needs a project on the command line").arg(page);
     return false;
   }
   const project::RunRecord* chosen = nullptr;
@@ -79,8 +79,9 @@ bool showPage(MainWindow& w, const QString& page, const QString& runId, QString*
       return false;
     }
   }
-  w.resultsPage()->showRun(*chosen, *p);
-  w.showView(MainWindow::View::Results);
+  // As selecting the run in the project tree does: its results and its plots.
+  w.showRunResults(QString::fromStdString(chosen->id));
+  w.showView(page == "plots" ? MainWindow::View::Plots : MainWindow::View::Results);
   return true;
 }
 

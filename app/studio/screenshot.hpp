@@ -14,8 +14,8 @@ struct LaunchOptions {
   QStringList files;
   QString screenshot;  ///< "" = interactive
   QString view;        ///< "", "3d", "grid"
-  QString page;        ///< "" or "results": a page instead of a view
-  QString run;         ///< with page "results": the project's run ("" for the newest with results)
+  QString page;        ///< "", "results" or "plots": a page instead of a view
+  QString run;         ///< with a page: the project's run ("" for the newest with results)
   QString size = "1280x800";
 };
 

@@ -22,6 +22,7 @@ tasks:
   - id: loop-eval
     step: eval
     inputs: {ref: $loop, est: $loop-slam/optimised.tum, map: $loop-slam/map.pcd}
+    params: {per_pose: true}  # the studio's Plots tab draws the error over time and distance
   - id: loop-grid
     step: grid
     map_id: loop

@@ -236,12 +236,14 @@ class StudioE2eTest : public QObject {
       QCOMPARE(img.size(), QSize(1280, 800));
       QVERIFY2(adit::test::contentShare(img) > 0.05, qPrintable(name));
     }
-    // The results page of the project's newest run with results (the grid run), and of a
-    // run named; a run the project lacks is said so.
-    for (const auto& [run, name] :
-         std::vector<std::pair<QString, QString>>{{"", "cli_results.png"}, {"0002", "cli_results_slam.png"}}) {
+    // The results page of the project's newest run with results (the grid run), the results
+    // and plots of a run named; a run the project lacks is said so.
+    for (const auto& [run, page, name] :
+         std::vector<std::tuple<QString, QString, QString>>{{"", "results", "cli_results.png"},
+                                                            {"0002", "results", "cli_results_slam.png"},
+                                                            {"0002", "plots", "cli_plots_slam.png"}}) {
       QProcess p;
-      QStringList args{QString::fromStdString(dir_.file("mine.adit")), "--screenshot", out(name), "--page", "results"};
+      QStringList args{QString::fromStdString(dir_.file("mine.adit")), "--screenshot", out(name), "--page", page};
       if (!run.isEmpty()) args << "--run" << run;
       p.start(ADIT_STUDIO, args);
       QVERIFY(p.waitForFinished(120000));

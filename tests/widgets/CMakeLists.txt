@@ -49,6 +49,10 @@ adit_qtest(JobPanel SOURCES job_panel_test.cpp DEPS adit_widgets
 adit_qtest(ProjectTree SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/project_tree_test.cpp DEPS adit_studio
   FUNCTIONS showsTheLogsRunsAndMapsOfAProjectFolder aMissingLogIsMarked activatingAnItemAsksToOpenItsFile
             aPipelineReportIsListedAndOpensAsAReport refreshingAfterAChangeShowsIt)
+adit_qtest(RunPlots SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/run_plots_test.cpp
+  DEPS adit_studio adit_test_sample_logs
+  FUNCTIONS aLocalizationsPlotsMarkItsEventsWhereTheyHappenedAndExport
+            trajectoryErrorIsPlottedOverTimeAndDistanceWhenEvalKeptThePerPoseErrors)
 adit_qtest(ResultsPage SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/results_page_test.cpp
                                ${PROJECT_SOURCE_DIR}/tests/engine/pipeline/room_recipe.cpp
   DEPS adit_studio adit_test_sample_logs adit_io_files

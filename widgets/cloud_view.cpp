@@ -146,10 +146,17 @@ CloudView::CloudView(QWidget* parent)
       case vtkCommand::EndInteractionEvent:
         if (v->lod_ == Lod::Auto) v->d_->still.start();
         break;
-      case vtkCommand::LeftButtonPressEvent: rwi->GetEventPosition(v->d_->press); break;
+      case vtkCommand::LeftButtonPressEvent:
+        rwi->GetEventPosition(v->d_->press);
+        // With the pick and measure tools the left button picks: the camera style must not
+        // see it, or it grabs the interactor's focus and the release never reaches us.
+        if (v->tool_ != Tool::Navigate) v->d_->callback->SetAbortFlag(1);
+        break;
       case vtkCommand::LeftButtonReleaseEvent: {
         const int* p = rwi->GetEventPosition();
-        if (v->tool_ != Tool::Navigate && std::abs(p[0] - v->d_->press[0]) + std::abs(p[1] - v->d_->press[1]) < 4) {
+        if (v->tool_ == Tool::Navigate) break;
+        v->d_->callback->SetAbortFlag(1);
+        if (std::abs(p[0] - v->d_->press[0]) + std::abs(p[1] - v->d_->press[1]) < 4) {
           const double dpr = v->vtk_->devicePixelRatioF();
           v->onClick(QPoint(static_cast<int>(p[0] / dpr), static_cast<int>((rwi->GetSize()[1] - 1 - p[1]) / dpr)));
         }

@@ -13,6 +13,7 @@
 #include <QStandardItemModel>
 #include <QSurfaceFormat>
 #include <QtTest>
+#include <cmath>
 
 #include "tests/widgets/gui_test_support.hpp"
 
@@ -121,6 +122,35 @@ class CloudViewTest : public QObject {
     QVERIFY2(std::abs(p.x() - 15.0f) < 0.15f && std::abs(p.y() - 5.0f) < 0.15f,
              qPrintable(QString("%1 %2 %3").arg(p.x()).arg(p.y()).arg(p.z())));
     QVERIFY(!s.view.pickAt(QPoint(2, 2), p));  // the sky
+  }
+
+  void aMouseClickWithThePickAndMeasureToolsMarksAndReportsThePoints() {
+    Shown s;
+    s.view.setCamera(CloudView::Camera::Top);
+    const auto screenOf = [&](double x, double y, double z) {
+      vtkRenderer* r = s.view.renderer();
+      r->SetWorldPoint(x, y, z, 1.0);
+      r->WorldToDisplay();
+      double d[3];
+      r->GetDisplayPoint(d);
+      const double dpr = s.view.vtkWidget()->devicePixelRatioF();
+      const int h = s.view.renderWindow()->GetSize()[1];
+      return QPoint(static_cast<int>(d[0] / dpr), static_cast<int>((h - 1 - d[1]) / dpr));
+    };
+    QSignalSpy picked(&s.view, &CloudView::pointPicked);
+    QSignalSpy measured(&s.view, &CloudView::distanceMeasured);
+    s.view.setTool(CloudView::Tool::Pick);
+    QTest::mouseClick(s.view.vtkWidget(), Qt::LeftButton, Qt::NoModifier, screenOf(15.0, 5.0, 4.99));
+    QCOMPARE(picked.count(), 1);
+    const QVector3D p = picked[0][0].value<QVector3D>();
+    QVERIFY(std::abs(p.x() - 15.0f) < 0.15f && std::abs(p.y() - 5.0f) < 0.15f);
+    // Measure: two clicks on the ramp (z = x / 5), the distance of the two points.
+    s.view.setTool(CloudView::Tool::Measure);
+    QTest::mouseClick(s.view.vtkWidget(), Qt::LeftButton, Qt::NoModifier, screenOf(2.0, 2.0, 0.4));
+    QTest::mouseClick(s.view.vtkWidget(), Qt::LeftButton, Qt::NoModifier, screenOf(8.0, 2.0, 1.6));
+    QCOMPARE(measured.count(), 1);
+    const double d = measured[0][0].toDouble();
+    QVERIFY2(std::abs(d - std::hypot(6.0, 1.2)) < 0.3, qPrintable(QString::number(d)));
   }
 
   void measuringTwoPointsGivesTheirDistance() {

@@ -64,6 +64,12 @@ class GridMapView::View : public QGraphicsView {
       owner_->measure(start_, start_);
       return;
     }
+    if (owner_->tool_ == Tool::Pose && e->button() == Qt::LeftButton) {
+      start_ = mapToScene(e->pos());
+      posing_ = true;
+      owner_->showPose(start_, start_);
+      return;
+    }
     QGraphicsView::mousePressEvent(e);
   }
   void mouseMoveEvent(QMouseEvent* e) override {
@@ -75,12 +81,26 @@ class GridMapView::View : public QGraphicsView {
       owner_->measure(start_, w);
       return;
     }
+    if (posing_) {
+      owner_->showPose(start_, w);
+      return;
+    }
     QGraphicsView::mouseMoveEvent(e);
   }
   void mouseReleaseEvent(QMouseEvent* e) override {
     if (measuring_ && e->button() == Qt::LeftButton) {
       measuring_ = false;
       emit owner_->measured(owner_->measure(start_, mapToScene(e->pos())));
+      return;
+    }
+    if (posing_ && e->button() == Qt::LeftButton) {
+      posing_ = false;
+      const QPointF end = mapToScene(e->pos());
+      owner_->showPose(start_, end);
+      // A click without a drag keeps heading 0 (along +x).
+      const QPointF d = end - start_;
+      const double yaw = std::hypot(d.x(), d.y()) > 1e-6 ? std::atan2(d.y(), d.x()) * 180.0 / M_PI : 0.0;
+      emit owner_->poseSet(start_.x(), start_.y(), yaw);
       return;
     }
     QGraphicsView::mouseReleaseEvent(e);
@@ -90,10 +110,15 @@ class GridMapView::View : public QGraphicsView {
   GridMapView* owner_;
   QPointF start_;
   bool measuring_ = false;
+  bool posing_ = false;
 };
 
 GridMapView::GridMapView(QWidget* parent)
-    : QWidget(parent), scene_(new QGraphicsScene(this)), layerList_(new LayerList), measureButton_(new QToolButton) {
+    : QWidget(parent),
+      scene_(new QGraphicsScene(this)),
+      layerList_(new LayerList),
+      measureButton_(new QToolButton),
+      poseButton_(new QToolButton) {
   view_ = new View(scene_, this);
   for (const auto& l : kLayerNames) {
     visible_[l[0]] = QString(l[0]) != "probability";
@@ -123,6 +148,14 @@ GridMapView::GridMapView(QWidget* parent)
   connect(measureButton_, &QToolButton::toggled, this,
           [this](bool on) { setTool(on ? Tool::Measure : Tool::Navigate); });
   bar->addWidget(measureButton_);
+  poseButton_->setIcon(icon("navigate"));
+  poseButton_->setToolTip(
+      tr("Set a pose (the start of a localization): press at the position, drag towards the heading"));
+  poseButton_->setObjectName("setPose");
+  poseButton_->setCheckable(true);
+  poseButton_->setAutoRaise(true);
+  connect(poseButton_, &QToolButton::toggled, this, [this](bool on) { setTool(on ? Tool::Pose : Tool::Navigate); });
+  bar->addWidget(poseButton_);
   bar->addStretch(1);
 
   auto* split = new QSplitter;
@@ -281,6 +314,8 @@ void GridMapView::setZones(const std::vector<Zone>& zones) {
 
 void GridMapView::clear() {
   clearMeasurement();
+  qDeleteAll(pose_);
+  pose_.clear();
   clearTrajectories();
   setZones({});
   clearOverlay();
@@ -358,8 +393,9 @@ void GridMapView::setTool(Tool tool) {
   tool_ = tool;
   view_->setDragMode(tool == Tool::Navigate ? QGraphicsView::ScrollHandDrag : QGraphicsView::NoDrag);
   view_->viewport()->setCursor(tool == Tool::Navigate ? Qt::OpenHandCursor : Qt::CrossCursor);
-  const QSignalBlocker block(measureButton_);
+  const QSignalBlocker block(measureButton_), blockPose(poseButton_);
   measureButton_->setChecked(tool == Tool::Measure);
+  poseButton_->setChecked(tool == Tool::Pose);
 }
 
 double GridMapView::measure(const QPointF& a, const QPointF& b) {
@@ -391,5 +427,22 @@ bool GridMapView::cellAt(const QPointF& world, int& cx, int& cy) const {
 }
 
 QImage GridMapView::renderImage() const { return view_->viewport()->grab().toImage(); }
+
+void GridMapView::showPose(const QPointF& from, const QPointF& to) {
+  qDeleteAll(pose_);
+  pose_.clear();
+  QPen pen(QColor(255, 0, 200), 3);
+  pen.setCosmetic(true);
+  auto* dot = scene_->addEllipse(-6, -6, 12, 12, QPen(Qt::white), QBrush(QColor(255, 0, 200)));
+  dot->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+  dot->setPos(from);
+  dot->setZValue(40);
+  pose_ << dot;
+  if (to != from) {
+    auto* line = scene_->addLine(QLineF(from, to), pen);
+    line->setZValue(40);
+    pose_ << line;
+  }
+}
 
 }  // namespace adit::widgets

@@ -29,7 +29,8 @@ class LayerList;
 class GridMapView : public QWidget {
   Q_OBJECT
  public:
-  enum class Tool { Navigate, Measure };
+  /// Pose: press at a position and drag towards the heading (a localization's start pose).
+  enum class Tool { Navigate, Measure, Pose };
   struct Zone {
     enum class Kind { Keepout, Speed };
     Kind kind = Kind::Keepout;
@@ -90,6 +91,8 @@ class GridMapView : public QWidget {
   /// value: cell occupancy (0..100, -1 unknown), meaningful when inside.
   void cursorMoved(const QPointF& world, int cellX, int cellY, int value, bool inside);
   void measured(double distance_m);
+  /// The pose tool set a pose: position [m] and heading [deg] in the map's frame.
+  void poseSet(double x, double y, double yaw_deg);
 
  private:
   class View;
@@ -104,6 +107,9 @@ class GridMapView : public QWidget {
   View* view_;
   LayerList* layerList_;
   QToolButton* measureButton_;
+  QToolButton* poseButton_;
+  QList<QGraphicsItem*> pose_;  // the arrow the pose tool draws
+  void showPose(const QPointF& from, const QPointF& to);
   std::unique_ptr<core::GridMap> map_;
   QString map_name_;
   QGraphicsPixmapItem* occupancy_ = nullptr;

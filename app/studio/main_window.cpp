@@ -92,6 +92,14 @@ MainWindow::MainWindow(Options options)
                                              : tr("%1 %").arg(value));
             setStatusCursor(text);
           });
+  // The grid's pose tool fills the shown form's start pose (localize's initial-pose).
+  connect(grid_, &widgets::GridMapView::poseSet, this, [this](double x, double y, double yaw) {
+    const QString pose = QString("%1,%2,%3").arg(x, 0, 'f', 2).arg(y, 0, 'f', 2).arg(yaw, 0, 'f', 1);
+    if (stepPage_->step() && stepPage_->setInput("initial-pose", pose))
+      info(tr("start pose %1 set in the %2 form").arg(pose, q(stepPage_->step()->title)));
+    else
+      info(tr("pose %1 (open the Localize form first to use it as the start pose)").arg(pose));
+  });
   connect(grid_, &widgets::GridMapView::measured, this,
           [this](double d) { statusBar()->showMessage(tr("distance %1 m").arg(d, 0, 'f', 3), 10000); });
   connect(cloud_, &widgets::CloudView::pointPicked, this, [this](const QVector3D& p) {

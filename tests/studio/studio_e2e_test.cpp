@@ -206,6 +206,14 @@ class StudioE2eTest : public QObject {
       const QRect run(w.stepPage()->runButton()->mapTo(&w, QPoint(0, 0)), w.stepPage()->runButton()->size());
       QVERIFY2(w.rect().contains(run), step.name.c_str());
     }
+    // The grid's pose tool fills the localization form's start pose.
+    w.action("step:localize")->trigger();
+    emit w.gridView()->poseSet(12.5, -3.25, 90.0);
+    const auto* localize = adit::project::findStep("localize");
+    const int index = static_cast<int>(std::find_if(localize->inputs.begin(), localize->inputs.end(),
+                                                    [](const auto& in) { return in.name == "initial-pose"; }) -
+                                       localize->inputs.begin());
+    QCOMPARE(w.stepPage()->inputs().at(index), QString("12.50,-3.25,90.0"));
     // The views keep most of the screen.
     QVERIFY2(w.cloudView()->width() >= 600, qPrintable(QString::number(w.cloudView()->width())));
   }

@@ -60,6 +60,7 @@ adit_qtest(ResultsPage SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/results_page_t
             aStepWithoutResultsSaysSo aMarkdownReportRendersWithItsTable)
 adit_qtest(GridMapView SOURCES grid_map_view_test.cpp DEPS adit_widgets
   FUNCTIONS showsAKnownMapCellByCellAtItsWorldPosition oneCellWallsStayVisibleWhenTheMapIsSmallerThanThePixels
+            thePoseToolGivesThePositionPressedAndTheHeadingDragged
             oneToOneShowsOneCellPerScreenPixel
             theCursorReportsWorldCoordinatesCellAndValue theMeasureToolGivesTheDistanceOfADrag layersCanBeHiddenAndFaded
             anotherVersionShowsItsOccupiedCellsOverTheMap zoneAndTrajectoryLayersAppearOnlyWhenPresent)

@@ -103,6 +103,22 @@ class GridMapViewTest : public QObject {
     QCOMPARE(full.pixel(wall + QPoint(6, 0)), qRgb(255, 255, 255));
   }
 
+  void thePoseToolGivesThePositionPressedAndTheHeadingDragged() {
+    Shown s;
+    QSignalSpy pose(&s.view, &GridMapView::poseSet);
+    s.view.setTool(GridMapView::Tool::Pose);
+    const QPoint a = s.view.viewPosOf(QPointF(0.5, 3.0)), b = s.view.viewPosOf(QPointF(0.5, 4.0));
+    QWidget* vp = s.view.view()->viewport();
+    QTest::mousePress(vp, Qt::LeftButton, Qt::NoModifier, a);
+    QMouseEvent move(QEvent::MouseMove, b, Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(vp, &move);
+    QTest::mouseRelease(vp, Qt::LeftButton, Qt::NoModifier, b);
+    QCOMPARE(pose.count(), 1);
+    QVERIFY(std::abs(pose[0][0].toDouble() - 0.5) < 0.05);
+    QVERIFY(std::abs(pose[0][1].toDouble() - 3.0) < 0.05);
+    QVERIFY2(std::abs(pose[0][2].toDouble() - 90.0) < 3.0, qPrintable(QString::number(pose[0][2].toDouble())));
+  }
+
   void oneToOneShowsOneCellPerScreenPixel() {
     Shown s;
     s.view.zoomOneToOne();

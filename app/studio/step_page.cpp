@@ -127,12 +127,14 @@ void StepPage::rebuild() {
       for (const QString& c : candidates_)
         if (std::find(in.kinds.begin(), in.kinds.end(), project::artifactKindOf(c.toStdString())) != in.kinds.end())
           files << c;
-      // The step's preferred file names first, in its order; the rest as the project lists them.
+      // The step's preferred file names first, in its order; the rest newest first.
       const auto rank = [&](const QString& f) {
         const std::string name = QFileInfo(f).fileName().toStdString();
         const auto it = std::find(in.prefer.begin(), in.prefer.end(), name);
         return static_cast<int>(it - in.prefer.begin());
       };
+      // Among files of one name, the newest run's first (the project lists runs oldest first).
+      std::reverse(files.begin(), files.end());
       std::stable_sort(files.begin(), files.end(),
                        [&](const QString& a, const QString& b) { return rank(a) < rank(b); });
       // An optional input starts empty, unless the step names what it would like.

@@ -5,7 +5,9 @@
 // command line.
 #include <QVTKOpenGLNativeWidget.h>
 #include <QAction>
+#include <QDir>
 #include <QDoubleSpinBox>
+#include <QFile>
 #include <QProcess>
 #include <QPushButton>
 #include <QSpinBox>
@@ -206,6 +208,14 @@ class StudioE2eTest : public QObject {
       const QRect run(w.stepPage()->runButton()->mapTo(&w, QPoint(0, 0)), w.stepPage()->runButton()->size());
       QVERIFY2(w.rect().contains(run), step.name.c_str());
     }
+    // Of two loop-closed trajectories, the grid form offers the newest run's first.
+    const QString runs = QString::fromStdString(w.project()->folder()) + "/runs";
+    QDir().mkpath(runs + "/0007-slam");
+    QFile::copy(runs + "/0002-slam/optimised.tum", runs + "/0007-slam/optimised.tum");
+    w.stepPage()->setCandidates({runs + "/0002-slam/optimised.tum", runs + "/0007-slam/optimised.tum"});
+    w.stepPage()->setStep(adit::project::findStep("grid"));
+    QVERIFY2(w.stepPage()->inputs().at(1).endsWith("0007-slam/optimised.tum"),
+             qPrintable(w.stepPage()->inputs().join(",")));
     // The grid's pose tool fills the localization form's start pose.
     w.action("step:localize")->trigger();
     emit w.gridView()->poseSet(12.5, -3.25, 90.0);

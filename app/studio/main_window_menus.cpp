@@ -17,6 +17,7 @@
 #include <QUrl>
 
 #include "app/studio/main_window.hpp"
+#include "app/studio/user_guide.hpp"
 #include "engine/project/step_registry.hpp"
 #include "engine/project/versions.hpp"
 #include "widgets/cloud_view.hpp"
@@ -132,6 +133,7 @@ void MainWindow::buildMenus() {
   buildStepMenu(run);
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
+  make(help, tr("&User Guide"), "userGuide", nullptr, QKeySequence::HelpContents, [this] { showUserGuide(this); });
   make(help, tr("Pipeline &Report"), "openReport", nullptr, QKeySequence(), [this] {
     if (!project_) {
       QMessageBox::information(this, tr("Pipeline report"), tr("Open a project first: its report is in the project."));

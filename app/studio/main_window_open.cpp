@@ -63,8 +63,13 @@ bool MainWindow::openPath(const QString& input) {
       }
     case K::Other: break;
   }
-  // Reports: Markdown rendered, a step's result JSON as its folder's results page.
+  // Reports: Markdown rendered, a step's result JSON as its folder's results page; a step's
+  // output folder (adit slam --out DIR) opens as a run folder with its results.
   const QFileInfo file(path);
+  if (file.isDir() && !project::listArtifacts(path.toStdString()).empty()) {
+    results_->showFolder(path);
+    return openRunFolder(path);
+  }
   if (file.suffix() == "md" && results_->showMarkdown(path)) {
     showView(View::Results);
     return true;

@@ -2,6 +2,10 @@
 // first (a delocalization after a kidnap), its figures; Markdown reports render.
 #include "app/studio/results_page.hpp"
 
+#include <QDialog>
+
+#include "app/studio/user_guide.hpp"
+
 #include <QTextBrowser>
 #include <QtTest>
 #include <fstream>
@@ -85,6 +89,20 @@ class ResultsPageTest : public QObject {
     ResultsPage page;
     QVERIFY(!page.showRun(r, p));
     QVERIFY(page.browser()->toPlainText().contains("writes no results page"));
+  }
+
+  void theUserGuideRendersWithItsPictures() {
+    QDialog* guide = adit::studio::showUserGuide(nullptr);
+    auto* browser = guide->findChild<QTextBrowser*>("userGuideBrowser");
+    QVERIFY(browser);
+    QVERIFY(browser->toPlainText().contains("The commissioning day"));
+    for (const char* image : {"results", "plots", "3d", "grid"}) {
+      const QUrl url(QString("images/%1.png").arg(image));
+      QVERIFY2(browser->toHtml().contains(url.toString()), image);
+      const QVariant data = browser->loadResource(QTextDocument::ImageResource, url);  // relative to the guide
+      QVERIFY2(data.isValid() && !data.toByteArray().isEmpty(), image);
+    }
+    guide->close();
   }
 
   void aMarkdownReportRendersWithItsTable() {

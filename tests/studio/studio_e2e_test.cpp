@@ -12,12 +12,14 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QSurfaceFormat>
+#include <QTextBrowser>
 #include <QUndoStack>
 #include <QtTest>
 #include <filesystem>
 
 #include "app/studio/main_window.hpp"
 #include "app/studio/project_tree.hpp"
+#include "app/studio/results_page.hpp"
 #include "app/studio/step_page.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/project/step_registry.hpp"
@@ -216,6 +218,9 @@ class StudioE2eTest : public QObject {
     w.stepPage()->setStep(adit::project::findStep("grid"));
     QVERIFY2(w.stepPage()->inputs().at(1).endsWith("0007-slam/optimised.tum"),
              qPrintable(w.stepPage()->inputs().join(",")));
+    // A step's output folder opens with its results (adit slam --out DIR, here the SLAM run's).
+    QVERIFY(w.openPath(runs + "/0002-slam"));
+    QVERIFY(w.resultsPage()->browser()->toPlainText().contains("loop closures accepted / candidates"));
     // The grid's pose tool fills the localization form's start pose.
     w.action("step:localize")->trigger();
     emit w.gridView()->poseSet(12.5, -3.25, 90.0);

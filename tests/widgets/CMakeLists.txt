@@ -57,7 +57,7 @@ adit_qtest(ResultsPage SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/results_page_t
                                ${PROJECT_SOURCE_DIR}/tests/engine/pipeline/room_recipe.cpp
   DEPS adit_studio adit_test_sample_logs adit_io_files
   FUNCTIONS aMapcheckRunShowsTheNumbersOfItsOwnFile aKidnappedLocalizationSaysItsDelocalizationFirstAndShowsItsFigures
-            aStepWithoutResultsSaysSo aMarkdownReportRendersWithItsTable)
+            aStepWithoutResultsSaysSo theUserGuideRendersWithItsPictures aMarkdownReportRendersWithItsTable)
 adit_qtest(GridMapView SOURCES grid_map_view_test.cpp DEPS adit_widgets
   FUNCTIONS showsAKnownMapCellByCellAtItsWorldPosition oneCellWallsStayVisibleWhenTheMapIsSmallerThanThePixels
             thePoseToolGivesThePositionPressedAndTheHeadingDragged

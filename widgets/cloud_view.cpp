@@ -3,10 +3,12 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
+#include <vtkDataArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkLegendBoxActor.h>
 #include <vtkLineSource.h>
+#include <vtkPointData.h>
 #include <vtkPointPicker.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -568,9 +570,16 @@ bool CloudView::pickAt(const QPoint& viewPos, QVector3D& out) {
     d_->picker->Pick(viewPos.x() * dpr, size[1] - 1 - viewPos.y() * dpr, 0, d_->renderer);
     if (d_->picker->GetPointId() >= 0 && d_->picker->GetDataSet()) {
       double p[3];
-      d_->picker->GetDataSet()->GetPoint(d_->picker->GetPointId(), p);
+      vtkDataSet* data = d_->picker->GetDataSet();
+      const vtkIdType id = d_->picker->GetPointId();
+      data->GetPoint(id, p);
       out = QVector3D(static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]));
       hit = true;
+      // What the point is: its layer, and its intensity when the cloud has one.
+      last_pick_ = {};
+      for (const auto& c : d_->clouds)
+        if (c.full == d_->picker->GetActor()) last_pick_.layer = layers_->layerName(c.id);
+      if (vtkDataArray* a = data->GetPointData()->GetArray("intensity")) last_pick_.intensity = a->GetTuple1(id);
     }
   }
   showOverview(showing_overview_);

@@ -11,6 +11,7 @@
 #include <QColor>
 #include <QVector3D>
 #include <QWidget>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -77,6 +78,12 @@ class CloudView : public QWidget {
   /// Picks the cloud point nearest to the ray through a view pixel (Qt coordinates, origin
   /// top-left). False if no cloud point is near.
   bool pickAt(const QPoint& viewPos, QVector3D& out);
+  /// The last picked point's layer (its shown name) and intensity (NaN when the cloud has none).
+  struct PickInfo {
+    QString layer;
+    double intensity = std::numeric_limits<double>::quiet_NaN();
+  };
+  const PickInfo& lastPick() const { return last_pick_; }
   /// As the measure tool does after two picks; returns the distance [m].
   double measure(const QVector3D& a, const QVector3D& b);
   void clearPicks();
@@ -110,6 +117,7 @@ class CloudView : public QWidget {
   QVTKOpenGLNativeWidget* vtk_;
   LayerList* layers_;
   ColorMode color_mode_ = ColorMode::Height;
+  PickInfo last_pick_;
   bool time_coloring_ = false;
   Tool tool_ = Tool::Navigate;
   Lod lod_ = Lod::Auto;

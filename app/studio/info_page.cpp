@@ -8,6 +8,8 @@
 #include <QPushButton>
 #include <QTreeWidget>
 #include <QVBoxLayout>
+#include <QVector3D>
+#include <cmath>
 
 #include "app/studio/documents.hpp"
 
@@ -94,6 +96,15 @@ void InfoPage::showRun(const project::RunRecord& run, const QString& outputFolde
     new QTreeWidgetItem(params, {QString(), line});
   run_id_ = q(run.id);
   rerun_->show();
+}
+
+void InfoPage::showPoint(const QVector3D& p, const QString& layer, double intensity) {
+  begin(tr("Picked point"));
+  row(tree_, tr("x"), tr("%1 m").arg(p.x(), 0, 'f', 3));
+  row(tree_, tr("y"), tr("%1 m").arg(p.y(), 0, 'f', 3));
+  row(tree_, tr("z"), tr("%1 m").arg(p.z(), 0, 'f', 3));
+  if (!layer.isEmpty()) row(tree_, tr("layer"), layer);
+  if (!std::isnan(intensity)) row(tree_, tr("intensity"), QString::number(intensity, 'g', 4));
 }
 
 void InfoPage::showFile(const QString& path, const QString& kind) {

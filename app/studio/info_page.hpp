@@ -8,6 +8,7 @@
 #include "engine/project/project.hpp"
 
 class QLabel;
+class QVector3D;
 class QPushButton;
 class QTreeWidget;
 
@@ -23,6 +24,8 @@ class InfoPage : public QWidget {
   /// `warnings` of its results (results_page.hpp), `failures` of them failures of the result.
   void showRun(const project::RunRecord& run, const QString& outputFolder, int warnings = 0, int failures = 0);
   void showFile(const QString& path, const QString& kind);
+  /// A point picked in the 3D view: its coordinates, layer and intensity (NaN: none).
+  void showPoint(const QVector3D& p, const QString& layer, double intensity);
   /// Nothing selected.
   void clear() { begin(QString()); }
   QTreeWidget* tree() const { return tree_; }

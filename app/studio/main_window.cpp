@@ -15,6 +15,7 @@
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QUndoStack>
+#include <cmath>
 #include <cstdio>
 
 #include "app/studio/info_page.hpp"
@@ -103,8 +104,14 @@ MainWindow::MainWindow(Options options)
   connect(grid_, &widgets::GridMapView::measured, this,
           [this](double d) { statusBar()->showMessage(tr("distance %1 m").arg(d, 0, 'f', 3), 10000); });
   connect(cloud_, &widgets::CloudView::pointPicked, this, [this](const QVector3D& p) {
-    setStatusCursor(
-        tr("point x %1 m  y %2 m  z %3 m").arg(p.x(), 0, 'f', 3).arg(p.y(), 0, 'f', 3).arg(p.z(), 0, 'f', 3));
+    const auto& pick = cloud_->lastPick();
+    QString text = tr("point x %1 m  y %2 m  z %3 m").arg(p.x(), 0, 'f', 3).arg(p.y(), 0, 'f', 3).arg(p.z(), 0, 'f', 3);
+    if (!pick.layer.isEmpty()) text += tr("  — %1").arg(pick.layer);
+    if (!std::isnan(pick.intensity)) text += tr(", intensity %1").arg(pick.intensity, 0, 'g', 4);
+    setStatusCursor(text);
+    info(text);
+    infoPage_->showPoint(p, pick.layer, pick.intensity);
+    properties_->setCurrentWidget(infoPage_);
   });
   connect(cloud_, &widgets::CloudView::distanceMeasured, this, [this](double d, const QVector3D&, const QVector3D&) {
     statusBar()->showMessage(tr("distance %1 m").arg(d, 0, 'f', 3), 10000);

@@ -144,6 +144,11 @@ class CloudViewTest : public QObject {
     QCOMPARE(picked.count(), 1);
     const QVector3D p = picked[0][0].value<QVector3D>();
     QVERIFY(std::abs(p.x() - 15.0f) < 0.15f && std::abs(p.y() - 5.0f) < 0.15f);
+    QCOMPARE(s.view.lastPick().layer, QString("ramp.pcd"));
+    // On the ramp at (5, 2): intensity j = 20 there.
+    QTest::mouseClick(s.view.vtkWidget(), Qt::LeftButton, Qt::NoModifier, screenOf(5.0, 2.0, 1.0));
+    QCOMPARE(picked.count(), 2);
+    QCOMPARE(s.view.lastPick().intensity, 20.0);
     // Measure: two clicks on the ramp (z = x / 5), the distance of the two points.
     s.view.setTool(CloudView::Tool::Measure);
     QTest::mouseClick(s.view.vtkWidget(), Qt::LeftButton, Qt::NoModifier, screenOf(2.0, 2.0, 0.4));

@@ -26,6 +26,17 @@ void settle(int ms) {
   while (t.elapsed() < ms) QApplication::processEvents(QEventLoop::AllEvents, 20);
 }
 
+/// The whole window as a PNG: 0 when written and everything opened, 1 otherwise.
+int saveWindow(MainWindow& w, const QString& path, bool openedAll) {
+  const QImage img = w.grab().toImage();
+  if (img.isNull() || !img.save(path)) {
+    std::fprintf(stderr, "adit-studio: %s: cannot be written\n", qPrintable(path));
+    return 1;
+  }
+  std::printf("%s\n", qPrintable(path));
+  return openedAll ? 0 : 1;
+}
+
 }  // namespace
 
 bool validate(const LaunchOptions& o, QString* error) {
@@ -98,13 +109,7 @@ int writeScreenshot(MainWindow& w, const LaunchOptions& o, bool openedAll) {
       return 1;
     }
     settle(300);
-    const QImage img = w.grab().toImage();
-    if (img.isNull() || !img.save(o.screenshot)) {
-      std::fprintf(stderr, "adit-studio: %s: cannot be written\n", qPrintable(o.screenshot));
-      return 1;
-    }
-    std::printf("%s\n", qPrintable(o.screenshot));
-    return openedAll ? 0 : 1;
+    return saveWindow(w, o.screenshot, openedAll);
   }
   // By default the view the files fill: clouds -> 3D, else a map -> grid, else 3D.
   const bool grid =
@@ -117,13 +122,7 @@ int writeScreenshot(MainWindow& w, const LaunchOptions& o, bool openedAll) {
   if (w.currentView() == MainWindow::View::Cloud) w.cloudView()->setCamera(widgets::CloudView::Camera::Free);
   w.cloudView()->render();
   settle(200);
-  const QImage img = w.grab().toImage();
-  if (img.isNull() || !img.save(o.screenshot)) {
-    std::fprintf(stderr, "adit-studio: %s: cannot be written\n", qPrintable(o.screenshot));
-    return 1;
-  }
-  std::printf("%s\n", qPrintable(o.screenshot));
-  return openedAll ? 0 : 1;
+  return saveWindow(w, o.screenshot, openedAll);
 }
 
 int launch(QApplication& app, const LaunchOptions& o) {

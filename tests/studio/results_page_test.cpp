@@ -15,7 +15,7 @@
 #include "engine/project/run_step.hpp"
 #include "engine/project/step_registry.hpp"
 #include "tests/engine/pipeline/room_recipe.hpp"
-#include "tests/support/sample_logs.hpp"
+#include "tests/studio/project_runs.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using adit::project::Project;
@@ -23,12 +23,6 @@ using adit::studio::ResultsPage;
 using nlohmann::json;
 
 namespace {
-
-adit::project::RunRecord run(Project& p, const std::string& step, adit::project::StepInputs inputs) {
-  const adit::project::Step& s = adit::project::stepNamed(step);
-  adit::core::Progress progress;
-  return adit::project::runStep(p, s, *s.makeParams(), inputs, progress);
-}
 
 json jsonOf(const std::string& path) { return json::parse(adit::core::readFile(path)); }
 
@@ -44,7 +38,8 @@ class ResultsPageTest : public QObject {
     adit::test::writeRoomMap(dir.file("room.yaml"));
     adit::test::writeRoomMap(dir.file("shifted.yaml"), 2);
     Project p = Project::create(dir.file("p"), "room");
-    const auto r = run(p, "mapcheck", {{"map", dir.file("shifted.yaml")}, {"truth", dir.file("room.yaml")}});
+    const auto r =
+        adit::test::runInProject(p, "mapcheck", {{"map", dir.file("shifted.yaml")}, {"truth", dir.file("room.yaml")}});
     QCOMPARE(QString(adit::project::toString(r.status)), QString("succeeded"));
     ResultsPage page;
     page.resize(900, 700);
@@ -58,12 +53,9 @@ class ResultsPageTest : public QObject {
   }
 
   void aKidnappedLocalizationSaysItsDelocalizationFirstAndShowsItsFigures() {
-    const std::string kid = adit::test::sampleLog("rp_kidnap");
     adit::test::TempDir dir;
     Project p = Project::create(dir.file("p"), "kidnap");
-    const auto r =
-        run(p, "localize",
-            {{"log", kid + "/log.bag"}, {"map", kid + "/truth_map.yaml"}, {"initial-pose-from", kid}, {"truth", kid}});
+    const auto r = adit::test::runKidnappedLocalization(p);
     QCOMPARE(QString(adit::project::toString(r.status)), QString("succeeded"));
     ResultsPage page;
     page.resize(900, 700);
@@ -85,7 +77,8 @@ class ResultsPageTest : public QObject {
     adit::test::writeRoomMap(dir.file("room.yaml"));
     adit::test::writeText(dir.file("edits.json"), R"({"edits": []})");
     Project p = Project::create(dir.file("p"), "room");
-    const auto r = run(p, "edit", {{"map", dir.file("room.yaml")}, {"edits", dir.file("edits.json")}});
+    const auto r =
+        adit::test::runInProject(p, "edit", {{"map", dir.file("room.yaml")}, {"edits", dir.file("edits.json")}});
     ResultsPage page;
     QVERIFY(!page.showRun(r, p));
     QVERIFY(page.browser()->toPlainText().contains("writes no results page"));

@@ -11,7 +11,7 @@
 #include "engine/core/atomic_file.hpp"
 #include "engine/project/run_step.hpp"
 #include "engine/project/step_registry.hpp"
-#include "tests/support/sample_logs.hpp"
+#include "tests/studio/project_runs.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "widgets/plot_view.hpp"
 
@@ -22,15 +22,6 @@ using adit::widgets::PlotView;
 namespace {
 
 QString q(const std::string& s) { return QString::fromStdString(s); }
-
-adit::project::RunRecord run(Project& p, const std::string& step, adit::project::StepInputs inputs,
-                             const std::string& set = "") {
-  const adit::project::Step& s = adit::project::stepNamed(step);
-  auto params = s.makeParams();
-  if (!set.empty()) params->overlayYaml(set, "test");
-  adit::core::Progress progress;
-  return adit::project::runStep(p, s, *params, inputs, progress);
-}
 
 // A 50 m straight drive and an estimate that drifts sideways by 1 % of the distance.
 void writeDrive(const std::string& ref, const std::string& est) {
@@ -50,12 +41,9 @@ class RunPlotsTest : public QObject {
   Q_OBJECT
  private slots:
   void aLocalizationsPlotsMarkItsEventsWhereTheyHappenedAndExport() {
-    const std::string kid = adit::test::sampleLog("rp_kidnap");
     adit::test::TempDir dir;
     Project p = Project::create(dir.file("p"), "kidnap");
-    const auto r =
-        run(p, "localize",
-            {{"log", kid + "/log.bag"}, {"map", kid + "/truth_map.yaml"}, {"initial-pose-from", kid}, {"truth", kid}});
+    const auto r = adit::test::runKidnappedLocalization(p);
     const auto plots = runPlots("localize", q(p.outputFolder(r)));
     QVERIFY2(plots.note.isEmpty(), qPrintable(plots.note));
     QCOMPARE(static_cast<int>(plots.plots.size()), 2 + 4);  // std, agreement, four histograms
@@ -87,8 +75,8 @@ class RunPlotsTest : public QObject {
     adit::test::TempDir dir;
     writeDrive(dir.file("ref.tum"), dir.file("est.tum"));
     Project p = Project::create(dir.file("p"), "drive");
-    const auto with =
-        run(p, "eval", {{"ref", dir.file("ref.tum")}, {"est", dir.file("est.tum")}}, "per_pose: true\nalign: none\n");
+    const auto with = adit::test::runInProject(p, "eval", {{"ref", dir.file("ref.tum")}, {"est", dir.file("est.tum")}},
+                                               "per_pose: true\nalign: none\n");
     const auto plots = runPlots("eval", q(p.outputFolder(with)));
     QCOMPARE(static_cast<int>(plots.plots.size()), 2);
     const auto& byDistance = plots.plots[1].series[0];
@@ -96,7 +84,8 @@ class RunPlotsTest : public QObject {
     const auto it = std::lower_bound(byDistance.x.begin(), byDistance.x.end(), 40.0);
     QVERIFY(it != byDistance.x.end());
     QVERIFY(std::abs(byDistance.y[static_cast<std::size_t>(it - byDistance.x.begin())] - 0.40) < 0.01);
-    const auto without = run(p, "eval", {{"ref", dir.file("ref.tum")}, {"est", dir.file("est.tum")}}, "align: none\n");
+    const auto without = adit::test::runInProject(
+        p, "eval", {{"ref", dir.file("ref.tum")}, {"est", dir.file("est.tum")}}, "align: none\n");
     const auto none = runPlots("eval", q(p.outputFolder(without)));
     QVERIFY(none.plots.empty());
     QVERIFY(none.note.contains("per_pose: true"));

@@ -50,10 +50,12 @@ adit_qtest(ProjectTree SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/project_tree_t
   FUNCTIONS showsTheLogsRunsAndMapsOfAProjectFolder aMissingLogIsMarked activatingAnItemAsksToOpenItsFile
             aPipelineReportIsListedAndOpensAsAReport refreshingAfterAChangeShowsIt)
 adit_qtest(RunPlots SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/run_plots_test.cpp
+                            ${PROJECT_SOURCE_DIR}/tests/studio/project_runs.cpp
   DEPS adit_studio adit_test_sample_logs
   FUNCTIONS aLocalizationsPlotsMarkItsEventsWhereTheyHappenedAndExport
             trajectoryErrorIsPlottedOverTimeAndDistanceWhenEvalKeptThePerPoseErrors)
 adit_qtest(ResultsPage SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/results_page_test.cpp
+                               ${PROJECT_SOURCE_DIR}/tests/studio/project_runs.cpp
                                ${PROJECT_SOURCE_DIR}/tests/engine/pipeline/room_recipe.cpp
   DEPS adit_studio adit_test_sample_logs adit_io_files
   FUNCTIONS aMapcheckRunShowsTheNumbersOfItsOwnFile aKidnappedLocalizationSaysItsDelocalizationFirstAndShowsItsFigures

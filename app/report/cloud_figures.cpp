@@ -23,6 +23,7 @@
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
@@ -116,6 +117,14 @@ void renderCloudView(const std::string& png, const core::PointCloud& cloud, cons
   mapper->SetColorModeToMapScalars();
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
+  // A side view of a tunnel tens of metres long and a few high is a thin line at true scale:
+  // heights are stretched (by a whole factor, said in the caption and kept out of the axis).
+  double raw[6];
+  points->GetBounds(raw);
+  double stretch = 1;
+  if (view == CloudView::Side && raw[5] - raw[4] > 0)
+    stretch = std::clamp(std::floor(0.25 * (raw[1] - raw[0]) / (raw[5] - raw[4])), 1.0, 10.0);
+  actor->SetScale(1, 1, stretch);
   actor->GetProperty()->SetPointSize(1.5);
 
   vtkNew<vtkRenderer> renderer;
@@ -132,6 +141,7 @@ void renderCloudView(const std::string& png, const core::PointCloud& cloud, cons
     pathMapper->SetInputData(line);
     pathMapper->ScalarVisibilityOff();
     path->SetMapper(pathMapper);
+    path->SetScale(1, 1, stretch);
     path->GetProperty()->SetColor(0.0, 0.0, 0.0);
     path->GetProperty()->SetLineWidth(3.0);
     overlay->AddActor(path);
@@ -155,7 +165,9 @@ void renderCloudView(const std::string& png, const core::PointCloud& cloud, cons
   bar->SetHeight(0.8);
   side->AddActor2D(bar);
   vtkNew<vtkTextActor> caption;
-  caption->SetInput((title + (trajectory.empty() ? "" : "  (black: trajectory)")).c_str());
+  caption->SetInput((title + (trajectory.empty() ? "" : "  (black: trajectory)") +
+                     (stretch > 1 ? "  heights x" + std::to_string(static_cast<int>(stretch)) : ""))
+                        .c_str());
   caption->GetTextProperty()->SetColor(0, 0, 0);
   caption->GetTextProperty()->SetFontSize(16);
   caption->SetPosition(10, kHeight - 28);
@@ -172,7 +184,7 @@ void renderCloudView(const std::string& png, const core::PointCloud& cloud, cons
 
   // Orthographic, framed on the data with a margin for the axes.
   double b[6];
-  points->GetBounds(b);
+  actor->GetBounds(b);  // as drawn (heights stretched in the side view)
   const bool top = view == CloudView::Top;
   const double u0 = b[0], u1 = b[1];                            // across the image: x
   const double v0 = top ? b[2] : b[4], v1 = top ? b[3] : b[5];  // up the image: y (top) or z (side)
@@ -207,7 +219,7 @@ void renderCloudView(const std::string& png, const core::PointCloud& cloud, cons
     a->SetTitle(label);
     a->SetNumberOfLabels(7);
     a->AdjustLabelsOff();
-    a->SetLabelFormat("%.0f");
+    a->SetLabelFormat(std::abs(hi - lo) < 30 ? "%.1f" : "%.0f");  // rounding must not move a label by a metre
     a->GetProperty()->SetColor(0, 0, 0);
     a->GetLabelTextProperty()->SetColor(0, 0, 0);
     a->GetTitleTextProperty()->SetColor(0, 0, 0);
@@ -220,7 +232,8 @@ void renderCloudView(const std::string& png, const core::PointCloud& cloud, cons
   // Normalised viewport u in [0, 1] shows world cu - uHalf + 2 uHalf u.
   axis(mx, my, 1 - mx, my, cu - uHalf * (1 - 2 * mx), cu + uHalf * (1 - 2 * mx), "x [m]");
   // The left axis is drawn top to bottom so its labels sit outside the frame.
-  axis(mx, 1 - my, mx, my, cv + half * (1 - 2 * my), cv - half * (1 - 2 * my), top ? "y [m]" : "z [m]");
+  axis(mx, 1 - my, mx, my, (cv + half * (1 - 2 * my)) / stretch, (cv - half * (1 - 2 * my)) / stretch,
+       top ? "y [m]" : "z [m]");
   window->Render();
 
   vtkNew<vtkWindowToImageFilter> grab;

@@ -226,12 +226,18 @@ void MainWindow::updateTitle() {
 void MainWindow::refreshProject() {
   tree_->setProject(project_.get());
   QStringList candidates;
+  QHash<QString, QString> logOf;  // what each run's files were made from
   if (project_) {
     for (const auto& l : project_->logs()) candidates << q(project_->absolutePath(l.path));
-    for (const auto& r : project_->runs())
-      for (const auto& a : project_->outputs(r)) candidates << q(a.path);
+    for (const auto& r : project_->runs()) {
+      const project::RunInput* log = r.input("log");
+      for (const auto& a : project_->outputs(r)) {
+        candidates << q(a.path);
+        if (log) logOf.insert(q(a.path), q(project_->absolutePath(log->value)));
+      }
+    }
   }
-  stepPage_->setCandidates(candidates);
+  stepPage_->setCandidates(candidates, logOf);
   updateTitle();
 }
 

@@ -152,13 +152,52 @@ void StepPage::rebuild() {
     inputCombos_ << combo;
   }
   inputsBox_->setVisible(!step_->inputs.empty());
+  // A file the user picks stays; the others follow the chosen log.
+  for (QComboBox* combo : inputCombos_)
+    connect(combo, qOverload<int>(&QComboBox::activated), combo, [combo] { combo->setProperty("userChosen", true); });
+  for (int i = 0; i < inputCombos_.size(); ++i)
+    if (step_->inputs[static_cast<std::size_t>(i)].name == "log")
+      connect(inputCombos_[i], &QComboBox::currentTextChanged, this, &StepPage::preferFilesOfLog);
+  preferFilesOfLog();
   project::StepParams* p = params_.get();
   panel_->setParams([p](core::ParamVisitor& v) { p->visit(v); });
   if (tabs_->currentIndex() == 1) showYaml();
 }
 
-void StepPage::setCandidates(const QStringList& paths) {
+void StepPage::preferFilesOfLog() {
+  if (!step_) return;
+  QString log;
+  for (int i = 0; i < inputCombos_.size(); ++i)
+    if (step_->inputs[static_cast<std::size_t>(i)].name == "log") log = inputCombos_[i]->currentText();
+  if (log.isEmpty()) return;
+  for (int i = 0; i < inputCombos_.size(); ++i) {
+    const project::StepInput& in = step_->inputs[static_cast<std::size_t>(i)];
+    QComboBox* combo = inputCombos_[i];
+    if (!in.isFile() || in.name == "log" || combo->property("userChosen").toBool()) continue;
+    // Items are in the order rebuild() gave (preferred names first, newest first): the first
+    // of the best name made from this log wins; none from this log keeps the current choice.
+    const auto rank = [&](const QString& f) {
+      const auto it = std::find(in.prefer.begin(), in.prefer.end(), QFileInfo(f).fileName().toStdString());
+      return static_cast<int>(it - in.prefer.begin());
+    };
+    int best = -1;
+    for (int k = 0; k < combo->count(); ++k) {
+      const QString f = combo->itemText(k);
+      if (f.isEmpty() || logOf_.value(f) != log) continue;
+      if (best < 0 || rank(f) < rank(combo->itemText(best))) best = k;
+    }
+    if (best < 0) continue;
+    const int wanted = rank(combo->itemText(best)), preferred = static_cast<int>(in.prefer.size());
+    const bool take = combo->currentText().isEmpty()
+                          ? wanted < preferred  // an empty optional input: only a wanted file
+                          : wanted <= rank(combo->currentText());
+    if (take) combo->setCurrentIndex(best);
+  }
+}
+
+void StepPage::setCandidates(const QStringList& paths, const QHash<QString, QString>& logOf) {
   candidates_ = paths;
+  logOf_ = logOf;
   const QStringList current = inputs();
   rebuild();
   for (int i = 0; i < inputCombos_.size() && i < current.size(); ++i)
@@ -187,6 +226,7 @@ bool StepPage::setInput(const QString& name, const QString& value) {
   if (!step_) return false;
   for (int i = 0; i < inputCombos_.size() && i < static_cast<int>(step_->inputs.size()); ++i)
     if (QString::fromStdString(step_->inputs[static_cast<std::size_t>(i)].name) == name) {
+      inputCombos_[i]->setProperty("userChosen", true);  // a choice made, kept when the log changes
       inputCombos_[i]->setCurrentText(value);
       return true;
     }

@@ -6,6 +6,7 @@
 // lists, and to paste a whole file), loading and saving parameter files, defaults, and the
 // Run button. Works for any step in project::steps(); nothing here knows "simulate".
 
+#include <QHash>
 #include <QWidget>
 #include <memory>
 
@@ -38,13 +39,15 @@ class StepPage : public QWidget {
   bool loadParamsFile(const QString& path, QString* error);
   bool loadParamsYaml(const QString& yaml, const QString& source, QString* error);
   void resetToDefaults();
-  /// Files offered for each file input, by artifact kind.
-  void setCandidates(const QStringList& paths);
+  /// Files offered for each file input, by artifact kind; `logOf`: the log each file's run
+  /// read (a file of the chosen log's runs is offered first, e.g. the grid's trajectory).
+  void setCandidates(const QStringList& paths, const QHash<QString, QString>& logOf = {});
   /// The text of each input, in the step's order ("" for an empty one).
   QStringList inputs() const;
   /// The inputs to run with: files as absolute paths, empty ones left out.
   project::StepInputs stepInputs() const;
-  /// Sets an input's text (a path or a value); false for a name the step lacks.
+  /// Sets an input's text (a path or a value), as the user choosing it would (it stays when the
+  /// log changes); false for a name the step lacks.
   bool setInput(const QString& name, const QString& value);
   widgets::ParameterPanel* panel() const { return panel_; }
   QPushButton* runButton() const { return run_; }
@@ -77,6 +80,10 @@ class StepPage : public QWidget {
   QLabel* yamlError_;
   QPushButton* run_;
   QStringList candidates_;
+  QHash<QString, QString> logOf_;
+  /// Selects, in every file input the user has not chosen himself, the best file for the log
+  /// chosen (preferred name first, then a file made from that log, then the newest).
+  void preferFilesOfLog();
 };
 
 }  // namespace adit::studio

@@ -218,6 +218,19 @@ class StudioE2eTest : public QObject {
     w.stepPage()->setStep(adit::project::findStep("grid"));
     QVERIFY2(w.stepPage()->inputs().at(1).endsWith("0007-slam/optimised.tum"),
              qPrintable(w.stepPage()->inputs().join(",")));
+    // With two logs, the trajectory made from the chosen log comes first, and follows the log
+    // until the user picks one himself.
+    const QString logA = runFolder_ + "/log.bag", logB = runs + "/0007-slam/other.bag";
+    QFile::copy(logA, logB);
+    w.stepPage()->setCandidates({logA, logB, runs + "/0002-slam/optimised.tum", runs + "/0007-slam/optimised.tum"},
+                                {{runs + "/0002-slam/optimised.tum", logA}, {runs + "/0007-slam/optimised.tum", logB}});
+    w.stepPage()->setStep(adit::project::findStep("grid"));
+    QVERIFY(w.stepPage()->setInput("log", logA));
+    QVERIFY2(w.stepPage()->inputs().at(1).endsWith("0002-slam/optimised.tum"),
+             qPrintable(w.stepPage()->inputs().join(",")));
+    QVERIFY(w.stepPage()->setInput("log", logB));
+    QVERIFY2(w.stepPage()->inputs().at(1).endsWith("0007-slam/optimised.tum"),
+             qPrintable(w.stepPage()->inputs().join(",")));
     // A step's output folder opens with its results (adit slam --out DIR, here the SLAM run's).
     QVERIFY(w.openPath(runs + "/0002-slam"));
     QVERIFY(w.resultsPage()->browser()->toPlainText().contains("loop closures accepted / candidates"));

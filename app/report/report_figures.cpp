@@ -3,7 +3,6 @@
 #include <QApplication>
 #include <cmath>
 #include <filesystem>
-#include <sstream>
 
 #include "app/report/cloud_figures.hpp"
 #include "app/report/plot_figures.hpp"
@@ -12,6 +11,7 @@
 #include "engine/io/grid_map_file.hpp"
 #include "engine/io/point_cloud_file.hpp"
 #include "engine/io/trajectory_file.hpp"
+#include "engine/report/run_series.hpp"
 
 namespace adit::report {
 namespace fs = std::filesystem;
@@ -44,34 +44,6 @@ Polyline trajectoryLine(const core::Trajectory& t, const std::string& name) {
   for (const core::StampedPose& p : t.poses())
     l.points.emplace_back(p.pose.translation().x(), p.pose.translation().y());
   return l;
-}
-
-/// covariance.csv of a localize run: time, x, y, yaw_deg, std_x, std_y, std_yaw_deg, ...
-struct CovarianceRows {
-  std::vector<double> t, std_xy, std_yaw;
-  double t0 = 0;
-};
-
-CovarianceRows readCovariance(const std::string& path) {
-  CovarianceRows rows;
-  std::istringstream in(core::readFile(path));
-  std::string line;
-  std::getline(in, line);  // header
-  int n = 1;
-  while (std::getline(in, line)) {
-    ++n;
-    std::vector<double> v;
-    std::stringstream cells(line);
-    std::string c;
-    for (int i = 0; i < 7 && std::getline(cells, c, ','); ++i) v.push_back(std::strtod(c.c_str(), nullptr));
-    if (v.size() < 7)
-      throw core::Error(path, "line " + std::to_string(n), "expected time,x,y,yaw_deg,std_x,std_y,std_yaw_deg");
-    if (rows.t.empty()) rows.t0 = v[0];
-    rows.t.push_back(v[0] - rows.t0);
-    rows.std_xy.push_back(std::hypot(v[4], v[5]));
-    rows.std_yaw.push_back(v[6]);
-  }
-  return rows;
 }
 
 class Drawer {
@@ -131,17 +103,12 @@ class Drawer {
              "Standard deviation of the particle cloud over the replay: position (left axis) and heading (right axis); "
              "dashed lines are the events (red: delocalized).",
              [&](const std::string& png) {
-               const CovarianceRows rows = readCovariance(dir + "/covariance.csv");
+               const LocalizationSeries series = readLocalizationSeries(dir);
                std::vector<Mark> marks;
-               for (const json& e : item.value("events", json::array())) {
-                 // events.json keeps the stamp as text (all its digits).
-                 const json& time = e.at("time");
-                 const double t = time.is_string() ? std::stod(time.get<std::string>()) : time.get<double>();
-                 marks.push_back({t - rows.t0, e.at("kind").get<std::string>(), e.at("kind") == "delocalized"});
-               }
+               for (const auto& e : series.events) marks.push_back({e.t, e.kind, e.kind == "delocalized"});
                plotTimeSeries(png,
-                              {{"position std [m]", rows.t, rows.std_xy, false},
-                               {"heading std [deg]", rows.t, rows.std_yaw, true}},
+                              {{"position std [m]", series.t, series.position_std_m, false},
+                               {"heading std [deg]", series.t, series.heading_std_deg, true}},
                               marks, "time since the first scan [s]", "position std [m]", "heading std [deg]",
                               task + ": localization uncertainty");
              });

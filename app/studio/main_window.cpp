@@ -343,18 +343,21 @@ void MainWindow::rememberRecent(const QString& path) {
 void MainWindow::refreshRecent() {
   const QStringList recent =
       options_.persistSettings ? QSettings().value("recentProjects").toStringList() : QStringList();
-  welcome_->setRecentProjects(recent);
+  // Each project's name, read once for the welcome page and the menu ("" when it cannot be opened).
+  QStringList names;
+  for (const QString& p : recent) {
+    try {
+      names << q(project::Project::open(p.toStdString(), project::Project::Access::ReadOnly).name());
+    } catch (const std::exception&) {
+      names << QString();
+    }
+  }
+  welcome_->setRecentProjects(recent, names);
   if (!recentMenu_) return;
   recentMenu_->clear();
-  for (const QString& p : recent) {
-    QString text = p;
-    try {
-      text =
-          QString::fromStdString(project::Project::open(p.toStdString(), project::Project::Access::ReadOnly).name()) +
-          " — " + p;
-    } catch (const std::exception&) {
-    }
-    recentMenu_->addAction(text, this, [this, p] { openProject(p); });
+  for (int k = 0; k < recent.size(); ++k) {
+    const QString& p = recent[k];
+    recentMenu_->addAction(names[k].isEmpty() ? p : names[k] + " — " + p, this, [this, p] { openProject(p); });
   }
   recentMenu_->setEnabled(!recent.isEmpty());
 }

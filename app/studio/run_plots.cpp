@@ -1,14 +1,13 @@
 #include "app/studio/run_plots.hpp"
 
-#include <QFile>
 #include <QFileInfo>
-#include <QTextStream>
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/io/trajectory_file.hpp"
+#include "engine/report/run_series.hpp"
 
 namespace adit::studio {
 namespace {
@@ -19,48 +18,14 @@ using widgets::PlotSeries;
 
 json readJson(const QString& path) { return json::parse(core::readFile(path.toStdString())); }
 
-/// A CSV with a header: the columns asked for, by name.
-std::vector<std::vector<double>> readColumns(const QString& path, const QStringList& names) {
-  QFile f(path);
-  if (!f.open(QIODevice::ReadOnly | QIODevice::Text)) throw std::runtime_error(path.toStdString() + ": cannot be read");
-  QTextStream in(&f);
-  const QStringList header = in.readLine().split(',');
-  std::vector<int> index;
-  for (const QString& n : names) {
-    const int i = static_cast<int>(header.indexOf(n));
-    if (i < 0) throw std::runtime_error(path.toStdString() + ": no column '" + n.toStdString() + "'");
-    index.push_back(i);
-  }
-  std::vector<std::vector<double>> cols(names.size());
-  while (!in.atEnd()) {
-    const QStringList cells = in.readLine().split(',');
-    for (std::size_t c = 0; c < index.size(); ++c)
-      cols[c].push_back(index[c] < cells.size() ? cells[index[c]].toDouble() : NAN);
-  }
-  return cols;
-}
-
-double stampOf(const json& v) { return v.is_string() ? std::stod(v.get<std::string>()) : v.get<double>(); }
-
 void localizePlots(const QString& dir, RunPlots& out) {
-  const auto c = readColumns(dir + "/covariance.csv", {"time", "std_x", "std_y", "std_yaw_deg", "agreement"});
-  if (c[0].empty()) return;
-  const double t0 = c[0].front();
-  PlotSeries pos{QObject::tr("position std [m]"), {}, {}}, yaw{QObject::tr("heading std [deg]"), {}, {}, true};
-  PlotSeries agree{QObject::tr("scan agreement with the map"), {}, {}};
-  for (std::size_t i = 0; i < c[0].size(); ++i) {
-    const double t = c[0][i] - t0;
-    pos.x.push_back(t), pos.y.push_back(std::hypot(c[1][i], c[2][i]));
-    yaw.x.push_back(t), yaw.y.push_back(c[3][i]);
-    agree.x.push_back(t), agree.y.push_back(c[4][i]);
-  }
+  const report::LocalizationSeries series = report::readLocalizationSeries(dir.toStdString());
+  if (series.t.empty()) return;
+  PlotSeries pos{QObject::tr("position std [m]"), series.t, series.position_std_m};
+  PlotSeries yaw{QObject::tr("heading std [deg]"), series.t, series.heading_std_deg, true};
+  PlotSeries agree{QObject::tr("scan agreement with the map"), series.t, series.agreement};
   std::vector<PlotMark> marks;
-  const json events = QFileInfo::exists(dir + "/events.json") ? readJson(dir + "/events.json") : json::object();
-  if (events.contains("events"))
-    for (const json& e : events.at("events")) {
-      const std::string kind = e.at("kind");
-      marks.push_back({stampOf(e.at("time")) - t0, QString::fromStdString(kind), kind == "delocalized"});
-    }
+  for (const auto& e : series.events) marks.push_back({e.t, QString::fromStdString(e.kind), e.kind == "delocalized"});
   const QString t = QObject::tr("time since the first scan [s]");
   out.plots.push_back({QObject::tr("Localization: standard deviation over time, events"),
                        t,
@@ -95,7 +60,8 @@ void localizePlots(const QString& dir, RunPlots& out) {
 }
 
 void slamPlots(const QString& dir, RunPlots& out) {
-  const auto c = readColumns(dir + "/scans.csv", {"stamp", "time_ms", "used_points", "degenerate"});
+  const auto c =
+      report::readCsvColumns((dir + "/scans.csv").toStdString(), {"stamp", "time_ms", "used_points", "degenerate"});
   if (c[0].empty()) return;
   PlotSeries time{QObject::tr("time per scan [ms]"), {}, {}}, used{QObject::tr("points used"), {}, {}, true};
   std::vector<PlotMark> marks;

@@ -10,7 +10,6 @@
 #include <QVBoxLayout>
 
 #include "engine/core/error.hpp"
-#include "engine/project/project.hpp"
 #include "engine/sim/scenario.hpp"
 #include "widgets/icons.hpp"
 
@@ -103,16 +102,13 @@ WelcomePage::WelcomePage(QWidget* parent) : QWidget(parent), recent_(new QListWi
   layout->addLayout(grid, 1);
 }
 
-void WelcomePage::setRecentProjects(const QStringList& paths) {
+void WelcomePage::setRecentProjects(const QStringList& paths, const QStringList& names) {
   recent_->clear();
-  for (const QString& p : paths) {
-    // The project's own name (project.json), the folder beneath it; a project that is gone is said so.
-    QString name = QFileInfo(p).fileName();
-    try {
-      name = QString::fromStdString(project::Project::open(p.toStdString(), project::Project::Access::ReadOnly).name());
-    } catch (const std::exception&) {
-      name += tr(" (cannot be opened)");
-    }
+  for (int k = 0; k < paths.size(); ++k) {
+    const QString& p = paths[k];
+    // The project's own name, the folder beneath it; a project that is gone is said so.
+    const QString name =
+        k < names.size() && !names[k].isEmpty() ? names[k] : QFileInfo(p).fileName() + tr(" (cannot be opened)");
     auto* i = new QListWidgetItem(widgets::icon("project-open"), name + "\n" + p, recent_);
     i->setData(Qt::UserRole, p);
     i->setToolTip(p);

@@ -22,7 +22,8 @@ class WelcomePage : public QWidget {
   Q_OBJECT
  public:
   explicit WelcomePage(QWidget* parent = nullptr);
-  void setRecentProjects(const QStringList& paths);
+  /// Recent project folders with their names ("" for one that cannot be opened).
+  void setRecentProjects(const QStringList& paths, const QStringList& names);
   void setSamples(const QList<SampleScenario>& samples);
   QListWidget* samplesList() const { return samples_; }
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "engine/bundle/keys.hpp"
 #include "engine/bundle/zones.hpp"
@@ -165,9 +166,7 @@ class Runner {
     const auto [name, rest] = splitReference(ref);
     if (name.empty()) return project::mapVersionRef(p_, ref, "");
     const TaskOutcome& o = outcomeOf(name);
-    for (const project::MapRecord& m : p_.maps())
-      for (const project::MapVersion& v : m.versions)
-        if (!o.run.empty() && v.run == o.run) return {m.id, v.id};
+    if (auto v = versionMadeBy(o.run)) return *v;
     throw core::Error(recipe_.file, "task '" + t.id + "' map", "task '" + name + "' made no map version");
   }
 
@@ -191,21 +190,27 @@ class Runner {
       std::error_code ec;
       if (!same || !fs::exists(p_.outputFolder(r), ec)) continue;
       if (!mapId.empty()) {
-        const project::MapRecord* m = p_.map(mapId);
-        if (!m || std::none_of(m->versions.begin(), m->versions.end(),
-                               [&](const project::MapVersion& v) { return v.run == r.id; }))
-          continue;
+        const auto v = versionMadeBy(r.id);
+        if (!v || v->first != mapId) continue;
       }
       return &r;
     }
     return nullptr;
   }
 
-  std::string mapVersionMadeBy(const std::string& runId) const {
+  /// The map version (map id, version id) a run made.
+  std::optional<std::pair<std::string, std::string>> versionMadeBy(const std::string& runId) const {
+    if (runId.empty()) return std::nullopt;
     for (const project::MapRecord& m : p_.maps())
       for (const project::MapVersion& v : m.versions)
-        if (v.run == runId) return m.id + "@" + v.id;
-    return "";
+        if (v.run == runId) return std::make_pair(m.id, v.id);
+    return std::nullopt;
+  }
+
+  /// What a step task's outcome names as its output: the map version it made, else its folder.
+  std::string outputOf(const project::RunRecord& r) const {
+    const auto v = versionMadeBy(r.id);
+    return v ? v->first + "@" + v->second : r.output;
   }
 
   void runTask(const RecipeTask& t, TaskOutcome& out, core::Progress& progress) {
@@ -229,8 +234,7 @@ class Runner {
       if (const project::RunRecord* same = sameRun(step, params->toYaml(), inputs, t.map_id)) {
         out.status = TaskStatus::Skipped, out.run = same->id;
         out.message = "unchanged: run " + same->id + " had these inputs (by content) and parameters";
-        const std::string v = mapVersionMadeBy(same->id);
-        out.output = v.empty() ? same->output : v;
+        out.output = outputOf(*same);
         return;
       }
     }
@@ -243,8 +247,7 @@ class Runner {
       out.status = TaskStatus::Failed, out.message = r.error;
     } else {
       out.status = TaskStatus::Ran, out.message = firstLine(r.summary);
-      const std::string v = mapVersionMadeBy(r.id);
-      out.output = v.empty() ? r.output : v;
+      out.output = outputOf(r);
     }
   }
 

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <filesystem>
 #include <map>
 
 #include "engine/bundle/bundle.hpp"
@@ -12,7 +11,6 @@
 #include "engine/report/run_results.hpp"
 
 namespace adit::report {
-namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {

@@ -59,4 +59,4 @@ adit_gtest(adit_pipeline_tests pipeline DEPS adit_pipeline adit_bundle adit_io_f
            SOURCES engine/pipeline/recipe_test.cpp engine/pipeline/pipeline_run_test.cpp engine/pipeline/room_recipe.cpp)
 target_compile_definitions(adit_pipeline_tests PRIVATE ADIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 adit_gtest(adit_report_tests report DEPS adit_report adit_pipeline adit_io_files nlohmann_json::nlohmann_json
-           SOURCES engine/report/report_test.cpp engine/pipeline/room_recipe.cpp)
+           SOURCES engine/report/localization_replay_test.cpp engine/report/report_test.cpp engine/pipeline/room_recipe.cpp)

@@ -223,6 +223,20 @@ struct StatsParams {
   }
 };
 
+/// What a localize run records for the studio's replay (engine/amcl/replay_record.hpp).
+struct ReplayParams {
+  double rate_hz = 2;         ///< frames per second of log (0: no replay recorded)
+  int max_particles = 300;    ///< particles kept per frame, chosen evenly over the set
+  int max_scan_points = 360;  ///< scan points kept per frame, chosen evenly
+
+  template <class V>
+  void visit(V& v) {
+    v.field("rate_hz", rate_hz, {"Hz", "particle and scan frames recorded for the studio's replay (0: none)", 0, 50});
+    v.field("max_particles", max_particles, {"", "particles kept per replay frame", 1, 100000});
+    v.field("max_scan_points", max_scan_points, {"", "scan points kept per replay frame", 0, 100000});
+  }
+};
+
 struct AmclParams {
   int seed = 1;  ///< random seed of the particle filter (a run with the same seed is the same run)
   FilterParams filter;
@@ -232,6 +246,7 @@ struct AmclParams {
   MonitorParams monitor;
   RelocalizerParams relocalizer;
   StatsParams stats;
+  ReplayParams replay;
 
   template <class V>
   void visit(V& v) {
@@ -243,6 +258,7 @@ struct AmclParams {
     visitGroup(v, "monitor", monitor, "delocalization detection");
     visitGroup(v, "relocalizer", relocalizer, "global relocalization");
     visitGroup(v, "stats", stats, "statistics");
+    visitGroup(v, "replay", replay, "replay recording (studio)");
   }
 };
 

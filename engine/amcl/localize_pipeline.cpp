@@ -84,6 +84,8 @@ LocalizeResult runLocalize(const LocalizeInput& in, core::Progress& progress) {
   const bool beamModel = p.laser.model == "beam";
   std::map<std::string, LatestScan> latest;
   std::map<std::string, double> clearanceOf;
+  std::map<std::string, std::vector<Eigen::Vector2d>> pointsOf;  // each laser's latest points, body frame
+  ReplayRecorder replay(p.replay);
   std::vector<double> updateMs;
   BeamSet beams;
   BeamCounts counts;
@@ -130,6 +132,7 @@ LocalizeResult runLocalize(const LocalizeInput& in, core::Progress& progress) {
     }
     const auto& fp = p.stats.footprint;
     clearanceOf[r->topic] = fp.size() == 3 ? wallClearance(pts, fp[0], fp[1], fp[2]) : -1;
+    pointsOf[r->topic] = std::move(pts);
     latest[r->topic] = std::move(ls);
 
     const core::Stamp t = latest[r->topic].end;
@@ -150,6 +153,7 @@ LocalizeResult runLocalize(const LocalizeInput& in, core::Progress& progress) {
           addScanBeams(l.scan, mounts[topic], core::between(odomT, l.odom_first), core::between(odomT, l.odom_last),
                        p.laser, beamModel, beams, counts);
     const auto c0 = std::chrono::steady_clock::now();
+    const std::size_t eventsBefore = loc.events().size();
     const LocalizerStep st = loc.step(t, odomT, beams, gapPending);
     if (st.updated) {
       updateMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - c0).count());
@@ -168,6 +172,13 @@ LocalizeResult runLocalize(const LocalizeInput& in, core::Progress& progress) {
     if (minClear >= 0) clearance.add(minClear, dt);
     result.steps.push_back(st);
     result.steps.back().stamp = t;
+    if (replay.due(t, loc.events().size() != eventsBefore)) {
+      std::vector<Eigen::Vector2d> scanPts;
+      for (const auto& [topic, l] : latest)
+        if (l.valid && std::abs((l.end - t).seconds()) <= p.laser.sync_window)
+          scanPts.insert(scanPts.end(), pointsOf[topic].begin(), pointsOf[topic].end());
+      replay.add(t, st.pose, loc.particles().particles(), scanPts);
+    }
   }
   if (poses.empty()) throw core::Error(log.path(), "", "no 2D scan with valid beams inside the odometry's time span");
   for (std::size_t i = 1; i < odom.trajectory.size(); ++i) {
@@ -200,6 +211,7 @@ LocalizeResult runLocalize(const LocalizeInput& in, core::Progress& progress) {
   result.counts = loc.counts();
   result.log_start = log.startTime();
   result.poses = core::Trajectory(std::move(poses));
+  result.replay = replay.frames();
   sum.replay_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return result;
 }
@@ -217,6 +229,7 @@ void writeLocalizeOutputs(const LocalizeResult& r, const std::string& outDir) {
                          st.updated ? 1 : 0, st.agreement, st.state);
   });
   core::writeFileAtomic(outDir + "/events.json", eventsJson(r).dump(2) + "\n");
+  if (!r.replay.empty()) writeReplay(outDir + "/replay.bin", r.replay);
   core::writeFileAtomic(outDir + "/localize.json", localizeJson(r).dump(2) + "\n");
   core::writeFileAtomic(outDir + "/localize.md", localizeMarkdown(r));
 }

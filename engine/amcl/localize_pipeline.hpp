@@ -6,6 +6,7 @@
 //   events.json      initialisation, loading, delocalization / recovery, map disagreement, off-map
 //   localize.json    summary: inputs, frames, counts, timing, statistics (histograms), accuracy
 //   localize.md      the same for people
+//   replay.bin       particles and scans at a decimated rate, for the studio's replay (replay_record.hpp)
 // The body is the odometry's child frame (the LHD's rear body, which carries both 2D LiDARs).
 
 #include <string>
@@ -13,6 +14,7 @@
 #include "engine/amcl/amcl_params.hpp"
 #include "engine/amcl/localize_stats.hpp"
 #include "engine/amcl/localizer.hpp"
+#include "engine/amcl/replay_record.hpp"
 #include "engine/core/pose.hpp"
 #include "engine/core/progress.hpp"
 #include "engine/core/trajectory.hpp"
@@ -49,6 +51,7 @@ struct LocalizeResult {
   core::Stamp log_start;
   core::Trajectory poses;            ///< the body in the map frame at every scan
   std::vector<LocalizerStep> steps;  ///< the filter's state at each of those poses
+  std::vector<ReplayFrame> replay;   ///< particles and scans at ReplayParams::rate_hz
 };
 
 /// Throws core::Error naming the file for unusable input (map, log topics, extrinsics,

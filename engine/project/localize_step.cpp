@@ -48,7 +48,8 @@ Step makeLocalizeStep() {
                {"covariance.csv", ArtifactKind::Other, "per scan: pose, standard deviations, particles, state", "", ""},
                {"events.json", ArtifactKind::Other, "initialisation, loading, delocalization, recovery", "", ""},
                {"localize.json", ArtifactKind::Other, "summary, statistics, accuracy", "", ""},
-               {"localize.md", ArtifactKind::Other, "the same for people", "", ""}};
+               {"localize.md", ArtifactKind::Other, "the same for people", "", ""},
+               {"replay.bin", ArtifactKind::Other, "particles and scans for the studio's replay (replay.rate_hz)", "", ""}};
   s.input("initial-pose")->check = [](const std::string& v) { io::text::parsePose2Deg(v, "initial-pose"); };
   s.options = {{"--seed", "seed", "", "Random seed of the particle filter", {}, {}}};
   s.makeParams = [] { return std::make_unique<ParamsOf<amcl::AmclParams>>(); };

@@ -11,6 +11,6 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/results.html.mustache ADIT_RESULTS_TEMPLAT
 configure_file(report_template.hpp.in ${PROJECT_BINARY_DIR}/generated/engine/report/report_template.hpp @ONLY)
 
 adit_library(adit_report
-  SOURCES report_data.cpp report_html.cpp run_results.cpp run_series.cpp
-  DEPS adit_core adit_project adit_bundle nlohmann_json::nlohmann_json
+  SOURCES localization_replay.cpp report_data.cpp report_html.cpp run_results.cpp run_series.cpp
+  DEPS adit_core adit_amcl adit_project adit_bundle adit_io_files nlohmann_json::nlohmann_json
   PRIVATE_DEPS mstch::mstch Boost::headers)

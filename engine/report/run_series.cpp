@@ -21,6 +21,12 @@ std::vector<std::string> split(const std::string& line) {
   return cells;
 }
 
+std::size_t columnIndex(const std::vector<std::string>& header, const std::string& name, const std::string& path) {
+  const auto it = std::find(header.begin(), header.end(), name);
+  if (it == header.end()) throw core::Error(path, "line 1", "no column '" + name + "'");
+  return static_cast<std::size_t>(it - header.begin());
+}
+
 }  // namespace
 
 std::vector<std::vector<double>> readCsvColumns(const std::string& path, const std::vector<std::string>& names) {
@@ -29,11 +35,7 @@ std::vector<std::vector<double>> readCsvColumns(const std::string& path, const s
   std::getline(in, line);
   const std::vector<std::string> header = split(line);
   std::vector<std::size_t> index;
-  for (const std::string& n : names) {
-    const auto it = std::find(header.begin(), header.end(), n);
-    if (it == header.end()) throw core::Error(path, "line 1", "no column '" + n + "'");
-    index.push_back(static_cast<std::size_t>(it - header.begin()));
-  }
+  for (const std::string& n : names) index.push_back(columnIndex(header, n, path));
   std::vector<std::vector<double>> cols(names.size());
   while (std::getline(in, line)) {
     if (line.empty()) continue;
@@ -46,6 +48,21 @@ std::vector<std::vector<double>> readCsvColumns(const std::string& path, const s
     }
   }
   return cols;
+}
+
+std::vector<std::string> readCsvTextColumn(const std::string& path, const std::string& name) {
+  std::istringstream in(core::readFile(path));
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = split(line);
+  const std::size_t index = columnIndex(header, name, path);
+  std::vector<std::string> out;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    const std::vector<std::string> cells = split(line);
+    out.push_back(index < cells.size() ? cells[index] : "");
+  }
+  return out;
 }
 
 LocalizationSeries readLocalizationSeries(const std::string& folder) {

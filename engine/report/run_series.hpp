@@ -13,6 +13,9 @@ namespace adit::report {
 /// a column it lacks.
 std::vector<std::vector<double>> readCsvColumns(const std::string& path, const std::vector<std::string>& names);
 
+/// One text column of such a file, by name ("" for a missing cell).
+std::vector<std::string> readCsvTextColumn(const std::string& path, const std::string& name);
+
 /// A localize run's covariance.csv and events.json, with times since its first scan [s].
 struct LocalizationSeries {
   std::vector<double> t, position_std_m, heading_std_deg, agreement;

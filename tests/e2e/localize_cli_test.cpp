@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "engine/amcl/replay_record.hpp"
 #include "engine/core/grid_map.hpp"
 #include "engine/io/grid_map_file.hpp"
 #include "engine/io/trajectory_file.hpp"
@@ -93,4 +94,31 @@ TEST_F(LocalizeCli, ScansLandingOffTheMapGiveAWarningWithTheirShare) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("warning:"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("of the beams land off the map or in unknown space"), std::string::npos) << r.err;
+}
+
+TEST_F(LocalizeCli, RecordsParticlesAndScansForTheReplayAtItsRate) {
+  const std::string out = dir_->file("loc-replay");
+  const auto r = runAdit("localize " + quote(bag_) + " --map " + quote(map_) + " --initial-pose 0,0,0 --out " +
+                         quote(out) + " --set replay.rate_hz=4 --set replay.max_particles=50");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto frames = adit::amcl::readReplay(out + "/replay.bin");
+  const auto poses = adit::io::readTum(out + "/poses.tum");
+  const double span = (poses.endTime() - poses.startTime()).seconds();
+  // A frame every 0.25 s of log, and one more at each event (the loading mode's two).
+  EXPECT_GE(frames.size(), static_cast<std::size_t>(span * 4));
+  EXPECT_LE(frames.size(), static_cast<std::size_t>(span * 4) + 2 + 4);
+  for (const auto& f : frames) {
+    ASSERT_EQ(f.particles.size(), 50u);
+    ASSERT_FALSE(f.scan.empty());
+    // The particles sit around the estimate, and the scan's points on the corridor's walls
+    // once placed at it.
+    double mean = 0;
+    for (const auto& p : f.particles) mean += p.y() / 50.0;
+    EXPECT_NEAR(mean, f.pose.y, 0.1);
+    for (const auto& s : f.scan) {
+      const adit::core::Pose2 at = f.pose;
+      const double wy = at.y + std::sin(at.yaw) * s.x() + std::cos(at.yaw) * s.y();
+      EXPECT_NEAR(std::abs(wy), sb::kHalfWidth, 0.15);
+    }
+  }
 }

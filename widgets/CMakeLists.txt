@@ -10,7 +10,7 @@ adit_library(adit_widgets
   SOURCES
     cloud_data.cpp cloud_lod.cpp cloud_view.cpp cloud_view_actors.cpp color_map.cpp
     grid_map_images.cpp grid_map_view.cpp icons.cpp job.cpp job_panel.cpp layer_list.cpp log_panel.cpp
-    parameter_editors.cpp parameter_panel.cpp plot_view.cpp
+    parameter_editors.cpp parameter_panel.cpp plot_view.cpp timeline_bar.cpp
     ${PROJECT_SOURCE_DIR}/resources/adit.qrc
   DEPS adit_core Qt5::Widgets Qt5::OpenGL QCustomPlot::QCustomPlot
        VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingAnnotation

@@ -20,10 +20,12 @@ struct Options {
   QCommandLineOption view{"view", "View to show: 3d or grid (default: the one the files fill).", "3d|grid"};
   QCommandLineOption size{"size", "Window size for --screenshot (default 1280x800).", "WxH", "1280x800"};
   QCommandLineOption page{"page",
-                          "Page to show instead of a view: results or plots (of a project's run: the newest "
-                          "with results unless --run).",
-                          "results|plots"};
-  QCommandLineOption run{"run", "With --page results: the run of the project to show (its id, e.g. 0005).", "ID"};
+                          "Page to show instead of a view: results, plots or replay (of a project's run: the "
+                          "newest with results, or the newest localize run for replay, unless --run).",
+                          "results|plots|replay"};
+  QCommandLineOption run{"run", "With --page: the run of the project to show (its id, e.g. 0005).", "ID"};
+  QCommandLineOption time{
+      "time", "With --page replay: the time to show, seconds since the first scan (default: halfway).", "SECONDS"};
 };
 
 void describe(QCommandLineParser& parser, const Options& o) {
@@ -34,7 +36,7 @@ void describe(QCommandLineParser& parser, const Options& o) {
                                "Logs (.bag), maps (.yaml), clouds (.pcd/.ply), trajectories, scenarios, "
                                "run folders or a project to open",
                                "[FILE...]");
-  parser.addOptions({o.shot, o.view, o.size, o.page, o.run});
+  parser.addOptions({o.shot, o.view, o.size, o.page, o.run, o.time});
 }
 
 void name(QCoreApplication&) {
@@ -76,6 +78,15 @@ int main(int argc, char** argv) {
   options.page = parser.value(o.page);
   options.run = parser.value(o.run);
   QString error;
+  if (parser.isSet(o.time)) {
+    bool ok = false;
+    options.time = parser.value(o.time).toDouble(&ok);
+    if (!ok || options.time < 0) {
+      std::fprintf(stderr, "adit-studio: --time must be seconds (0 or more), not '%s'\n",
+                   qPrintable(parser.value(o.time)));
+      return 2;
+    }
+  }
   if (!adit::studio::validate(options, &error)) {
     std::fprintf(stderr, "adit-studio: %s\n", qPrintable(error));
     return 2;

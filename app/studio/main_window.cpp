@@ -20,6 +20,7 @@
 
 #include "app/studio/info_page.hpp"
 #include "app/studio/project_tree.hpp"
+#include "app/studio/replay_page.hpp"
 #include "app/studio/results_page.hpp"
 #include "app/studio/run_plots.hpp"
 #include "app/studio/step_page.hpp"
@@ -46,6 +47,7 @@ MainWindow::MainWindow(Options options)
       welcome_(new WelcomePage),
       results_(new ResultsPage),
       plots_(new widgets::PlotView),
+      replay_(new ReplayPage),
       tabs_(new QTabWidget),
       tree_(new ProjectTree),
       properties_(new QStackedWidget),
@@ -65,6 +67,7 @@ MainWindow::MainWindow(Options options)
   tabs_->addTab(grid_, widgets::icon("grid"), tr("Grid Map"));
   tabs_->addTab(results_, widgets::icon("file"), tr("Results"));
   tabs_->addTab(plots_, widgets::icon("time"), tr("Plots"));
+  tabs_->addTab(replay_, widgets::icon("play"), tr("Replay"));
   setCentralWidget(tabs_);
   cursor_->setObjectName("cursorCoordinates");
   cursor_->setMinimumWidth(360);
@@ -93,14 +96,11 @@ MainWindow::MainWindow(Options options)
                                              : tr("%1 %").arg(value));
             setStatusCursor(text);
           });
-  // The grid's pose tool fills the shown form's start pose (localize's initial-pose).
-  connect(grid_, &widgets::GridMapView::poseSet, this, [this](double x, double y, double yaw) {
-    const QString pose = QString("%1,%2,%3").arg(x, 0, 'f', 2).arg(y, 0, 'f', 2).arg(yaw, 0, 'f', 1);
-    if (stepPage_->step() && stepPage_->setInput("initial-pose", pose))
-      info(tr("start pose %1 set in the %2 form").arg(pose, q(stepPage_->step()->title)));
-    else
-      info(tr("pose %1 (open the Localize form first to use it as the start pose)").arg(pose));
-  });
+  // The pose tools of the grid and of the replay fill a localize form's start pose.
+  connect(grid_, &widgets::GridMapView::poseSet, this,
+          [this](double x, double y, double yaw) { useStartPose(x, y, yaw, {}); });
+  connect(replay_, &ReplayPage::poseChosen, this,
+          [this](const QString& map, double x, double y, double yaw) { useStartPose(x, y, yaw, map); });
   connect(grid_, &widgets::GridMapView::measured, this,
           [this](double d) { statusBar()->showMessage(tr("distance %1 m").arg(d, 0, 'f', 3), 10000); });
   connect(cloud_, &widgets::CloudView::pointPicked, this, [this](const QVector3D& p) {
@@ -314,6 +314,7 @@ bool MainWindow::closeProject() {
   logs_.clear();
   results_->clear();
   plots_->clear();
+  replay_->clear();
   stepPage_->setStep(nullptr);
   infoPage_->clear();
   properties_->setCurrentWidget(infoPage_);
@@ -373,6 +374,7 @@ bool MainWindow::saveImage(const QString& path) {
     case View::Welcome: img = welcome_->grab().toImage(); break;
     case View::Results: img = results_->grab().toImage(); break;
     case View::Plots: img = plots_->grab().toImage(); break;
+    case View::Replay: img = replay_->grab().toImage(); break;
   }
   if (img.isNull() || !img.save(path)) {
     reportError(tr("Save image"), tr("%1: cannot be written").arg(path));
@@ -407,6 +409,7 @@ void MainWindow::showItem(const QString& path, const QString& kind, const QStrin
       results_->showRun(*r, *project_);
       const RunPlots plots = runPlots(r->step, q(project_->outputFolder(*r)));
       plots_->setPlots(plots.plots, plots.note);
+      replay_->showRun(*r, *project_);
       infoPage_->showRun(*r, path, results_->warnings(), results_->failures());
       properties_->setCurrentWidget(infoPage_);
     }
@@ -417,6 +420,19 @@ void MainWindow::showItem(const QString& path, const QString& kind, const QStrin
   else
     infoPage_->showFile(path, kind);
   properties_->setCurrentWidget(infoPage_);
+}
+
+void MainWindow::useStartPose(double x, double y, double yaw, const QString& mapPath) {
+  const QString pose = QString("%1,%2,%3").arg(x, 0, 'f', 2).arg(y, 0, 'f', 2).arg(yaw, 0, 'f', 1);
+  if (!mapPath.isEmpty()) {
+    // From the replay: a new localize run on the same map, from here.
+    showStep("localize");
+    stepPage_->setInput("map", mapPath);
+  }
+  if (stepPage_->step() && stepPage_->setInput("initial-pose", pose))
+    info(tr("start pose %1 set in the %2 form").arg(pose, q(stepPage_->step()->title)));
+  else
+    info(tr("pose %1 (open the Localize form first to use it as the start pose)").arg(pose));
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

@@ -30,6 +30,7 @@ namespace adit::studio {
 class ProjectTree;
 
 class InfoPage;
+class ReplayPage;
 class ResultsPage;
 class StepPage;
 class WelcomePage;
@@ -42,7 +43,7 @@ class MainWindow : public QMainWindow {
     bool interactive = true;      ///< dialogs for errors and questions
     bool persistSettings = true;  ///< restore / save layout and recent projects (QSettings)
   };
-  enum class View { Welcome, Cloud, Grid, Results, Plots };
+  enum class View { Welcome, Cloud, Grid, Results, Plots, Replay };
 
   explicit MainWindow(Options options);
   MainWindow() : MainWindow(Options{}) {}
@@ -90,7 +91,8 @@ class MainWindow : public QMainWindow {
   widgets::GridMapView* gridView() const { return grid_; }
   ResultsPage* resultsPage() const { return results_; }
   widgets::PlotView* plotView() const { return plots_; }
-  /// A project run's results and plots, as selecting it in the project tree shows them.
+  ReplayPage* replayPage() const { return replay_; }
+  /// A project run's results, plots and (localize) replay, as selecting it in the project tree shows them.
   bool showRunResults(const QString& runId);
   widgets::JobPanel* jobPanel() const { return jobs_; }
   widgets::LogPanel* logPanel() const { return log_; }
@@ -123,6 +125,9 @@ class MainWindow : public QMainWindow {
   bool openMap(const QString& path);
   bool openScenario(const QString& path);
   bool openRunFolder(const QString& folder);
+  /// A start pose chosen on a map: into the shown form's initial-pose (the Localize form, with
+  /// `mapPath` as its map, when it comes from the replay).
+  void useStartPose(double x, double y, double yawDeg, const QString& mapPath);
   /// The pipeline report (index.html) in the system browser.
   void openReport(const QString& indexHtml);
   // Dialog-backed actions (main_window_menus.cpp)
@@ -142,6 +147,7 @@ class MainWindow : public QMainWindow {
   WelcomePage* welcome_;
   ResultsPage* results_;
   widgets::PlotView* plots_;
+  ReplayPage* replay_;
   QTabWidget* tabs_;
   ProjectTree* tree_;
   QStackedWidget* properties_;

@@ -84,6 +84,8 @@ void MainWindow::buildMenus() {
   make(view, tr("&Grid Map"), "viewGrid", "grid", QKeySequence("Ctrl+2"), [this] { showView(View::Grid); });
   make(view, tr("&Results"), "viewResults", "file", QKeySequence("Ctrl+3"), [this] { showView(View::Results); });
   make(view, tr("&Plots"), "viewPlots", "time", QKeySequence("Ctrl+4"), [this] { showView(View::Plots); });
+  make(view, tr("Locali&zation Replay"), "viewReplay", "play", QKeySequence("Ctrl+5"),
+       [this] { showView(View::Replay); });
   view->addSeparator();
   QMenu* camera = view->addMenu(tr("3D &Camera"));
   using C = widgets::CloudView::Camera;

@@ -6,6 +6,7 @@
 #include "app/studio/documents.hpp"
 #include "app/studio/info_page.hpp"
 #include "app/studio/main_window.hpp"
+#include "app/studio/replay_page.hpp"
 #include "app/studio/results_page.hpp"
 #include "app/studio/step_page.hpp"
 #include "engine/bundle/bundle.hpp"
@@ -13,6 +14,7 @@
 #include "engine/io/grid_map_file.hpp"
 #include "engine/io/trajectory_file.hpp"
 #include "engine/project/artifacts.hpp"
+#include "engine/report/run_results.hpp"
 #include "widgets/cloud_view.hpp"
 #include "widgets/grid_map_view.hpp"
 #include "widgets/job_panel.hpp"
@@ -68,6 +70,7 @@ bool MainWindow::openPath(const QString& input) {
   const QFileInfo file(path);
   if (file.isDir() && !project::listArtifacts(path.toStdString()).empty()) {
     results_->showFolder(path);
+    if (report::stepOfFolder(path.toStdString()) == "localize") replay_->showFolder(path);
     return openRunFolder(path);
   }
   if (file.suffix() == "md" && results_->showMarkdown(path)) {

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "app/studio/main_window.hpp"
+#include "app/studio/replay_page.hpp"
 #include "app/studio/results_page.hpp"
 #include "engine/report/run_results.hpp"
 #include "widgets/cloud_view.hpp"
@@ -53,8 +54,8 @@ bool validate(const LaunchOptions& o, QString* error) {
     *error = "--view needs --screenshot";
     return false;
   }
-  if (!o.page.isEmpty() && o.page != "results" && o.page != "plots") {
-    *error = QString("--page must be results or plots, not '%1'").arg(o.page);
+  if (!o.page.isEmpty() && o.page != "results" && o.page != "plots" && o.page != "replay") {
+    *error = QString("--page must be results, plots or replay, not '%1'").arg(o.page);
     return false;
   }
   if (!o.page.isEmpty() && !o.view.isEmpty()) {
@@ -65,10 +66,14 @@ bool validate(const LaunchOptions& o, QString* error) {
     *error = "--run needs --page";
     return false;
   }
+  if (o.time >= 0 && o.page != "replay") {
+    *error = "--time needs --page replay";
+    return false;
+  }
   return true;
 }
 
-bool showPage(MainWindow& w, const QString& page, const QString& runId, QString* error) {
+bool showPage(MainWindow& w, const QString& page, const QString& runId, double time, QString* error) {
   if (page.isEmpty()) return true;
   const project::Project* p = w.project();
   if (!p) {
@@ -83,15 +88,29 @@ bool showPage(MainWindow& w, const QString& page, const QString& runId, QString*
       return false;
     }
   } else {
+    const bool replay = page == "replay";
     for (auto it = p->runs().rbegin(); it != p->runs().rend() && !chosen; ++it)
-      if (it->status == project::RunStatus::Succeeded && !report::resultsSection(it->step).empty()) chosen = &*it;
+      if (it->status == project::RunStatus::Succeeded && !report::resultsSection(it->step).empty() &&
+          (!replay || it->step == "localize"))
+        chosen = &*it;
     if (!chosen) {
-      *error = "the project has no run with results";
+      *error = replay ? "the project has no successful localize run" : "the project has no run with results";
       return false;
     }
   }
-  // As selecting the run in the project tree does: its results and its plots.
+  // As selecting the run in the project tree does: its results, plots and replay.
   w.showRunResults(QString::fromStdString(chosen->id));
+  if (page == "replay") {
+    ReplayPage* r = w.replayPage();
+    if (!r->hasRun()) {
+      *error = QString("run %1 cannot be replayed: %2").arg(QString::fromStdString(chosen->id), r->statusText());
+      return false;
+    }
+    // By default halfway: the particles have converged and the paths are half drawn.
+    r->setTime(time >= 0 ? time : 0.5 * r->duration());
+    w.showView(MainWindow::View::Replay);
+    return true;
+  }
   w.showView(page == "plots" ? MainWindow::View::Plots : MainWindow::View::Results);
   return true;
 }
@@ -104,7 +123,7 @@ int writeScreenshot(MainWindow& w, const LaunchOptions& o, bool openedAll) {
   openedAll = openedAll && w.errorCount() == 0;
   if (!o.page.isEmpty()) {
     QString error;
-    if (!showPage(w, o.page, o.run, &error)) {
+    if (!showPage(w, o.page, o.run, o.time, &error)) {
       std::fprintf(stderr, "adit-studio: %s\n", qPrintable(error));
       return 1;
     }
@@ -135,7 +154,7 @@ int launch(QApplication& app, const LaunchOptions& o) {
   const bool opened = w.openPaths(o.files);
   if (shot) return writeScreenshot(w, o, opened);
   QString error;
-  if (!showPage(w, o.page, o.run, &error)) std::fprintf(stderr, "adit-studio: %s\n", qPrintable(error));
+  if (!showPage(w, o.page, o.run, o.time, &error)) std::fprintf(stderr, "adit-studio: %s\n", qPrintable(error));
   return app.exec();
 }
 

@@ -14,15 +14,17 @@ struct LaunchOptions {
   QStringList files;
   QString screenshot;  ///< "" = interactive
   QString view;        ///< "", "3d", "grid"
-  QString page;        ///< "", "results" or "plots": a page instead of a view
+  QString page;        ///< "", "results", "plots" or "replay": a page instead of a view
   QString run;         ///< with a page: the project's run ("" for the newest with results)
+  double time = -1;    ///< with the replay page: the time shown [s] (< 0: halfway)
   QString size = "1280x800";
 };
 
 /// Checks --view, --page, --run and --size; false and *error for bad values.
 bool validate(const LaunchOptions& o, QString* error);
 /// Shows a page (LaunchOptions::page) of the opened project; false and *error when it cannot.
-bool showPage(MainWindow& w, const QString& page, const QString& runId, QString* error);
+/// `time`: the replay page's time [s] (< 0: halfway).
+bool showPage(MainWindow& w, const QString& page, const QString& runId, double time, QString* error);
 /// Runs the application; returns the exit code.
 int launch(QApplication& app, const LaunchOptions& o);
 /// --screenshot on an open window: waits for jobs, renders, writes `out`. 0 if written

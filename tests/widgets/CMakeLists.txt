@@ -60,6 +60,12 @@ adit_qtest(ResultsPage SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/results_page_t
   DEPS adit_studio adit_test_sample_logs adit_io_files
   FUNCTIONS aMapcheckRunShowsTheNumbersOfItsOwnFile aKidnappedLocalizationSaysItsDelocalizationFirstAndShowsItsFigures
             aStepWithoutResultsSaysSo theUserGuideRendersWithItsPictures aMarkdownReportRendersWithItsTable)
+adit_qtest(ReplayPage GL SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/replay_page_test.cpp
+                                  ${PROJECT_SOURCE_DIR}/tests/studio/project_runs.cpp
+  DEPS adit_studio adit_test_sample_logs
+  FUNCTIONS scrubbingShowsTheStateRecordedAtThatTime playingAdvancesTheTimeAtTheChosenSpeed
+            theEventsAreMarkedOnTheTimelineAtTheirTimes aRunOfAnotherStepSaysItHasNoReplay
+            thePoseToolOnTheReplayMapFillsANewLocalizeFormOnTheSameMap)
 adit_qtest(GridMapView SOURCES grid_map_view_test.cpp DEPS adit_widgets
   FUNCTIONS showsAKnownMapCellByCellAtItsWorldPosition oneCellWallsStayVisibleWhenTheMapIsSmallerThanThePixels
             thePoseToolGivesThePositionPressedAndTheHeadingDragged

@@ -90,6 +90,14 @@ target_compile_definitions(StudioE2e PRIVATE ADIT_STUDIO="$<TARGET_FILE:adit-stu
 add_dependencies(StudioE2e adit-studio)
 set_tests_properties(StudioE2e PROPERTIES TIMEOUT 900)
 
+# Each page of a run through --screenshot, compared with its baseline (tests/data/screenshots).
+adit_qtest(PageScreenshots GL SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/page_screenshots_test.cpp
+                                      ${PROJECT_SOURCE_DIR}/tests/studio/project_runs.cpp
+  DEPS adit_studio adit_test_sample_logs
+  FUNCTIONS theResultsPageLooksLikeItsBaseline thePlotsPageLooksLikeItsBaseline theReplayPageLooksLikeItsBaseline)
+target_compile_definitions(PageScreenshots PRIVATE ADIT_STUDIO="$<TARGET_FILE:adit-studio>")
+add_dependencies(PageScreenshots adit-studio)
+
 # The studio runs every registered step as the CLI does (same outputs); on the sample logs.
 adit_qtest(StudioSteps GL SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/studio_steps_test.cpp
            DEPS adit_studio adit_test_sample_logs)

@@ -1,0 +1,49 @@
+// `adit-studio PROJECT --screenshot OUT --page NAME` renders each page of a project's run as
+// a user sees it, compared with the baselines in tests/data/screenshots with a tolerance (the
+// run's clock times and folder differ from run to run; the rest must not). The run is the
+// kidnapped localization (rp_kidnap on its true map), whose pages have a delocalization to show.
+#include <QImage>
+#include <QProcess>
+#include <QtTest>
+#include <memory>
+
+#include "tests/studio/project_runs.hpp"
+#include "tests/support/temp_dir.hpp"
+#include "tests/widgets/gui_test_support.hpp"
+
+class PageScreenshotsTest : public QObject {
+  Q_OBJECT
+  std::unique_ptr<adit::test::TempDir> dir_;
+  QString project_;
+
+  void compare(const QStringList& pageArgs, const QString& name) {
+    const QString out = QString::fromStdString(dir_->file(name.toStdString() + ".png"));
+    QProcess p;
+    p.start(ADIT_STUDIO, QStringList{project_, "--screenshot", out} + pageArgs);
+    QVERIFY(p.waitForFinished(120000));
+    QVERIFY2(p.exitStatus() == QProcess::NormalExit && p.exitCode() == 0,
+             qPrintable(name + ": " + QString::fromUtf8(p.readAllStandardError())));
+    const QImage img(out);
+    QCOMPARE(img.size(), QSize(1280, 800));
+    QString report;
+    const double error = adit::test::compareWithBaseline(img, name, &report);
+    qInfo("%s", qPrintable(report));
+    QVERIFY2(error >= 0, qPrintable(report));
+    QVERIFY2(error < 10, qPrintable(report));
+  }
+
+ private slots:
+  void initTestCase() {
+    dir_ = std::make_unique<adit::test::TempDir>();
+    auto p = adit::project::Project::create(dir_->file("kidnap.adit"), "kidnap");
+    const auto r = adit::test::runKidnappedLocalization(p);
+    QCOMPARE(QString(adit::project::toString(r.status)), QString("succeeded"));
+    project_ = QString::fromStdString(dir_->file("kidnap.adit"));
+  }
+  void theResultsPageLooksLikeItsBaseline() { compare({"--page", "results"}, "page_results_kidnap"); }
+  void thePlotsPageLooksLikeItsBaseline() { compare({"--page", "plots"}, "page_plots_kidnap"); }
+  void theReplayPageLooksLikeItsBaseline() { compare({"--page", "replay", "--time", "40"}, "page_replay_kidnap"); }
+};
+
+QTEST_MAIN(PageScreenshotsTest)
+#include "page_screenshots_test.moc"

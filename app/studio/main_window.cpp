@@ -158,7 +158,6 @@ void MainWindow::buildDocks() {
   resizeDocks({jobsDock}, {170}, Qt::Vertical);
   resizeDocks({projectDock, propertiesDock}, {200, 320}, Qt::Horizontal);
 
-
   connect(tree_, &ProjectTree::openRequested, this, [this](const QString& path, const QString& kind) {
     if (kind == "run") {
       openRunFolder(path);

@@ -8,7 +8,7 @@ find_package(QCustomPlot REQUIRED)
 
 adit_library(adit_widgets
   SOURCES
-    cloud_data.cpp cloud_lod.cpp cloud_view.cpp cloud_view_actors.cpp color_map.cpp
+    cloud_data.cpp cloud_lod.cpp cloud_refiner.cpp cloud_view.cpp cloud_view_actors.cpp color_map.cpp
     grid_map_images.cpp grid_map_view.cpp icons.cpp job.cpp job_panel.cpp layer_list.cpp log_panel.cpp
     parameter_editors.cpp parameter_panel.cpp plot_view.cpp timeline_bar.cpp
     ${PROJECT_SOURCE_DIR}/resources/adit.qrc

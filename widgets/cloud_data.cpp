@@ -7,6 +7,7 @@
 #include <vtkTypeInt32Array.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <numeric>
 
@@ -67,6 +68,13 @@ void robustRange(std::size_t n, const Pick& pick, double out[2]) {
   if (out[1] <= out[0]) out[1] = out[0] + 1e-3;
 }
 
+void boundsOf(const core::PointCloud& cloud, double b[6]) {
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(INFINITY), hi = -lo;
+  for (const Eigen::Vector3f& p : cloud.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  if (cloud.points.empty()) lo.setZero(), hi.setZero();
+  for (int a = 0; a < 3; ++a) b[2 * a] = lo[a], b[2 * a + 1] = hi[a];
+}
+
 }  // namespace
 
 std::shared_ptr<CloudData> makeCloudData(core::PointCloud cloud, const std::string& name, core::Progress& progress,
@@ -77,29 +85,38 @@ std::shared_ptr<CloudData> makeCloudData(core::PointCloud cloud, const std::stri
   d->points = n;
   d->has_intensity = cloud.hasIntensity();
   const bool withIntensity = d->has_intensity;
-  progress.begin("building the full-resolution cloud", 0);
-  d->full = polyData(
-      n,
-      [&](std::size_t k, float* p, float* h, float* in) {
-        const Eigen::Vector3f& q = cloud.points[k];
-        p[0] = q.x();
-        p[1] = q.y();
-        p[2] = q.z();
-        *h = q.z();
-        if (in) *in = cloud.intensity[k];
-      },
-      withIntensity);
+  const bool large = n > options.lod_threshold;
+  const std::size_t parts = large ? (n + options.part_points - 1) / std::max<std::size_t>(1, options.part_points) : 1;
+  progress.begin("building the full-resolution cloud", static_cast<std::int64_t>(parts), "parts");
+  for (std::size_t part = 0; part < parts; ++part) {
+    // Part `part` holds points part, part + parts, part + 2 parts, ...
+    const std::size_t count = n > part ? (n - part + parts - 1) / parts : 0;
+    d->parts.push_back(polyData(
+        count,
+        [&](std::size_t k, float* p, float* h, float* in) {
+          const std::size_t i = part + k * parts;
+          const Eigen::Vector3f& q = cloud.points[i];
+          p[0] = q.x();
+          p[1] = q.y();
+          p[2] = q.z();
+          *h = q.z();
+          if (in) *in = cloud.intensity[i];
+        },
+        withIntensity));
+    progress.advance();
+    progress.throwIfCancelled();
+  }
   progress.setFraction(1.0);
   progress.throwIfCancelled();
-  d->full->GetBounds(d->bounds);
+  boundsOf(cloud, d->bounds);
   robustRange(
       n, [&](std::size_t i) { return cloud.points[i].z(); }, d->height_range);
   if (withIntensity)
     robustRange(
         n, [&](std::size_t i) { return cloud.intensity[i]; }, d->intensity_range);
-  d->overview = d->full;
+  d->overview = d->parts.front();
   d->overview_points = n;
-  if (n > options.lod_threshold) {
+  if (large) {
     progress.begin("building the overview (voxel decimation)", static_cast<std::int64_t>(2 * n), "points");
     const Decimation dec = decimateToTarget(cloud.points, options.overview_target, &progress);
     progress.throwIfCancelled();

@@ -28,6 +28,7 @@
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "widgets/cloud_refiner.hpp"
 #include "widgets/cloud_view_actors.hpp"
 #include "widgets/icons.hpp"
 #include "widgets/layer_list.hpp"
@@ -38,8 +39,10 @@ struct CloudView::Impl {
   struct Cloud {
     QString id;
     std::shared_ptr<CloudData> data;
-    vtkSmartPointer<vtkActor> full, overview;
+    std::vector<vtkSmartPointer<vtkActor>> parts;  // the full cloud (CloudData::parts)
+    vtkSmartPointer<vtkActor> overview;            // == parts[0] for a small cloud
     bool visible = true;
+    bool large() const { return data->hasOverview(); }
   };
   struct Traj {
     QString id, name;
@@ -66,6 +69,8 @@ struct CloudView::Impl {
   double time_origin = NAN;
   int point_size = 2;
   QTimer still;
+  std::unique_ptr<CloudRefiner> refiner;
+  bool interacting = false;
   int press[2] = {0, 0};
   QLabel* status = nullptr;
   QComboBox* colour = nullptr;
@@ -116,6 +121,7 @@ void styleBar(vtkScalarBarActor* bar, vtkLookupTable* lut, const char* title, do
 CloudView::CloudView(QWidget* parent)
     : QWidget(parent), d_(std::make_unique<Impl>()), vtk_(new QVTKOpenGLNativeWidget), layers_(new LayerList) {
   vtk_->setObjectName("cloudVtk");
+  d_->window->SetMultiSamples(0);
   vtk_->setRenderWindow(d_->window);
   d_->window->AddRenderer(d_->renderer);
   d_->renderer->GradientBackgroundOn();
@@ -142,10 +148,12 @@ CloudView::CloudView(QWidget* parent)
     vtkRenderWindowInteractor* rwi = v->vtk_->interactor();
     switch (event) {
       case vtkCommand::StartInteractionEvent:
+        v->d_->interacting = true;
         v->d_->still.stop();
         if (v->lod_ == Lod::Auto) v->showOverview(true);
         break;
       case vtkCommand::EndInteractionEvent:
+        v->d_->interacting = false;
         if (v->lod_ == Lod::Auto) v->d_->still.start();
         break;
       case vtkCommand::LeftButtonPressEvent:
@@ -173,9 +181,25 @@ CloudView::CloudView(QWidget* parent)
   vtk_->interactor()->AddObserver(vtkCommand::LeftButtonReleaseEvent, d_->callback, 1.0);
   d_->still.setSingleShot(true);
   d_->still.setInterval(300);
-  connect(&d_->still, &QTimer::timeout, this, [this] {
-    showOverview(false);
-    render();
+  connect(&d_->still, &QTimer::timeout, this, [this] { showOverview(false); });
+  d_->refiner = std::make_unique<CloudRefiner>(d_->window, d_->renderer);
+  connect(d_->refiner.get(), &CloudRefiner::progressed, this, [this](double, bool complete) {
+    updateStatus();
+    if (complete && showing_overview_) {
+      showing_overview_ = false;
+      emit lodChanged(false);
+    }
+  });
+  // Something else rendered (a change, a resize): the image is the overview again; refine it
+  // once the view is still.
+  connect(d_->refiner.get(), &CloudRefiner::invalidated, this, [this] {
+    if (lod_ != Lod::Auto || !anyLargeShown()) return;
+    if (!showing_overview_) {
+      showing_overview_ = true;
+      emit lodChanged(true);
+    }
+    updateStatus();
+    if (!d_->interacting) d_->still.start();
   });
 
   auto* layout = new QVBoxLayout(this);
@@ -274,14 +298,17 @@ void CloudView::setCloud(const QString& id, std::shared_ptr<CloudData> data, boo
   c.id = id;
   c.data = std::move(data);
   c.visible = visible;
-  c.full = actors::cloud(c.data->full, d_->heightLut, d_->point_size);
-  c.overview = c.data->hasOverview() ? actors::cloud(c.data->overview, d_->heightLut, d_->point_size + 1) : c.full;
-  d_->renderer->AddActor(c.full);
-  if (c.data->hasOverview()) d_->renderer->AddActor(c.overview);
+  for (const auto& part : c.data->parts) {
+    c.parts.push_back(actors::cloud(part, d_->heightLut, d_->point_size));
+    c.parts.back()->SetVisibility(visible);
+  }
+  c.overview = c.large() ? actors::cloud(c.data->overview, d_->heightLut, d_->point_size + 1) : c.parts.front();
+  c.overview->SetVisibility(visible);
   d_->clouds.push_back(c);
   layers_->setLayer(id, QString::fromStdString(c.data->name), visible, 1.0, false, QColor(), true);
-  // A large cloud appears at once as its overview; the full cloud follows when still.
-  const bool overviewFirst = lod_ == Lod::Auto && c.data->hasOverview();
+  placeActors();
+  // A large cloud appears at once as its overview; the full cloud follows part by part.
+  const bool overviewFirst = lod_ == Lod::Auto && c.large();
   showOverview(lod_ == Lod::AlwaysOverview || overviewFirst);
   if (overviewFirst) d_->still.start();
   updateColoring();
@@ -328,9 +355,10 @@ void CloudView::setMarkers(const std::vector<Marker>& markers) {
 void CloudView::removeLayer(const QString& id) {
   for (auto it = d_->clouds.begin(); it != d_->clouds.end(); ++it)
     if (it->id == id) {
-      d_->renderer->RemoveActor(it->full);
+      for (auto& a : it->parts) d_->renderer->RemoveActor(a);
       d_->renderer->RemoveActor(it->overview);
       d_->clouds.erase(it);
+      placeActors();
       break;
     }
   for (auto it = d_->trajs.begin(); it != d_->trajs.end(); ++it)
@@ -355,7 +383,12 @@ void CloudView::clear() {
 QStringList CloudView::layerIds() const { return layers_->layerIds(); }
 
 void CloudView::setLayerVisible(const QString& id, bool visible) {
-  if (auto* c = d_->cloud(id)) c->visible = visible;
+  if (auto* c = d_->cloud(id)) {
+    c->visible = visible;
+    for (auto& a : c->parts) a->SetVisibility(visible);
+    c->overview->SetVisibility(visible);
+    placeActors();
+  }
   if (auto* t = d_->traj(id)) {
     t->visible = visible;
     t->actor->SetVisibility(visible);
@@ -365,7 +398,7 @@ void CloudView::setLayerVisible(const QString& id, bool visible) {
     for (auto& p : d_->markers) p->SetVisibility(visible);
   }
   layers_->showState(id, visible, 1.0);
-  showOverview(showing_overview_);
+  updateStatus();
   updateColoring();
 }
 
@@ -380,35 +413,88 @@ std::size_t CloudView::visiblePoints() const {
   return n;
 }
 
+bool CloudView::anyLargeShown() const {
+  return std::any_of(d_->clouds.begin(), d_->clouds.end(), [](const auto& c) { return c.visible && c.large(); });
+}
+
+void CloudView::placeActors() {
+  // The main renderer draws each large cloud's overview (or, forced to full, its parts); the
+  // refiner draws the parts of the visible ones over that image.
+  const bool full = lod_ == Lod::AlwaysFull;
+  std::vector<vtkActor*> parts;
+  std::vector<std::size_t> points;
+  for (auto& c : d_->clouds) {
+    const auto place = [&](vtkActor* a, bool in) {
+      if (in && !d_->renderer->HasViewProp(a)) d_->renderer->AddActor(a);
+      if (!in && d_->renderer->HasViewProp(a)) d_->renderer->RemoveActor(a);
+    };
+    if (!c.large()) {
+      place(c.overview, true);
+      continue;
+    }
+    place(c.overview, !full);
+    for (auto& a : c.parts) place(a, full);
+    if (!c.visible || full) continue;
+    for (std::size_t i = 0; i < c.parts.size(); ++i) {
+      parts.push_back(c.parts[i]);
+      points.push_back(static_cast<std::size_t>(c.data->parts[i]->GetNumberOfPoints()));
+    }
+  }
+  d_->refiner->setParts(std::move(parts), std::move(points));
+}
+
 void CloudView::showOverview(bool overview) {
   if (lod_ == Lod::AlwaysFull) overview = false;
   if (lod_ == Lod::AlwaysOverview) overview = true;
-  std::size_t shown = 0, total = 0;
-  bool any = false;
-  for (auto& c : d_->clouds) {
-    const bool ov = overview && c.data->hasOverview();
-    any = any || c.data->hasOverview();
-    c.full->SetVisibility(c.visible && !ov);
-    c.overview->SetVisibility(c.visible && (ov || !c.data->hasOverview()));
-    if (c.visible) {
-      shown += ov ? c.data->overview_points : c.data->points;
-      total += c.data->points;
-    }
-  }
-  const bool changed = showing_overview_ != overview;
-  showing_overview_ = overview;
-  const auto millions = [](std::size_t n) { return QString::number(n / 1e6, 'f', n < 10'000'000 ? 2 : 1); };
-  d_->status->setText(total == 0        ? QString()
-                      : any && overview ? tr("overview: %1 of %2 M points").arg(millions(shown), millions(total))
-                                        : tr("%1 M points").arg(millions(total)));
+  if (!anyLargeShown()) overview = false;
+  d_->refiner->stop();
+  // Moving: the overview's points a pixel larger, to close the gaps between them; refining:
+  // the size of the full cloud's, which the image then becomes.
+  const bool refine = !overview && lod_ == Lod::Auto && anyLargeShown();
+  for (auto& c : d_->clouds)
+    if (c.large()) c.overview->GetProperty()->SetPointSize(d_->point_size + (refine ? 0 : 1));
+  const bool changed = showing_overview_ != overview && !refine;
+  if (!refine) showing_overview_ = overview;
+  if (refine) d_->refiner->start();  // lodChanged(false) when it completes
+  updateStatus();
   if (changed) emit lodChanged(overview);
 }
+
+void CloudView::updateStatus() {
+  std::size_t shown = 0, total = 0;
+  for (const auto& c : d_->clouds)
+    if (c.visible) {
+      shown += c.large() ? c.data->overview_points : c.data->points;
+      total += c.data->points;
+    }
+  const auto millions = [](std::size_t n) { return QString::number(n / 1e6, 'f', n < 10'000'000 ? 2 : 1); };
+  QString text;
+  if (total == 0 || !anyLargeShown() || lod_ == Lod::AlwaysFull)
+    text = total ? tr("%1 M points").arg(millions(total)) : QString();
+  else if (lod_ == Lod::Auto && d_->refiner->complete())
+    text = tr("%1 M points").arg(millions(total));
+  else if (lod_ == Lod::Auto && d_->refiner->running())
+    text = tr("drawing the full cloud: %1 % of %2 M points")
+               .arg(static_cast<int>(100 * d_->refiner->share()))
+               .arg(millions(total));
+  else
+    text = tr("overview: %1 of %2 M points").arg(millions(shown), millions(total));
+  d_->status->setText(text);
+}
+
+double CloudView::refinedShare() const {
+  if (lod_ == Lod::AlwaysFull || !anyLargeShown()) return 1;
+  return lod_ == Lod::Auto ? d_->refiner->share() : 0;
+}
+
+const CloudRefiner& CloudView::refiner() const { return *d_->refiner; }
 
 void CloudView::setStillDelay(int ms) { d_->still.setInterval(ms); }
 
 void CloudView::setLod(Lod lod) {
   lod_ = lod;
   d_->still.stop();
+  placeActors();
   showOverview(lod == Lod::AlwaysOverview);
 }
 
@@ -441,8 +527,8 @@ void CloudView::updateColoring() {
   vtkLookupTable* lut = byIntensity ? d_->intensityLut : d_->heightLut;
   for (auto& c : d_->clouds) {
     const char* array = byIntensity && c.data->has_intensity ? "intensity" : "height";
-    actors::colourBy(c.full, array, lut, range);
-    if (c.overview != c.full) actors::colourBy(c.overview, array, lut, range);
+    for (auto& a : c.parts) actors::colourBy(a, array, lut, range);
+    if (c.large()) actors::colourBy(c.overview, array, lut, range);
   }
   d_->cloudBar->SetLookupTable(lut);
   d_->cloudBar->SetTitle(byIntensity ? "intensity" : "height [m]");
@@ -506,8 +592,8 @@ void CloudView::setTrajectoryTimeColoring(bool on) {
 void CloudView::setPointSize(int px) {
   d_->point_size = px;
   for (auto& c : d_->clouds) {
-    c.full->GetProperty()->SetPointSize(px);
-    if (c.overview != c.full) c.overview->GetProperty()->SetPointSize(px + 1);
+    for (auto& a : c.parts) a->GetProperty()->SetPointSize(px);
+    if (c.large()) c.overview->GetProperty()->SetPointSize(px + 1);
   }
   render();
 }
@@ -559,8 +645,8 @@ bool CloudView::pickAt(const QPoint& viewPos, QVector3D& out) {
   bool any = false;
   for (auto& c : d_->clouds) {
     if (!c.visible) continue;
-    c.full->SetVisibility(true);  // pick on the full cloud even while the overview is shown
-    d_->picker->AddPickList(c.full);
+    // On the full cloud, whatever the image shows now.
+    for (auto& a : c.parts) d_->picker->AddPickList(a);
     any = true;
   }
   bool hit = false;
@@ -578,11 +664,11 @@ bool CloudView::pickAt(const QPoint& viewPos, QVector3D& out) {
       // What the point is: its layer, and its intensity when the cloud has one.
       last_pick_ = {};
       for (const auto& c : d_->clouds)
-        if (c.full == d_->picker->GetActor()) last_pick_.layer = layers_->layerName(c.id);
+        for (const auto& a : c.parts)
+          if (a == d_->picker->GetActor()) last_pick_.layer = layers_->layerName(c.id);
       if (vtkDataArray* a = data->GetPointData()->GetArray("intensity")) last_pick_.intensity = a->GetTuple1(id);
     }
   }
-  showOverview(showing_overview_);
   return hit;
 }
 

@@ -4,7 +4,8 @@
 // (odometry, optimised, corrected, ground truth) as lines coloured by kind or by time,
 // and labelled markers; top, side and free camera presets. Large clouds keep an
 // interactive frame rate through their voxel overview (CloudData): the view draws the
-// overview while the camera moves and the full cloud once it has been still for a moment.
+// overview while the camera moves, and once it has been still for a moment the full cloud
+// part by part over it (CloudRefiner), so that no frame blocks the event loop for long.
 // Picking: in the pick tool a click reports the point's coordinates; in the measure tool
 // two clicks give the distance between two points.
 
@@ -70,8 +71,13 @@ class CloudView : public QWidget {
   void setTool(Tool tool);
   Tool tool() const { return tool_; }
   void setLod(Lod lod);
-  /// Whether the overview is drawn now (during interaction, or forced).
+  /// Whether the image is less than the full cloud now (while moving, until the parts are
+  /// drawn, or forced).
   bool showingOverview() const { return showing_overview_; }
+  /// Share of the visible clouds' points in the image (1 once fully drawn).
+  double refinedShare() const;
+  /// The part-by-part drawing (its step times, for benchmarks).
+  const class CloudRefiner& refiner() const;
   /// Delay after the last camera move before the full cloud is drawn [ms].
   void setStillDelay(int ms);
 
@@ -112,6 +118,10 @@ class CloudView : public QWidget {
   void updateColoring();
   void updateLegend();
   void showOverview(bool overview);
+  void updateStatus();
+  bool anyLargeShown() const;
+  /// Which actors the main renderer holds and which parts the refiner draws, for the LOD mode.
+  void placeActors();
   void onClick(const QPoint& pos);
   std::unique_ptr<Impl> d_;
   QVTKOpenGLNativeWidget* vtk_;

@@ -1,6 +1,8 @@
 // The 3D view with a 20-million-point cloud (generated, never stored): preparing it for
-// the view (full-resolution poly data + voxel overview), the first render, and the frame
-// time while the camera moves with the overview (the LOD path) and with the full cloud.
+// the view (full-resolution parts + voxel overview), the first render, the frame time while
+// the camera moves with the overview (the LOD path) and with the full cloud drawn at once,
+// and the full cloud drawn part by part once still: how long until it is all there, and the
+// longest the event loop waits meanwhile (a 5 ms timer's largest gap).
 // Needs an X server: xvfb-run -a -s "-screen 0 1280x800x24" adit_bench_studio
 #include <benchmark/benchmark.h>
 
@@ -10,12 +12,15 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QSurfaceFormat>
+#include <QTimer>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
 
 #include "engine/io/point_cloud_file.hpp"
+#include "widgets/cloud_refiner.hpp"
 #include "widgets/cloud_view.hpp"
 
 using adit::widgets::CloudView;
@@ -114,6 +119,43 @@ void BM_FrameWhileMoving(benchmark::State& state) {
   state.counters["points_drawn"] = static_cast<double>(state.range(0) == 0 ? s.data->overview_points : s.data->points);
 }
 
+// Still after a camera move: the overview, then the full cloud part by part. Counters: the
+// longest refinement step and the longest event-loop stall [ms], and the steps.
+void BM_StillRefinement20M(benchmark::State& state) {
+  Scene& s = Scene::get();
+  s.view.setLod(CloudView::Lod::Auto);
+  s.view.setStillDelay(1);
+  vtkCamera* cam = s.view.renderer()->GetActiveCamera();
+  double stall = 0, step = 0, steps = 0, median = 0;
+  for (auto _ : state) {
+    cam->Azimuth(5);
+    s.view.render();  // a frame while moving: the refinement starts once still
+    QElapsedTimer gap, total;
+    QTimer tick;
+    tick.setInterval(5);
+    double longest = 0;
+    gap.start();
+    QObject::connect(&tick, &QTimer::timeout, [&] {
+      longest = std::max(longest, static_cast<double>(gap.nsecsElapsed()) * 1e-6);
+      gap.restart();
+    });
+    tick.start();
+    total.start();
+    while (s.view.refinedShare() < 1.0 && total.elapsed() < 120000)
+      QApplication::processEvents(QEventLoop::AllEvents, 5);
+    stall = std::max(stall, longest);
+    step = std::max(step, s.view.refiner().longestStepMs());
+    steps = s.view.refiner().steps();
+    std::vector<double> ms = s.view.refiner().stepTimes();
+    std::sort(ms.begin(), ms.end());
+    if (!ms.empty()) median = ms[ms.size() / 2];
+  }
+  state.counters["median_step_ms"] = median;
+  state.counters["longest_stall_ms"] = stall;
+  state.counters["longest_step_ms"] = step;
+  state.counters["steps"] = steps;
+}
+
 void BM_PickOn20M(benchmark::State& state) {
   Scene& s = Scene::get();
   s.view.setLod(CloudView::Lod::Auto);
@@ -127,6 +169,7 @@ BENCHMARK(BM_LoadPcd20M)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_FirstFrame20M)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_FrameWhileMoving)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(20);
 BENCHMARK(BM_FrameWhileMoving)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_StillRefinement20M)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_PickOn20M)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 int main(int argc, char** argv) {

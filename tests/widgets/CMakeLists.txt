@@ -76,10 +76,10 @@ adit_qtest(LayerList SOURCES layer_list_test.cpp DEPS adit_widgets
   FUNCTIONS layersOfTheSameNameAreToldApartByTheirFolder aSwatchIsTheLayersLegend removalIsAskedOnlyForRemovableLayers)
 adit_qtest(CloudLod SOURCES cloud_lod_test.cpp DEPS adit_widgets
   FUNCTIONS decimationKeepsTheFirstPointOfEachVoxel theOverviewMeetsItsTargetOnASurfaceCloud smallCloudsKeepEveryPoint
-            cloudDataHasAnOverviewOnlyAboveTheThreshold)
+            cloudDataHasAnOverviewOnlyAboveTheThreshold aLargeCloudIsSplitIntoEvenSubsamplesHoldingEveryPointOnce)
 adit_qtest(CloudView GL SOURCES cloud_view_test.cpp DEPS adit_widgets
   FUNCTIONS aKnownCloudRendersLikeTheBaseline theTopPresetLooksStraightDownOrthographically
-            theOverviewIsDrawnWhileTheCameraMovesAndTheFullCloudWhenStill
+            theOverviewIsDrawnWhileTheCameraMovesAndTheFullCloudPartByPartWhenStill
             aClickInThePickToolReportsTheCloudPointUnderTheCursor aMouseClickWithThePickAndMeasureToolsMarksAndReportsThePoints
             measuringTwoPointsGivesTheirDistance
             layersCanBeHiddenAndTheColourModeChanged)

@@ -52,12 +52,35 @@ class CloudLodTest : public QObject {
     adit::core::Progress p;
     auto small = adit::widgets::makeCloudData(c, "small", p, {100'000, 10'000});
     QVERIFY(!small->hasOverview());
-    QCOMPARE(small->full->GetNumberOfPoints(), vtkIdType(50'000));
+    QCOMPARE(small->parts.size(), std::size_t(1));
+    QCOMPARE(small->parts[0]->GetNumberOfPoints(), vtkIdType(50'000));
     auto big = adit::widgets::makeCloudData(c, "big", p, {20'000, 5'000});
     QVERIFY(big->hasOverview());
     QVERIFY(big->overview_points < 7'000 && big->overview_points > 1'000);
     QVERIFY(std::abs(big->height_range[1] - 4.0) < 0.2);
     QVERIFY(std::abs(big->bounds[1] - 100.0) < 0.1);
+  }
+
+  void aLargeCloudIsSplitIntoEvenSubsamplesHoldingEveryPointOnce() {
+    adit::core::PointCloud c;
+    c.points = surface(50'003);
+    adit::core::Progress p;
+    auto big = adit::widgets::makeCloudData(c, "big", p, {20'000, 5'000, 10'000});
+    QCOMPARE(big->parts.size(), std::size_t(6));  // ceil(50003 / 10000)
+    vtkIdType total = 0;
+    for (const auto& part : big->parts) {
+      QVERIFY(part->GetNumberOfPoints() <= 10'000);
+      total += part->GetNumberOfPoints();
+    }
+    QCOMPARE(total, vtkIdType(50'003));
+    // Part 2 holds points 2, 8, 14, ...: an even subsample spanning the whole cloud.
+    double q[3];
+    big->parts[2]->GetPoint(1, q);
+    QCOMPARE(static_cast<float>(q[0]), c.points[8].x());
+    const auto last = static_cast<std::size_t>(2 + 6 * (big->parts[2]->GetNumberOfPoints() - 1));
+    QVERIFY(last + 6 >= c.points.size());
+    big->parts[2]->GetPoint(big->parts[2]->GetNumberOfPoints() - 1, q);
+    QCOMPARE(static_cast<float>(q[0]), c.points[last].x());
   }
 };
 

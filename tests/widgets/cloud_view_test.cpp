@@ -16,6 +16,7 @@
 #include <cmath>
 
 #include "tests/widgets/gui_test_support.hpp"
+#include "widgets/cloud_refiner.hpp"
 
 using adit::widgets::CloudView;
 
@@ -46,12 +47,12 @@ adit::core::Trajectory line() {
 
 struct Shown {
   CloudView view;
-  Shown(std::size_t lodThreshold = 3'000'000) {
+  Shown(std::size_t lodThreshold = 3'000'000, std::size_t partPoints = 250'000) {
     view.resize(640, 420);
     view.show();
     if (!QTest::qWaitForWindowExposed(&view)) qWarning("window not exposed");
     adit::core::Progress p;
-    view.setCloud("ramp", adit::widgets::makeCloudData(knownCloud(), "ramp.pcd", p, {lodThreshold, 5'000}));
+    view.setCloud("ramp", adit::widgets::makeCloudData(knownCloud(), "ramp.pcd", p, {lodThreshold, 5'000, partPoints}));
     view.addTrajectory("gt", "ground truth", line(), CloudView::TrajectoryKind::GroundTruth);
     view.setMarkers({{QVector3D(0, 0, 0), "M0"}});
     view.setCamera(CloudView::Camera::Free);
@@ -88,20 +89,35 @@ class CloudViewTest : public QObject {
     QVERIFY(!cam->GetParallelProjection());
   }
 
-  void theOverviewIsDrawnWhileTheCameraMovesAndTheFullCloudWhenStill() {
-    Shown s(10'000);  // the 20k-point ramp gets an overview
+  void theOverviewIsDrawnWhileTheCameraMovesAndTheFullCloudPartByPartWhenStill() {
+    Shown s(10'000, 4'000);  // the 20k-point ramp gets an overview and six parts
     s.view.setStillDelay(50);
     QVERIFY(s.view.showingOverview());  // a large cloud appears as its overview first
     QTRY_VERIFY(!s.view.showingOverview());
+    QCOMPARE(s.view.refinedShare(), 1.0);
+    QVERIFY(s.view.refiner().steps() >= 3);  // the overview frame, parts, the labels on top
+    const QImage refined = s.view.vtkWidget()->grabFramebuffer();
+    QCOMPARE(s.view.refinedShare(), 1.0);  // looking did not redraw it
     QSignalSpy lod(&s.view, &CloudView::lodChanged);
     auto* style = s.view.vtkWidget()->interactor()->GetInteractorStyle();
     style->InvokeEvent(vtkCommand::StartInteractionEvent);
     QVERIFY(s.view.showingOverview());
+    s.view.render();  // a frame while moving: the overview
+    QVERIFY(s.view.refinedShare() < 1.0);
+    const QImage moving = s.view.vtkWidget()->grabFramebuffer();
     style->InvokeEvent(vtkCommand::EndInteractionEvent);
     QVERIFY(s.view.showingOverview());  // still for a moment first
     QTRY_VERIFY(!s.view.showingOverview());
     QCOMPARE(lod.count(), 2);
+    // Drawn part by part over the overview, the image is the full cloud's drawn at once.
     s.view.setLod(CloudView::Lod::AlwaysFull);
+    const QImage full = s.view.grabImage();
+    const double error = adit::test::imageDifference(refined, full);
+    const double overviewError = adit::test::imageDifference(moving, full);
+    QVERIFY2(error < 10 && overviewError > 4 * error,
+             qPrintable(QString("thresholded error %1 (the overview's %2)").arg(error).arg(overviewError)));
+    qInfo("part by part against at once: %.2f; the overview: %.2f", error, overviewError);
+    QVERIFY(adit::test::contentShare(full) > 0.1);
     style->InvokeEvent(vtkCommand::StartInteractionEvent);
     QVERIFY(!s.view.showingOverview());
   }

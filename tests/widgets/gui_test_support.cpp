@@ -74,4 +74,12 @@ double compareWithBaseline(const QImage& img, const QString& name, QString* repo
   return diff->GetThresholdedError();
 }
 
+double imageDifference(const QImage& a, const QImage& b) {
+  vtkNew<vtkImageDifference> diff;
+  diff->SetInputData(toVtk(a));
+  diff->SetImageData(toVtk(b));
+  diff->Update();
+  return diff->GetThresholdedError();
+}
+
 }  // namespace adit::test

@@ -18,4 +18,7 @@ double contentShare(const QImage& img);
 /// into tests/data/screenshots/. ADIT_UPDATE_BASELINES=1 writes the baseline instead.
 double compareWithBaseline(const QImage& img, const QString& name, QString* report);
 
+/// The same thresholded error between two images of one size.
+double imageDifference(const QImage& a, const QImage& b);
+
 }  // namespace adit::test

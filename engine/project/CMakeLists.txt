@@ -3,7 +3,7 @@
 adit_library(adit_project
   SOURCES artifacts.cpp correct_step.cpp edit_step.cpp eval_step.cpp grid_step.cpp localize_step.cpp mapcheck_step.cpp
           merge_step.cpp project.cpp project_json.cpp project_lock.cpp project_maps.cpp project_reviews.cpp
-          map_workflow.cpp project_runs.cpp provenance.cpp review_step.cpp run_step.cpp simulate_step.cpp slam_step.cpp
+          frames.cpp map_workflow.cpp project_runs.cpp provenance.cpp review_step.cpp run_step.cpp simulate_step.cpp slam_step.cpp
           step_registry.cpp
           versions.cpp
   DEPS adit_core adit_simulator adit_lio adit_correct adit_grid adit_amcl adit_merge adit_eval adit_review adit_bundle

@@ -8,6 +8,7 @@
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkLegendBoxActor.h>
 #include <vtkLineSource.h>
+#include <vtkMatrix4x4.h>
 #include <vtkPointData.h>
 #include <vtkPointPicker.h>
 #include <vtkPolyDataMapper.h>
@@ -352,6 +353,20 @@ void CloudView::setMarkers(const std::vector<Marker>& markers) {
     layers_->setLayer("markers", tr("Markers (%1)").arg(markers.size()), d_->markers_visible, 1.0, false);
 }
 
+void CloudView::setLayerTransform(const QString& id, const core::Pose3& view_T_layer) {
+  auto m = vtkSmartPointer<vtkMatrix4x4>::New();
+  const Eigen::Matrix4d T = view_T_layer.matrix();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) m->SetElement(r, c, T(r, c));
+  const bool identity = view_T_layer.isApprox(core::Pose3::Identity());
+  const auto apply = [&](vtkActor* a) { a->SetUserMatrix(identity ? nullptr : m.Get()); };
+  if (auto* c = d_->cloud(id)) {
+    for (auto& a : c->parts) apply(a);
+    apply(c->overview);
+  }
+  if (auto* t = d_->traj(id)) apply(t->actor);
+}
+
 void CloudView::removeLayer(const QString& id) {
   for (auto it = d_->clouds.begin(); it != d_->clouds.end(); ++it)
     if (it->id == id) {
@@ -659,6 +674,12 @@ bool CloudView::pickAt(const QPoint& viewPos, QVector3D& out) {
       vtkDataSet* data = d_->picker->GetDataSet();
       const vtkIdType id = d_->picker->GetPointId();
       data->GetPoint(id, p);
+      if (vtkMatrix4x4* m = d_->picker->GetActor() ? d_->picker->GetActor()->GetUserMatrix() : nullptr) {
+        const double in[4] = {p[0], p[1], p[2], 1};
+        double moved[4];
+        m->MultiplyPoint(in, moved);  // the point where the view draws it
+        p[0] = moved[0], p[1] = moved[1], p[2] = moved[2];
+      }
       out = QVector3D(static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]));
       hit = true;
       // What the point is: its layer, and its intensity when the cloud has one.

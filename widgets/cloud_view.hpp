@@ -49,6 +49,8 @@ class CloudView : public QWidget {
   void setCloud(const QString& id, std::shared_ptr<CloudData> data, bool visible = true);
   void addTrajectory(const QString& id, const QString& name, const core::Trajectory& t, TrajectoryKind kind);
   void setMarkers(const std::vector<Marker>& markers);
+  /// Draws a cloud or trajectory layer moved by view_T_layer (its frame -> the view's).
+  void setLayerTransform(const QString& id, const core::Pose3& view_T_layer);
   void removeLayer(const QString& id);
   void clear();
   QStringList layerIds() const;

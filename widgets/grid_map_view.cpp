@@ -1,5 +1,7 @@
 #include "widgets/grid_map_view.hpp"
 
+#include <QTransform>
+
 #include <QGraphicsPixmapItem>
 #include <QGraphicsScene>
 #include <QGraphicsSimpleTextItem>
@@ -242,8 +244,8 @@ void GridMapView::clearOverlay() {
   layerList_->removeLayer("overlay");
 }
 
-void GridMapView::addTrajectory(const core::Trajectory& t, const QString& name, const QColor& colour) {
-  if (t.empty()) return;
+QString GridMapView::addTrajectory(const core::Trajectory& t, const QString& name, const QColor& colour) {
+  if (t.empty()) return {};
   QPainterPath path;
   const auto& p0 = t[0].pose.translation();
   path.moveTo(p0.x(), p0.y());
@@ -256,6 +258,7 @@ void GridMapView::addTrajectory(const core::Trajectory& t, const QString& name, 
   auto* start = scene_->addEllipse(-4, -4, 8, 8, QPen(Qt::white), QBrush(colour));
   start->setFlag(QGraphicsItem::ItemIgnoresTransformations);
   start->setPos(p0.x(), p0.y());
+  start->setData(0, QPointF(p0.x(), p0.y()));  // where it is in the trajectory's own frame
   start->setZValue(11);
   // One layer per trajectory, with its colour as the legend and a switch of its own.
   const QString id = QString("trajectory:%1").arg(++trajectoryCount_);
@@ -264,6 +267,24 @@ void GridMapView::addTrajectory(const core::Trajectory& t, const QString& name, 
   opacity_[id] = 1.0;
   layerList_->setLayer(id, name, true, 1.0, true, colour, true);
   applyLayer(id);
+  return id;
+}
+
+QRectF GridMapView::layerBounds(const QString& id) const {
+  QRectF r;
+  for (QGraphicsItem* item : trajectories_.value(id))
+    if (!item->data(0).isValid()) r |= item->sceneBoundingRect();  // the path, not the start dot
+  return r;
+}
+
+void GridMapView::setLayerPlacement(const QString& id, const QTransform& view_T_layer) {
+  for (QGraphicsItem* item : trajectories_.value(id)) {
+    const QVariant own = item->data(0);
+    if (own.isValid())
+      item->setPos(view_T_layer.map(own.toPointF()));  // the start dot keeps its size on screen
+    else
+      item->setTransform(view_T_layer);
+  }
 }
 
 void GridMapView::clearTrajectories() {

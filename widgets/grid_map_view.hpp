@@ -47,7 +47,12 @@ class GridMapView : public QWidget {
   /// Another version of the map shown over it (the truth, the map before a blast).
   void setOverlay(const core::GridMap& map, const QString& name, const QColor& colour = QColor(230, 40, 120));
   void clearOverlay();
-  void addTrajectory(const core::Trajectory& t, const QString& name, const QColor& colour);
+  /// Returns the layer's id ("trajectory:N"; "" for an empty trajectory).
+  QString addTrajectory(const core::Trajectory& t, const QString& name, const QColor& colour);
+  /// Where a trajectory layer is drawn, in world coordinates [m] (null when no such layer).
+  QRectF layerBounds(const QString& id) const;
+  /// Draws a trajectory layer moved by a planar transform of the world (its frame -> the map's).
+  void setLayerPlacement(const QString& id, const QTransform& view_T_layer);
   void clearTrajectories();
   /// Removes a trajectory, the other version or the zones (the map itself stays).
   void removeLayer(const QString& id);

@@ -12,6 +12,8 @@ namespace {
 
 constexpr int kNameRole = Qt::UserRole + 1;       // the name as the view gave it
 constexpr int kRemovableRole = Qt::UserRole + 2;  // offered in the context menu
+constexpr int kWarningRole = Qt::UserRole + 3;    // why it is drawn apart
+const char* const kOtherGroup = "__other_frames";
 
 QIcon swatchIcon(const QColor& c) {
   QPixmap px(14, 14);
@@ -35,13 +37,15 @@ LayerList::LayerList(QWidget* parent) : QTreeWidget(parent) {
   setColumnCount(2);
   setHeaderLabels({tr("Layer"), tr("Opacity")});
   setRootIsDecorated(false);
+  setIndentation(12);  // the rows of the "Other frames" group
   header()->setSectionResizeMode(0, QHeaderView::Stretch);
   header()->setSectionResizeMode(1, QHeaderView::Fixed);
   header()->resizeSection(1, 90);
   header()->setStretchLastSection(false);
   setObjectName("layerList");
   connect(this, &QTreeWidget::itemChanged, this, [this](QTreeWidgetItem* it, int column) {
-    if (column == 0) emit visibilityChanged(it->data(0, Qt::UserRole).toString(), it->checkState(0) == Qt::Checked);
+    const QString id = it->data(0, Qt::UserRole).toString();
+    if (column == 0 && id != kOtherGroup) emit visibilityChanged(id, it->checkState(0) == Qt::Checked);
   });
   setContextMenuPolicy(Qt::CustomContextMenu);
   connect(this, &QWidget::customContextMenuRequested, this, [this](const QPoint& pos) {
@@ -54,10 +58,80 @@ LayerList::LayerList(QWidget* parent) : QTreeWidget(parent) {
   });
 }
 
+QList<QTreeWidgetItem*> LayerList::rows() const {
+  QList<QTreeWidgetItem*> out;
+  QTreeWidgetItem* group = nullptr;
+  for (int i = 0; i < topLevelItemCount(); ++i) {
+    QTreeWidgetItem* it = topLevelItem(i);
+    if (it->data(0, Qt::UserRole).toString() == kOtherGroup)
+      group = it;
+    else
+      out << it;
+  }
+  if (group)
+    for (int i = 0; i < group->childCount(); ++i) out << group->child(i);
+  return out;
+}
+
 QTreeWidgetItem* LayerList::item(const QString& id) const {
-  for (int i = 0; i < topLevelItemCount(); ++i)
-    if (topLevelItem(i)->data(0, Qt::UserRole).toString() == id) return topLevelItem(i);
+  for (QTreeWidgetItem* it : rows())
+    if (it->data(0, Qt::UserRole).toString() == id) return it;
   return nullptr;
+}
+
+QTreeWidgetItem* LayerList::otherGroup(bool create) {
+  for (int i = 0; i < topLevelItemCount(); ++i)
+    if (topLevelItem(i)->data(0, Qt::UserRole).toString() == kOtherGroup) return topLevelItem(i);
+  if (!create) return nullptr;
+  auto* g = new QTreeWidgetItem(this);
+  g->setData(0, Qt::UserRole, QString(kOtherGroup));
+  g->setText(0, tr("⚠ Other frames (not aligned)"));
+  g->setToolTip(0, tr("Layers in a frame this view cannot align to the rest: drawn where their own coordinates "
+                      "say, which is not where they are"));
+  g->setForeground(0, QColor(200, 110, 0));
+  g->setFlags(Qt::ItemIsEnabled);
+  g->setFirstColumnSpanned(true);
+  g->setExpanded(true);
+  return g;
+}
+
+void LayerList::setLayerWarning(const QString& id, const QString& warning) {
+  const QSignalBlocker block(this);
+  QTreeWidgetItem* it = item(id);
+  if (!it || it->data(0, kWarningRole).toString() == warning) return;
+  QWidget* slider = itemWidget(it, 1);
+  const int sliderValue = slider ? qobject_cast<QSlider*>(slider)->value() : 100;
+  const bool hadSlider = slider != nullptr;
+  QTreeWidgetItem* parent = it->parent();
+  QTreeWidgetItem* taken =
+      parent ? parent->takeChild(parent->indexOfChild(it)) : takeTopLevelItem(indexOfTopLevelItem(it));
+  taken->setData(0, kWarningRole, warning);
+  taken->setToolTip(0, warning.isEmpty() ? taken->data(0, kNameRole).toString() : warning);
+  taken->setForeground(0, warning.isEmpty() ? palette().color(QPalette::Text) : QColor(200, 110, 0));
+  if (warning.isEmpty()) {
+    QTreeWidgetItem* g = otherGroup(false);
+    insertTopLevelItem(g ? indexOfTopLevelItem(g) : topLevelItemCount(), taken);
+  } else {
+    QTreeWidgetItem* g = otherGroup(true);
+    g->addChild(taken);
+    g->setExpanded(true);
+  }
+  if (QTreeWidgetItem* g = otherGroup(false); g && g->childCount() == 0) delete g;
+  if (hadSlider) {  // a moved row loses its widget: a new slider in its place
+    const QString name = taken->data(0, kNameRole).toString();
+    auto* s = new QSlider(Qt::Horizontal);
+    s->setRange(0, 100);
+    s->setValue(sliderValue);
+    s->setObjectName("opacity:" + id);
+    s->setToolTip(tr("opacity of %1").arg(name));
+    setItemWidget(taken, 1, s);
+    connect(s, &QSlider::valueChanged, this, [this, id](int v) { emit opacityChanged(id, v / 100.0); });
+  }
+}
+
+QString LayerList::layerWarning(const QString& id) const {
+  const QTreeWidgetItem* it = item(id);
+  return it ? it->data(0, kWarningRole).toString() : QString();
 }
 
 void LayerList::setLayer(const QString& id, const QString& name, bool visible, double opacity, bool hasOpacity,
@@ -80,7 +154,7 @@ void LayerList::setLayer(const QString& id, const QString& name, bool visible, d
   it->setData(0, kNameRole, name);
   it->setData(0, kRemovableRole, removable);
   it->setIcon(0, swatch.isValid() ? swatchIcon(swatch) : QIcon());
-  it->setToolTip(0, id.contains('/') ? id : name);
+  if (it->data(0, kWarningRole).toString().isEmpty()) it->setToolTip(0, id.contains('/') ? id : name);
   makeNamesUnique();
   showState(id, visible, opacity);
 }
@@ -88,9 +162,9 @@ void LayerList::setLayer(const QString& id, const QString& name, bool visible, d
 void LayerList::makeNamesUnique() {
   const QSignalBlocker block(this);
   QHash<QString, int> count;
-  for (int i = 0; i < topLevelItemCount(); ++i) ++count[topLevelItem(i)->data(0, kNameRole).toString()];
-  for (int i = 0; i < topLevelItemCount(); ++i) {
-    QTreeWidgetItem* it = topLevelItem(i);
+  const QList<QTreeWidgetItem*> all = rows();
+  for (QTreeWidgetItem* it : all) ++count[it->data(0, kNameRole).toString()];
+  for (QTreeWidgetItem* it : all) {
     const QString name = it->data(0, kNameRole).toString();
     it->setText(0, count.value(name) > 1 ? QString("%1 (%2)").arg(name, qualifier(it->data(0, Qt::UserRole).toString()))
                                          : name);
@@ -104,6 +178,7 @@ QString LayerList::layerName(const QString& id) const {
 
 void LayerList::removeLayer(const QString& id) {
   delete item(id);
+  if (QTreeWidgetItem* g = otherGroup(false); g && g->childCount() == 0) delete g;
   makeNamesUnique();
 }
 bool LayerList::hasLayer(const QString& id) const { return item(id) != nullptr; }
@@ -132,7 +207,7 @@ void LayerList::showState(const QString& id, bool visible, double opacity) {
 
 QStringList LayerList::layerIds() const {
   QStringList ids;
-  for (int i = 0; i < topLevelItemCount(); ++i) ids << topLevelItem(i)->data(0, Qt::UserRole).toString();
+  for (QTreeWidgetItem* it : rows()) ids << it->data(0, Qt::UserRole).toString();
   return ids;
 }
 

@@ -27,6 +27,10 @@ class LayerList : public QTreeWidget {
   /// Sets the controls without emitting signals.
   void showState(const QString& id, bool visible, double opacity);
   QStringList layerIds() const;
+  /// A layer drawn apart (e.g. in a frame the view cannot align to): listed under a group
+  /// "Other frames" with the warning as its tooltip; "" puts it back with the others.
+  void setLayerWarning(const QString& id, const QString& warning);
+  QString layerWarning(const QString& id) const;
   /// Views whose layers have no opacity hide that column.
   void setOpacityColumnVisible(bool on) { setColumnHidden(1, !on); }
 
@@ -38,6 +42,8 @@ class LayerList : public QTreeWidget {
 
  private:
   QTreeWidgetItem* item(const QString& id) const;
+  QList<QTreeWidgetItem*> rows() const;  ///< every layer's row, the grouped ones after the others
+  QTreeWidgetItem* otherGroup(bool create);
   void makeNamesUnique();
 };
 

@@ -25,8 +25,10 @@
 #include "app/studio/run_plots.hpp"
 #include "app/studio/step_page.hpp"
 #include "app/studio/undo_commands.hpp"
+#include "app/studio/view_frames.hpp"
 #include "app/studio/welcome_page.hpp"
 #include "engine/core/error.hpp"
+#include "engine/project/frames.hpp"
 #include "widgets/cloud_view.hpp"
 #include "widgets/grid_map_view.hpp"
 #include "widgets/icons.hpp"
@@ -74,6 +76,7 @@ MainWindow::MainWindow(Options options)
   statusBar()->addPermanentWidget(cursor_);
   buildDocks();
   buildMenus();
+  refreshFrames();  // no project yet: files are in the frames of their folders
   defaultState_ = saveState();
   resize(1280, 800);
   if (options_.persistSettings) {
@@ -225,6 +228,7 @@ void MainWindow::updateTitle() {
 
 void MainWindow::refreshProject() {
   tree_->setProject(project_.get());
+  refreshFrames();  // a new eval or aligned grid run can link frames
   QStringList candidates;
   QHash<QString, QString> logOf;  // what each run's files were made from
   if (project_) {
@@ -311,6 +315,9 @@ bool MainWindow::closeProject() {
   // Nothing of the closed project stays on screen: its layers, its step form, its results.
   cloud_->clear();
   grid_->clear();
+  cloudFrames_->clear();
+  gridFrames_->clear();
+  placementSaid_.clear();
   logs_.clear();
   results_->clear();
   plots_->clear();

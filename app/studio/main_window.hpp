@@ -26,8 +26,13 @@ class LogPanel;
 class PlotView;
 }  // namespace adit::widgets
 
+namespace adit::project {
+class FrameBook;
+}
+
 namespace adit::studio {
 class ProjectTree;
+class ViewFrames;
 
 class InfoPage;
 class ReplayPage;
@@ -128,6 +133,14 @@ class MainWindow : public QMainWindow {
   /// A start pose chosen on a map: into the shown form's initial-pose (the Localize form, with
   /// `mapPath` as its map, when it comes from the replay).
   void useStartPose(double x, double y, double yawDeg, const QString& mapPath);
+  // Frames (main_window_frames.cpp): each layer in its frame, aligned or drawn apart.
+  std::string frameOfFile(const QString& path) const;
+  /// Frame of a log's trajectory: the truth topics of a simulator log are in its world, the
+  /// odometry topics in the log's own odometry frame.
+  std::string frameOfLogTrajectory(const QString& logPath, bool groundTruth) const;
+  void placeCloudLayer(const QString& id, const std::string& frame, bool anchor);
+  void placeGridLayer(const QString& id, const std::string& frame, bool anchor);
+  void refreshFrames();
   /// The pipeline report (index.html) in the system browser.
   void openReport(const QString& indexHtml);
   // Dialog-backed actions (main_window_menus.cpp)
@@ -161,6 +174,9 @@ class MainWindow : public QMainWindow {
   QByteArray defaultState_;
   int errors_ = 0;
   QHash<QString, std::shared_ptr<LogContents>> logs_;  // opened logs, by path
+  std::unique_ptr<project::FrameBook> frames_;
+  std::unique_ptr<ViewFrames> cloudFrames_, gridFrames_;
+  QHash<QString, QString> placementSaid_;  // the placement last logged, per layer
 };
 
 }  // namespace adit::studio

@@ -97,6 +97,7 @@ void MainWindow::openCloud(const QString& path, bool visible) {
     if (s != widgets::Job::State::Succeeded) return info(tr("loading %1 cancelled").arg(path));
     const auto& d = **result;
     cloud_->setCloud(path, *result, visible);
+    placeCloudLayer(path, frameOfFile(path), true);
     QString msg = tr("opened %1: %2 points").arg(path).arg(d.points);
     if (d.hasOverview()) msg += tr(", overview %1 points (voxel %2 m)").arg(d.overview_points).arg(d.voxel, 0, 'f', 3);
     if (d.dropped_non_finite) msg += tr(", %1 non-finite points dropped").arg(d.dropped_non_finite);
@@ -120,8 +121,10 @@ void MainWindow::openLog(const QString& path) {
 void MainWindow::showLog(const LogContents& log, bool addToProject) {
   logs_.insert(log.path, std::make_shared<LogContents>(log));
   for (const NamedTrajectory& t : log.trajectories) {
+    const std::string frame = frameOfLogTrajectory(log.path, t.kind == widgets::CloudView::TrajectoryKind::GroundTruth);
     cloud_->addTrajectory(t.id, t.name, t.trajectory, t.kind);
-    grid_->addTrajectory(t.trajectory, t.name, gridColorOf(t.kind));
+    placeCloudLayer(t.id, frame, false);
+    placeGridLayer(grid_->addTrajectory(t.trajectory, t.name, gridColorOf(t.kind)), frame, false);
   }
   infoPage_->showLog(log);
   properties_->setCurrentWidget(infoPage_);
@@ -139,8 +142,10 @@ bool MainWindow::openTrajectory(const QString& path) {
     const core::Trajectory t = io::readTrajectory(path.toStdString());
     const auto kind = trajectoryKindOf(path);
     const QString name = widgets::CloudView::nameOf(kind) + " " + QFileInfo(path).fileName();
+    const std::string frame = frameOfFile(path);
     cloud_->addTrajectory(path, name, t, kind);
-    grid_->addTrajectory(t, name, gridColorOf(kind));
+    placeCloudLayer(path, frame, false);
+    placeGridLayer(grid_->addTrajectory(t, name, gridColorOf(kind)), frame, false);
     info(tr("opened trajectory %1: %2 poses, %3 m").arg(path).arg(t.size()).arg(t.length(), 0, 'f', 1));
     showView(View::Cloud);
     return true;
@@ -154,6 +159,7 @@ bool MainWindow::openMap(const QString& path) {
   try {
     const io::LoadedMap m = io::readGridMap(path.toStdString());
     grid_->setMap(m.map, QFileInfo(path).fileName());
+    placeGridLayer("occupancy", frameOfFile(path), true);
     info(tr("opened map %1: %2 x %3 cells of %4 m").arg(path).arg(m.map.width).arg(m.map.height).arg(m.map.resolution));
     showView(View::Grid);
     return true;

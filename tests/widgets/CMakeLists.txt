@@ -66,6 +66,9 @@ adit_qtest(ReplayPage GL SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/replay_page_
   FUNCTIONS scrubbingShowsTheStateRecordedAtThatTime playingAdvancesTheTimeAtTheChosenSpeed
             theEventsAreMarkedOnTheTimelineAtTheirTimes aRunOfAnotherStepSaysItHasNoReplay
             thePoseToolOnTheReplayMapFillsANewLocalizeFormOnTheSameMap)
+adit_qtest(ViewFrames GL SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/view_frames_test.cpp DEPS adit_studio adit_io_files
+  FUNCTIONS aTrajectoryInALinkedFrameIsDrawnAligned withoutALinkALayerIsDrawnApartWithAWarning
+            aMapFromElsewhereSeparatesTheProjectsTrajectoriesAndCloseLeavesNothing)
 adit_qtest(GridMapView SOURCES grid_map_view_test.cpp DEPS adit_widgets
   FUNCTIONS showsAKnownMapCellByCellAtItsWorldPosition oneCellWallsStayVisibleWhenTheMapIsSmallerThanThePixels
             thePoseToolGivesThePositionPressedAndTheHeadingDragged
@@ -73,7 +76,8 @@ adit_qtest(GridMapView SOURCES grid_map_view_test.cpp DEPS adit_widgets
             theCursorReportsWorldCoordinatesCellAndValue theMeasureToolGivesTheDistanceOfADrag layersCanBeHiddenAndFaded
             anotherVersionShowsItsOccupiedCellsOverTheMap zoneAndTrajectoryLayersAppearOnlyWhenPresent)
 adit_qtest(LayerList SOURCES layer_list_test.cpp DEPS adit_widgets
-  FUNCTIONS layersOfTheSameNameAreToldApartByTheirFolder aSwatchIsTheLayersLegend removalIsAskedOnlyForRemovableLayers)
+  FUNCTIONS layersOfTheSameNameAreToldApartByTheirFolder aSwatchIsTheLayersLegend removalIsAskedOnlyForRemovableLayers
+            aLayerDrawnApartIsListedUnderOtherFramesWithItsWarning)
 adit_qtest(CloudLod SOURCES cloud_lod_test.cpp DEPS adit_widgets
   FUNCTIONS decimationKeepsTheFirstPointOfEachVoxel theOverviewMeetsItsTargetOnASurfaceCloud smallCloudsKeepEveryPoint
             cloudDataHasAnOverviewOnlyAboveTheThreshold aLargeCloudIsSplitIntoEvenSubsamplesHoldingEveryPointOnce)

@@ -53,6 +53,27 @@ class LayerListTest : public QObject {
     emit list.customContextMenuRequested(list.visualItemRect(list.topLevelItem(1)).center());
     QVERIFY(!QApplication::activePopupWidget());
   }
+
+  void aLayerDrawnApartIsListedUnderOtherFramesWithItsWarning() {
+    LayerList list;
+    list.setLayer("/a/map.pcd", "map.pcd", true, 1.0);
+    list.setLayer("/a/truth.tum", "truth.tum", true, 1.0, false, Qt::white, true);
+    QSignalSpy visibility(&list, &LayerList::visibilityChanged);
+    list.setLayerWarning("/a/truth.tum", "in the simulator's world: drawn apart");
+    QCOMPARE(list.topLevelItemCount(), 2);  // the map, and the group holding the truth
+    QTreeWidgetItem* group = list.topLevelItem(1);
+    QCOMPARE(group->childCount(), 1);
+    QVERIFY(group->text(0).contains("Other frames"));
+    QCOMPARE(group->child(0)->toolTip(0), QString("in the simulator's world: drawn apart"));
+    QCOMPARE(list.layerIds(), (QStringList{"/a/map.pcd", "/a/truth.tum"}));
+    QVERIFY(list.isLayerVisible("/a/truth.tum"));
+    group->child(0)->setCheckState(0, Qt::Unchecked);  // its switch still works
+    QCOMPARE(visibility.count(), 1);
+    list.setLayerWarning("/a/truth.tum", "");
+    QCOMPARE(list.topLevelItemCount(), 2);  // back with the others; the empty group is gone
+    QVERIFY(list.layerWarning("/a/truth.tum").isEmpty());
+    QCOMPARE(list.topLevelItem(1)->data(0, Qt::UserRole).toString(), QString("/a/truth.tum"));
+  }
 };
 
 QTEST_MAIN(LayerListTest)

@@ -56,7 +56,7 @@ TEST(FrameBook, FilesAreInTheFrameOfWhatMadeThem) {
   EXPECT_EQ(book.frameOf(s.sim + "/truth_front_body.tum"), "world");
   EXPECT_EQ(book.frameOf(s.slam + "/map.pcd"), "slam:0001");
   EXPECT_EQ(book.frameOf(s.slam + "/optimised.tum"), "slam:0001");
-  EXPECT_EQ(book.frameOf(s.grid + "/map.yaml"), "world");           // aligned to the truth
+  EXPECT_EQ(book.frameOf(s.grid + "/map.yaml"), "world");          // aligned to the truth
   EXPECT_EQ(book.frameOf(s.gridFree + "/map.yaml"), "slam:0001");  // in its trajectory's frame
   EXPECT_EQ(book.frameOf(s.dir.file("elsewhere/x.pcd")), "folder:" + s.dir.file("elsewhere"));
   EXPECT_EQ(FrameBook::describe("slam:0001"), "the SLAM map of run 0001");

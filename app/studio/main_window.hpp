@@ -141,6 +141,8 @@ class MainWindow : public QMainWindow {
   void placeCloudLayer(const QString& id, const std::string& frame, bool anchor);
   void placeGridLayer(const QString& id, const std::string& frame, bool anchor);
   void refreshFrames();
+  /// Logs how a layer is placed (aligned by which runs, or why apart) when that changed.
+  void sayPlacement(const QString& view, const QString& id, const QString& name, const QString& how, bool hidden);
   /// The pipeline report (index.html) in the system browser.
   void openReport(const QString& indexHtml);
   // Dialog-backed actions (main_window_menus.cpp)

@@ -41,15 +41,21 @@ void MainWindow::refreshFrames() {
   gridFrames_->setBook(frames_.get());
 }
 
+void MainWindow::sayPlacement(const QString& view, const QString& id, const QString& name, const QString& how,
+                              bool hidden) {
+  // Once per change: a refresh that places a layer where it was says nothing.
+  const QString said = how + (hidden ? tr(" (hidden)") : QString());
+  const QString key = view + ":" + id;
+  if (!how.isEmpty() && placementSaid_.value(key) != said) info(tr("%1: %2 %3").arg(view, name, said));
+  placementSaid_.insert(key, said);
+}
+
 void MainWindow::placeCloudLayer(const QString& id, const std::string& frame, bool anchor) {
   cloudFrames_->add(id, frame, anchor, [this, id](const ViewFrames::Placement& p) {
     cloud_->setLayerTransform(id, p.view_T_layer.value_or(core::Pose3::Identity()));
     cloud_->layerList()->setLayerWarning(id, p.view_T_layer ? QString() : p.warning);
     if (p.hide) cloud_->setLayerVisible(id, false);
-    const QString said = p.warning + (p.hide ? " (hidden)" : "");
-    if (!p.warning.isEmpty() && placementSaid_.value("3d:" + id) != said)
-      info(tr("3D view: %1 %2%3").arg(cloud_->layerList()->layerName(id), p.warning, p.hide ? tr(" (hidden)") : ""));
-    placementSaid_.insert("3d:" + id, said);
+    sayPlacement(tr("3D view"), id, cloud_->layerList()->layerName(id), p.warning, p.hide);
     cloud_->render();
   });
 }
@@ -60,10 +66,7 @@ void MainWindow::placeGridLayer(const QString& id, const std::string& frame, boo
       grid_->setLayerPlacement(id, planar(p.view_T_layer.value_or(core::Pose3::Identity())));
     grid_->layerList()->setLayerWarning(id, p.view_T_layer ? QString() : p.warning);
     if (p.hide) grid_->setLayerVisible(id, false);
-    const QString said = p.warning + (p.hide ? " (hidden)" : "");
-    if (!p.warning.isEmpty() && placementSaid_.value("grid:" + id) != said)
-      info(tr("grid view: %1 %2%3").arg(grid_->layerList()->layerName(id), p.warning, p.hide ? tr(" (hidden)") : ""));
-    placementSaid_.insert("grid:" + id, said);
+    sayPlacement(tr("grid view"), id, grid_->layerList()->layerName(id), p.warning, p.hide);
   });
 }
 

@@ -89,7 +89,7 @@ class ResultsPageTest : public QObject {
     auto* browser = guide->findChild<QTextBrowser*>("userGuideBrowser");
     QVERIFY(browser);
     QVERIFY(browser->toPlainText().contains("The commissioning day"));
-    for (const char* image : {"results", "plots", "3d", "grid"}) {
+    for (const char* image : {"results", "plots", "3d", "grid", "replay"}) {
       const QUrl url(QString("images/%1.png").arg(image));
       QVERIFY2(browser->toHtml().contains(url.toString()), image);
       const QVariant data = browser->loadResource(QTextDocument::ImageResource, url);  // relative to the guide

@@ -20,14 +20,30 @@ struct Images {
   cv::Mat wallsA, wallsB, knownA, knownB;  // CV_32F 0/1 walls, CV_8U 0/255 known, on the window at the finest cell
 };
 
-// Walls as 0/1 floats, without occupied specks smaller than minComponent cells (dust, people:
-// nothing to align on, and each would be a blob of signal after the blur).
-cv::Mat wallImage(const core::GridMap& m, const CellClassifier& cls, int minComponent) {
-  cv::Mat occ(m.height, m.width, CV_8U);
+// The walls: occupied cells within `depth` cells of free ground. A map built from scans has
+// walls a few cells thick with unknown rock behind; a drawn map one cell thick, or its rock
+// painted solid: within a depth of the face they are alike, so how thick a wall is drawn and
+// how rock is painted change little of what is compared.
+cv::Mat wallMask(const core::GridMap& m, const CellClassifier& cls, int depth) {
+  cv::Mat freeMask(m.height, m.width, CV_8U), occ(m.height, m.width, CV_8U);
   for (int y = 0; y < m.height; ++y) {
-    auto* row = occ.ptr<std::uint8_t>(y);
-    for (int x = 0; x < m.width; ++x) row[x] = cls(m.at(x, y)) == CellState::Occupied ? 1 : 0;
+    auto* f = freeMask.ptr<std::uint8_t>(y);
+    auto* o = occ.ptr<std::uint8_t>(y);
+    for (int x = 0; x < m.width; ++x) {
+      const CellState c = cls(m.at(x, y));
+      f[x] = c == CellState::Free ? 1 : 0;
+      o[x] = c == CellState::Occupied ? 1 : 0;
+    }
   }
+  cv::Mat nearFree;
+  cv::dilate(freeMask, nearFree, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * depth + 1, 2 * depth + 1)));
+  return occ & nearFree;
+}
+
+// Walls as 0/1 floats, without specks smaller than minComponent cells (dust, people: nothing
+// to align on, and each would be a blob of signal after the blur).
+cv::Mat wallImage(const core::GridMap& m, const CellClassifier& cls, int minComponent, int depth) {
+  cv::Mat occ = wallMask(m, cls, depth);
   if (minComponent > 1) {
     cv::Mat labels, stats, centroids;
     const int n = cv::connectedComponentsWithStats(occ, labels, stats, centroids, 8, CV_32S);
@@ -45,11 +61,13 @@ cv::Mat wallImage(const core::GridMap& m, const CellClassifier& cls, int minComp
   return img;
 }
 
-cv::Mat knownImage(const core::GridMap& m, const CellClassifier& cls) {
-  cv::Mat img(m.height, m.width, CV_8U);
+// What a map observed: free ground and its walls (rock painted solid behind them was not).
+cv::Mat knownImage(const core::GridMap& m, const CellClassifier& cls, int depth) {
+  cv::Mat img = wallMask(m, cls, depth) * 255;
   for (int y = 0; y < m.height; ++y) {
     auto* row = img.ptr<std::uint8_t>(y);
-    for (int x = 0; x < m.width; ++x) row[x] = cls(m.at(x, y)) != CellState::Unknown ? 255 : 0;
+    for (int x = 0; x < m.width; ++x)
+      if (cls(m.at(x, y)) == CellState::Free) row[x] = 255;
   }
   return img;
 }
@@ -137,12 +155,13 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
   win.height = std::max(top, (static_cast<int>(std::ceil((wy1 - win.y0) / rf)) + top - 1) / top * top);
 
   Images im;
+  const int depth = std::max(1, static_cast<int>(std::lround(p.wall_depth / rf)));
   const core::GridMap aw = resample(a, core::Pose2(), win, cls);
-  im.wallsA = wallImage(aw, cls, p.min_wall_component);
-  im.knownA = knownImage(aw, cls);
+  im.wallsA = wallImage(aw, cls, p.min_wall_component, depth);
+  im.knownA = knownImage(aw, cls, depth);
   const core::GridMap bw = resample(b, initial, win, cls);
-  im.wallsB = wallImage(bw, cls, p.min_wall_component);
-  im.knownB = knownImage(bw, cls);
+  im.wallsB = wallImage(bw, cls, p.min_wall_component, depth);
+  im.knownB = knownImage(bw, cls, depth);
 
   double yaw = 0, tx = 0, ty = 0;  // metric window warp, identity = the guess
   // Rotation about B's centre in window coordinates: u_B = R (u_A - c) + c.

@@ -18,7 +18,8 @@ void checkMap(const core::GridMap& m, const std::string& name) {
 }  // namespace
 
 MergeResult MapMerger::merge(const core::GridMap& a, const core::GridMap& b, const core::Pose2& initial,
-                             const std::string& aName, const std::string& bName, core::Progress* progress) const {
+                             const std::string& aName, const std::string& bName, core::Progress* progress,
+                             bool evenIfRefused) const {
   const auto t0 = std::chrono::steady_clock::now();
   checkMap(a, aName);
   checkMap(b, bName);
@@ -32,7 +33,7 @@ MergeResult MapMerger::merge(const core::GridMap& a, const core::GridMap& b, con
     r.refused = true;
     r.reason = r.alignment.reason;
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return r;
+    if (!evenIfRefused) return r;
   }
   if (progress) progress->throwIfCancelled();
   if (progress) progress->setMessage("re-gridding and cleaning");
@@ -48,7 +49,9 @@ MergeResult MapMerger::merge(const core::GridMap& a, const core::GridMap& b, con
   if (progress) progress->setMessage("outlining the change");
   r.diff = diffMaps(aOn, r.b_on_frame, p_.diff, cls);
   if (progress) progress->advance();
-  if (r.diff.overlap_agree + r.diff.overlap_disagree == 0) {
+  if (r.refused) {
+    // refused by the alignment already; merged because asked to
+  } else if (r.diff.overlap_agree + r.diff.overlap_disagree == 0) {
     r.refused = true;
     r.reason = "A and B share no known cells outside the change: nothing confirms the alignment";
   } else if (r.diff.wall_omega < p_.align.min_wall_omega) {
@@ -58,7 +61,7 @@ MergeResult MapMerger::merge(const core::GridMap& a, const core::GridMap& b, con
         "required; omega of all cells {:.4f}): a bad alignment, not a blast",
         r.diff.wall_omega, p_.align.min_wall_omega, r.diff.overlap_omega);
   }
-  if (r.refused) r.c = core::GridMap();
+  if (r.refused && !evenIfRefused) r.c = core::GridMap();
   if (progress) progress->finish();
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

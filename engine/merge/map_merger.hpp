@@ -48,10 +48,11 @@ class MapMerger {
   explicit MapMerger(MergeParams p = {}) : p_(std::move(p)) {}
 
   /// Throws core::Error naming aName / bName for bad input: an empty map, B without walls,
-  /// B placed entirely outside A, a rotated origin of A.
+  /// B placed entirely outside A, a rotated origin of A. `evenIfRefused`: a refused result is
+  /// still merged (refused and reason stay set: an engineer accepts it after looking at it).
   MergeResult merge(const core::GridMap& a, const core::GridMap& b, const core::Pose2& initial,
-                    const std::string& aName = "A", const std::string& bName = "B",
-                    core::Progress* progress = nullptr) const;
+                    const std::string& aName = "A", const std::string& bName = "B", core::Progress* progress = nullptr,
+                    bool evenIfRefused = false) const;
 
   const MergeParams& params() const { return p_; }
 

@@ -24,6 +24,7 @@ struct AlignParams {
   double max_correction_deg = 10;  ///< refuse a result turned more than this from the initial guess
   double min_wall_omega = 0.7;     ///< refuse when A's and B's walls agree less than this outside the change
   int min_wall_component = 3;      ///< [cells] occupied specks smaller than this are ignored by the alignment
+  double wall_depth = 0.15;        ///< [m] occupied cells this close to free ground are wall; deeper is rock
   int min_wall_cells = 50;         ///< B needs at least this many occupied cells to be aligned
 
   template <class V>
@@ -45,6 +46,7 @@ struct AlignParams {
     v.field("min_wall_component", min_wall_component,
             {"cells", "smaller occupied specks are not aligned on", 1, 10000});
     v.field("min_wall_cells", min_wall_cells, {"", "occupied cells B needs", 1, 1e9});
+    v.field("wall_depth", wall_depth, {"m", "occupied cells this close to free ground are aligned on", 0.01, 10});
   }
 };
 

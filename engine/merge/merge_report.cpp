@@ -149,7 +149,7 @@ std::string mergeSummary(const MergeReport& r) {
       al.a_from_b.x, al.a_from_b.y, al.a_from_b.yaw * core::kDegPerRad, al.shift, al.turn_deg, al.correlation,
       100 * al.overlap, al.seconds);
   for (const auto& n : m.notes) s += "note: " + n + "\n";
-  if (m.refused) return s + "refused: " + m.reason + "\n";
+  if (m.refused && m.c.cells.empty()) return s + "refused: " + m.reason + "\n";
   s += fmt::format(
       "merged: {} change region(s), {:.1f} m^2 changed; on the overlap outside the change omega {:.4f}, "
       "wall omega {:.3f}; {} cells replaced, {} added, {} kept from the base\n",

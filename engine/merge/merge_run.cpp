@@ -27,7 +27,7 @@ struct Merged {
 void merge(Merged& m, const MergeInput& in, core::Progress& progress) {
   m.b = io::readGridMap(in.update);
   progress.begin("aligning and merging the update");
-  m.result = MapMerger(in.params).merge(m.a, m.b.map, in.initial, m.a_name, in.update, &progress);
+  m.result = MapMerger(in.params).merge(m.a, m.b.map, in.initial, m.a_name, in.update, &progress, !in.accept.empty());
   m.report.base_name = m.a_name;
   m.report.update_name = in.update;
   m.report.base = &m.a;
@@ -42,7 +42,20 @@ void merge(Merged& m, const MergeInput& in, core::Progress& progress) {
   core::writeFileAtomic(dir + "/diff.json", mergeJson(m.report));
   throw core::Refused(update, "",
                       "merge refused: " + m.result.reason + "; nothing was merged (" + dir +
-                          "/diff.json has the details; align by hand and pass --initial)");
+                          "/diff.json has the details; align by hand and pass --initial, or look at it and "
+                          "pass --accept REASON)");
+}
+
+/// Refused and not accepted: stop here.
+void refuseUnlessAccepted(const Merged& m, const MergeInput& in, const std::string& dir) {
+  if (!m.result.refused) return;
+  if (in.accept.empty()) refuse(m, dir, in.update);
+  if (m.result.c.cells.empty())
+    throw core::Error(in.update, "", "merge refused (" + m.result.reason + ") and there is no result to accept");
+}
+
+std::string acceptedNote(const Merged& m, const MergeInput& in) {
+  return m.result.refused ? "accepted although refused (" + m.result.reason + "): " + in.accept + "\n" : "";
 }
 
 void measure(Merged& m, const MergeInput& in) {
@@ -53,7 +66,7 @@ void measure(Merged& m, const MergeInput& in) {
 
 // What a version records of its merge: the inputs, the transform, the metrics and the diff
 // in short (diff.json next to it has everything).
-std::string versionDetails(const Merged& m, const std::string& updatePath) {
+std::string versionDetails(const Merged& m, const std::string& updatePath, const std::string& accept) {
   const Json full = Json::parse(mergeJson(m.report));
   Json details = {{"inputs",
                    {{"base", {{"path", m.a_name}, {"map_hash", mapHash(m.a)}}},
@@ -69,6 +82,18 @@ std::string versionDetails(const Merged& m, const std::string& updatePath) {
                     {"png", "changes.png"}}},
                   {"notes", full["notes"]}};
   if (full.contains("truth")) details["truth"] = full["truth"];
+  if (m.result.refused) {
+    // Accepted by an engineer: what was refused, why, and the numbers they looked at.
+    const Alignment& al = m.result.alignment;
+    details["accepted_refusal"] = {{"reason_accepted", accept},
+                                   {"refusal", m.result.reason},
+                                   {"correlation", al.correlation},
+                                   {"overlap", al.overlap},
+                                   {"shift_m", al.shift},
+                                   {"turn_deg", al.turn_deg},
+                                   {"wall_omega", m.result.diff.wall_omega},
+                                   {"overlap_omega", m.result.diff.overlap_omega}};
+  }
   return details.dump();
 }
 
@@ -88,12 +113,12 @@ MergeOutcome mergeIntoFolder(const MergeInput& in, const std::string& dir, core:
   m.a_name = in.base;
   m.a = io::readGridMap(in.base).map;
   merge(m, in, progress);
-  if (m.result.refused) refuse(m, dir, in.update);
+  refuseUnlessAccepted(m, in, dir);
   measure(m, in);
   core::createFolder(dir);
   progress.begin("writing the merged map");
   writeMergeFiles(m, dir);
-  return {mergeSummary(m.report), versionDetails(m, in.update)};
+  return {acceptedNote(m, in) + mergeSummary(m.report), versionDetails(m, in.update, in.accept)};
 }
 
 MergeOutcome mergeIntoHistory(const MergeInput& in, const std::string& dir, core::Progress& progress) {
@@ -114,13 +139,13 @@ MergeOutcome mergeIntoHistory(const MergeInput& in, const std::string& dir, core
     m.a_name = in.base;
   }
   merge(m, in, progress);
-  if (m.result.refused) refuse(m, dir, in.update);
+  refuseUnlessAccepted(m, in, dir);
   measure(m, in);
   progress.begin("writing the new version");
   std::string parent = cur ? cur->id : "";
   if (!cur) parent = store.add("base", "", m.a, Json({{"input", in.base}, {"map_hash", mapHash(m.a)}}).dump()).id;
   m.report.parent = parent;
-  const std::string details = versionDetails(m, in.update);
+  const std::string details = versionDetails(m, in.update, in.accept);
   const VersionInfo v =
       store.add("merge", parent, m.result.c, details, [&](const std::string& folder, const VersionInfo& info) {
         m.report.version = info.id;
@@ -131,7 +156,8 @@ MergeOutcome mergeIntoHistory(const MergeInput& in, const std::string& dir, core
   store.publish();
   core::writeFileAtomic(dir + "/diff.json", core::readFile(v.folder + "/diff.json"));
   core::writeFileAtomic(dir + "/changes.png", core::readFile(v.folder + "/changes.png"));
-  return {mergeSummary(m.report) + "current map " + dir + "/map.yaml, " + dir + "/diff.json, " + dir + "/changes.png\n",
+  return {acceptedNote(m, in) + mergeSummary(m.report) + "current map " + dir + "/map.yaml, " + dir + "/diff.json, " +
+              dir + "/changes.png\n",
           details};
 }
 

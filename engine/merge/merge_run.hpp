@@ -3,7 +3,7 @@
 // and write the result, either into a plain folder that keeps the map's version history
 // (engine/merge/versions.hpp: `adit merge --out zone/`) or into a fresh folder whose
 // versions someone else keeps (a project run). A refused merge writes diff.json with the
-// reason and throws core::Refused.
+// reason and throws core::Refused, unless the input accepts it (MergeInput::accept).
 //
 // A fresh folder holds map.yaml/.pgm (C), update.yaml/.pgm (B as merged), diff.json and
 // changes.png; a history folder holds them in versions/vNNNN/ and the current map, the last
@@ -22,6 +22,9 @@ struct MergeInput {
   std::string update;   ///< map_server YAML
   std::string truth;    ///< optional truth map to measure C against
   core::Pose2 initial;  ///< B in A's frame to start from (the localization at the update drive's start)
+  /// Non-empty: merge even when the result is refused, for this reason (an engineer looked at
+  /// it); the version records the reason, the refusal and its numbers.
+  std::string accept;
   MergeParams params;
 };
 

@@ -29,7 +29,14 @@ Step makeMergeStep() {
                false,
                "Truth map (map_server YAML): report the merged map's quality against it",
                "",
-               ""}};
+               ""},
+              {"accept",
+               {},
+               false,
+               "Merge even if the alignment is refused, after looking at it: why (recorded in the version with the "
+               "refusal and its numbers)",
+               "",
+               "reason"}};
   s.outputs = {{"map.yaml", ArtifactKind::GridMap, "the merged map C", "merge", "base"},
                {"update.yaml", ArtifactKind::GridMap, "the update map B as it was merged", "", ""},
                {"diff.json", ArtifactKind::Other, "alignment, overlap, changed regions, metrics", "", ""},
@@ -43,6 +50,7 @@ Step makeMergeStep() {
     input.truth = c.inputs.get("truth");
     input.params = paramsAs<merge::MergeParams>(c.params);
     if (c.inputs.has("initial")) input.initial = io::text::parsePose2Deg(c.inputs.get("initial"), "initial");
+    input.accept = c.inputs.get("accept");
     // A plain folder keeps its own version history; in a project the project keeps it.
     const merge::MergeOutcome o = c.mode == OutputMode::Plain ? merge::mergeIntoHistory(input, c.out_dir, c.progress)
                                                               : merge::mergeIntoFolder(input, c.out_dir, c.progress);

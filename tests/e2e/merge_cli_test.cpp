@@ -138,6 +138,26 @@ TEST_F(MergeCli, ATenMetreErrorIsRefusedAndNothingIsMerged) {
   EXPECT_FALSE(fs::exists(out + "/map.yaml"));
 }
 
+// After looking at a refused merge an engineer may accept it: the version records that it was
+// refused, why, the numbers, and the reason given.
+TEST_F(MergeCli, ARefusedMergeAcceptedByHandIsRecordedWithTheRefusalAndItsNumbers) {
+  const std::string out = dir_->file("m3-accepted");
+  const auto r = runAdit("merge --base " + quote(dir_->file("A.yaml")) + " --update " + quote(dir_->file("B.yaml")) +
+                         " --initial=29.5,20,90 --out " + quote(out) + " --accept " +
+                         quote("checked against the survey: the new heading is right"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("accepted although refused"), std::string::npos) << r.out;
+  const auto v = json(out + "/versions/v0002/version.json");
+  const auto& a = v["details"]["accepted_refusal"];
+  ASSERT_TRUE(a.is_object()) << v.dump(2);
+  EXPECT_EQ(a["reason_accepted"], "checked against the survey: the new heading is right");
+  EXPECT_FALSE(a["refusal"].get<std::string>().empty());
+  EXPECT_TRUE(a["correlation"].is_number());
+  EXPECT_TRUE(a["wall_omega"].is_number());
+  EXPECT_TRUE(fs::exists(out + "/map.yaml"));
+  // Without --accept the same merge stays refused (the test above).
+}
+
 TEST_F(MergeCli, ResolutionsThatDoNotDivideAreReGriddedAndSaySo) {
   const std::string out = dir_->file("m4");
   const auto r = runAdit("merge --base " + quote(dir_->file("A.yaml")) + " --update " + quote(dir_->file("B7.yaml")) +

@@ -105,3 +105,63 @@ TEST(Align, AnUpdatePlacedEntirelyOutsideTheBaseIsAnError) {
   EXPECT_NE(e.find("A.yaml"), std::string::npos) << e;
   EXPECT_NE(e.find("entirely outside"), std::string::npos) << e;
 }
+
+namespace {
+
+// A window of a clean map (one-cell walls, as a hand-drawn map or another tool's has them),
+// cut out in a frame turned by `yawDeg` and moved by `shift` from A's: every B cell takes the
+// A cell under its centre.
+core::GridMap windowOf(const core::GridMap& a, double x0, double y0, double size, const core::Pose2& aFromB,
+                       bool paintRock) {
+  const int n = static_cast<int>(size / a.resolution);
+  core::GridMap b(n, n, a.resolution, core::Pose2(x0, y0, 0));
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const Eigen::Vector2d q = aFromB * Eigen::Vector2d(x0 + (x + 0.5) * a.resolution, y0 + (y + 0.5) * a.resolution);
+      const int ax = static_cast<int>(std::floor((q.x() - a.origin.x) / a.resolution)),
+                ay = static_cast<int>(std::floor((q.y() - a.origin.y) / a.resolution));
+      b.at(x, y) = a.inside(ax, ay) ? a.at(ax, ay) : -1;
+      if (paintRock && b.at(x, y) < 0) b.at(x, y) = 100;  // drawn maps often paint the rock black
+    }
+  return b;
+}
+
+}  // namespace
+
+/// A's walls grown by `cells` into the rock behind them (a map built from scans has walls a few
+/// cells thick; their face on the free side stays where the wall is).
+core::GridMap thickWalls(const core::GridMap& m, int cells) {
+  core::GridMap out = m;
+  for (int y = 0; y < m.height; ++y)
+    for (int x = 0; x < m.width; ++x)
+      if (m.at(x, y) < 0)
+        for (int dy = -cells; dy <= cells; ++dy)
+          for (int dx = -cells; dx <= cells; ++dx)
+            if (m.inside(x + dx, y + dy) && m.at(x + dx, y + dy) == 100) out.at(x, y) = 100;
+  return out;
+}
+
+// Issue 21's refused merge, as far as it could be rebuilt here: a 22 m window of a clean map with
+// one-cell walls (a corner: two walls and a pillar), turned 2 degrees and moved 0.5 m, merged into
+// a map whose walls are three cells thick. It is accepted, within 5 cm, from no guess and from the
+// truth, also when the window's rock is painted solid (as drawn maps often have it): the merge
+// compares wall faces, not wall thickness or how rock is painted.
+TEST(Align, AcceptsAOneCellWalledCornerWindowTurnedTwoDegreesFromTheGuessOrTheTruth) {
+  const core::GridMap& thin = test::zoneTruth(0);
+  const core::GridMap a = thickWalls(thin, 2);
+  const merge::CellClassifier cls{merge::CellParams{}};
+  const core::Pose2 truth(0.4, 0.3, 2 * core::kRadPerDeg);
+  for (const bool paintRock : {false, true}) {
+    const core::GridMap b = windowOf(thin, a.origin.x - 1, a.origin.y - 1, 22, truth, paintRock);
+    for (const core::Pose2& guess : {core::Pose2(0, 0, 0), truth}) {
+      const merge::Alignment al = merge::alignMaps(a, b, guess, merge::AlignParams{}, cls);
+      if (std::getenv("ADIT_MERGE_VERBOSE"))
+        std::printf("guess %.2f %.2f %.2f: refused %d (%s) rho %.3f overlap %.3f err %.4f %.4f %.4f deg\n", guess.x,
+                    guess.y, guess.yaw, al.refused, al.reason.c_str(), al.correlation, al.overlap,
+                    al.a_from_b.x - truth.x, al.a_from_b.y - truth.y, angleDiffDeg(al.a_from_b.yaw, truth.yaw));
+      EXPECT_FALSE(al.refused) << al.reason;
+      EXPECT_LT(std::hypot(al.a_from_b.x - truth.x, al.a_from_b.y - truth.y), 0.05) << "rock painted " << paintRock;
+      EXPECT_LT(angleDiffDeg(al.a_from_b.yaw, truth.yaw), 0.2);
+    }
+  }
+}

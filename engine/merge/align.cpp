@@ -42,8 +42,8 @@ cv::Mat wallMask(const core::GridMap& m, const CellClassifier& cls, int depth) {
 
 // Walls as 0/1 floats, without specks smaller than minComponent cells (dust, people: nothing
 // to align on, and each would be a blob of signal after the blur).
-cv::Mat wallImage(const core::GridMap& m, const CellClassifier& cls, int minComponent, int depth) {
-  cv::Mat occ = wallMask(m, cls, depth);
+cv::Mat wallImage(const core::GridMap& m, const cv::Mat& walls, int minComponent) {
+  cv::Mat occ = walls.clone();
   if (minComponent > 1) {
     cv::Mat labels, stats, centroids;
     const int n = cv::connectedComponentsWithStats(occ, labels, stats, centroids, 8, CV_32S);
@@ -62,8 +62,8 @@ cv::Mat wallImage(const core::GridMap& m, const CellClassifier& cls, int minComp
 }
 
 // What a map observed: free ground and its walls (rock painted solid behind them was not).
-cv::Mat knownImage(const core::GridMap& m, const CellClassifier& cls, int depth) {
-  cv::Mat img = wallMask(m, cls, depth) * 255;
+cv::Mat knownImage(const core::GridMap& m, const CellClassifier& cls, const cv::Mat& walls) {
+  cv::Mat img = walls * 255;
   for (int y = 0; y < m.height; ++y) {
     auto* row = img.ptr<std::uint8_t>(y);
     for (int x = 0; x < m.width; ++x)
@@ -157,11 +157,13 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
   Images im;
   const int depth = std::max(1, static_cast<int>(std::lround(p.wall_depth / rf)));
   const core::GridMap aw = resample(a, core::Pose2(), win, cls);
-  im.wallsA = wallImage(aw, cls, p.min_wall_component, depth);
-  im.knownA = knownImage(aw, cls, depth);
+  const cv::Mat wallsA = wallMask(aw, cls, depth);
+  im.wallsA = wallImage(aw, wallsA, p.min_wall_component);
+  im.knownA = knownImage(aw, cls, wallsA);
   const core::GridMap bw = resample(b, initial, win, cls);
-  im.wallsB = wallImage(bw, cls, p.min_wall_component, depth);
-  im.knownB = knownImage(bw, cls, depth);
+  const cv::Mat wallsB = wallMask(bw, cls, depth);
+  im.wallsB = wallImage(bw, wallsB, p.min_wall_component);
+  im.knownB = knownImage(bw, cls, wallsB);
 
   double yaw = 0, tx = 0, ty = 0;  // metric window warp, identity = the guess
   // Rotation about B's centre in window coordinates: u_B = R (u_A - c) + c.

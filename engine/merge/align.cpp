@@ -94,6 +94,21 @@ cv::Mat toPixels(double yaw, double tx, double ty, double r) {
   return w;
 }
 
+// Share of `walls` (0/1 floats) where `where` is set that lie within tol pixels of `other`'s walls.
+double agreement(const cv::Mat& walls, const cv::Mat& other, const cv::Mat& where, double tol) {
+  cv::Mat notOther = other < 0.5, dist;
+  cv::distanceTransform(notOther, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  std::size_t n = 0, near = 0;
+  for (int y = 0; y < walls.rows; ++y) {
+    const float* w = walls.ptr<float>(y);
+    const float* d = dist.ptr<float>(y);
+    const std::uint8_t* m = where.ptr<std::uint8_t>(y);
+    for (int x = 0; x < walls.cols; ++x)
+      if (w[x] > 0.5f && m[x]) ++n, near += d[x] <= tol;
+  }
+  return n ? static_cast<double>(near) / static_cast<double>(n) : 0.0;
+}
+
 void toMetric(const cv::Mat& w, double r, double& yaw, double& tx, double& ty) {
   const double c = w.at<float>(0, 0), s = w.at<float>(1, 0);
   yaw = std::atan2(s, c);
@@ -236,6 +251,15 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
       cv::warpAffine(knownA, knownAinBNow, best, mask.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, 0);
       const int grownB = cv::countNonZero(maskB);
       out.overlap = grownB ? static_cast<double>(cv::countNonZero(maskB & knownAinBNow)) / grownB : 0.0;
+      // Both ways, in A's window coordinates: B's walls and known ground brought over by the result.
+      cv::Mat wallsBinA, knownBinA;
+      cv::warpAffine(im.wallsB, wallsBinA, best, im.wallsA.size(), cv::INTER_NEAREST | cv::WARP_INVERSE_MAP,
+                     cv::BORDER_CONSTANT, 0);
+      cv::warpAffine(maskB, knownBinA, best, im.wallsA.size(), cv::INTER_NEAREST | cv::WARP_INVERSE_MAP,
+                     cv::BORDER_CONSTANT, 0);
+      const double tol = p.wall_agreement_tolerance / r;
+      out.walls_b_on_a = agreement(wallsBinA, im.wallsA, knownA, tol);
+      out.walls_a_on_b = agreement(im.wallsA, wallsBinA, knownBinA, tol);
     }
     out.levels.push_back({r, bestRho, std::chrono::duration<double>(std::chrono::steady_clock::now() - tl).count()});
   }
@@ -248,10 +272,14 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
   const Eigen::Vector2d moved = out.a_from_b * (initial.inverse() * centre);
   out.shift = (moved - centre).norm();
   out.turn_deg = core::rad2deg(wrap(out.a_from_b.yaw - initial.yaw));
-  if (!out.refused && out.correlation < p.min_correlation) {
+  const double agree = std::min(out.walls_b_on_a, out.walls_a_on_b);
+  if (!out.refused && out.correlation < p.min_correlation && agree < p.min_wall_agreement) {
     out.refused = true;
-    out.reason = fmt::format("the wall correlation {:.3f} is below the {:.3f} required (the maps do not match here)",
-                             out.correlation, p.min_correlation);
+    out.reason = fmt::format(
+        "the wall correlation {:.3f} is below the {:.3f} required and only {:.0f}% of B's walls lie within {:.2f} m "
+        "of A's and {:.0f}% of A's of B's ({:.0f}% required both ways): the maps do not match here",
+        out.correlation, p.min_correlation, 100 * out.walls_b_on_a, p.wall_agreement_tolerance, 100 * out.walls_a_on_b,
+        100 * p.min_wall_agreement);
   } else if (!out.refused && out.overlap < p.min_overlap) {
     out.refused = true;
     out.reason = fmt::format(

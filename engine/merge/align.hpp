@@ -15,7 +15,9 @@
 // the pixels near walls at the finest level, whatever the map size.
 //
 // The result is refused (refused = true, reason says why) when ECC does not converge, when
-// the final correlation is below min_correlation, when less than min_overlap of what B
+// the final correlation is below min_correlation and the walls do not agree both ways (the
+// correlation of blurred images also drops with walls drawn thinner or sparser than A's; the
+// distance of each map's walls to the other's does not), when less than min_overlap of what B
 // observed lies on ground A knows (the correlation only sees that part: a look-alike place
 // can score well on a small overlap), or when it moved B farther from the guess
 // than max_correction / max_correction_deg (a localization is never that wrong; a pillar
@@ -44,6 +46,9 @@ struct Alignment {
   double shift = 0;        ///< [m] how far the result moved B's centre from the guess
   double turn_deg = 0;     ///< how far it turned B from the guess
   double overlap = 0;      ///< share of B's observed ground (grown) that A knows, at the result
+  /// Both-way wall agreement at the result: the share of B's walls (where A knows the ground)
+  /// within wall_agreement_tolerance of an A wall, and of A's walls (where B knows it) of a B wall.
+  double walls_b_on_a = 0, walls_a_on_b = 0;
   std::vector<AlignLevel> levels;
   bool refused = false;
   std::string reason;  ///< why it was refused ("" if not)

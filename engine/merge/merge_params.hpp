@@ -25,7 +25,9 @@ struct AlignParams {
   double min_wall_omega = 0.7;     ///< refuse when A's and B's walls agree less than this outside the change
   int min_wall_component = 3;      ///< [cells] occupied specks smaller than this are ignored by the alignment
   double wall_depth = 0.15;        ///< [m] occupied cells this close to free ground are wall; deeper is rock
-  int min_wall_cells = 50;         ///< B needs at least this many occupied cells to be aligned
+  double wall_agreement_tolerance = 0.10;  ///< [m] a wall this close to the other map's agrees
+  double min_wall_agreement = 0.7;         ///< a low correlation is accepted when this share of walls agrees both ways
+  int min_wall_cells = 50;                 ///< B needs at least this many occupied cells to be aligned
 
   template <class V>
   void visit(V& v) {
@@ -47,6 +49,10 @@ struct AlignParams {
             {"cells", "smaller occupied specks are not aligned on", 1, 10000});
     v.field("min_wall_cells", min_wall_cells, {"", "occupied cells B needs", 1, 1e9});
     v.field("wall_depth", wall_depth, {"m", "occupied cells this close to free ground are aligned on", 0.01, 10});
+    v.field("wall_agreement_tolerance", wall_agreement_tolerance,
+            {"m", "walls this close to the other map's agree (both-way check)", 0.01, 5});
+    v.field("min_wall_agreement", min_wall_agreement,
+            {"", "share of walls agreeing both ways that accepts a low correlation", 0, 1});
   }
 };
 

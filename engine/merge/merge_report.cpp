@@ -75,6 +75,8 @@ std::string mergeJson(const MergeReport& r) {
       {"initial", poseJson(al.initial)},
       {"transform", poseJson(al.a_from_b)},
       {"correlation", r6(al.correlation)},
+      {"walls_b_on_a", r6(al.walls_b_on_a)},
+      {"walls_a_on_b", r6(al.walls_a_on_b)},
       {"min_correlation", r.params.align.min_correlation},
       {"overlap", r6(al.overlap)},
       {"min_overlap", r.params.align.min_overlap},
@@ -145,9 +147,10 @@ std::string mergeSummary(const MergeReport& r) {
   const Alignment& al = m.alignment;
   std::string s = fmt::format(
       "alignment: x {:.3f} m, y {:.3f} m, yaw {:.3f} deg (moved {:.3f} m / {:.3f} deg from the initial guess), "
-      "correlation {:.3f}, {:.0f}% of B on ground A knows, {:.2f} s\n",
+      "correlation {:.3f}, walls agreeing {:.0f}% (B on A) / {:.0f}% (A on B), {:.0f}% of B on ground A knows, "
+      "{:.2f} s\n",
       al.a_from_b.x, al.a_from_b.y, al.a_from_b.yaw * core::kDegPerRad, al.shift, al.turn_deg, al.correlation,
-      100 * al.overlap, al.seconds);
+      100 * al.walls_b_on_a, 100 * al.walls_a_on_b, 100 * al.overlap, al.seconds);
   for (const auto& n : m.notes) s += "note: " + n + "\n";
   if (m.refused && m.c.cells.empty()) return s + "refused: " + m.reason + "\n";
   s += fmt::format(

@@ -57,8 +57,9 @@ TEST(Align, RecoversTheTransformFromOneMetreAndFiveDegreesOff) {
     EXPECT_LT(angleDiffDeg(al.a_from_b.yaw, p.truth.yaw), 0.2) << e[0] << "," << e[1] << "," << e[2];
     EXPECT_GT(al.correlation, 0.6);
     if (std::getenv("ADIT_MERGE_VERBOSE")) {  // the figures of the merge note
-      std::printf("err %.1f %.1f %.1f: dx %.4f dy %.4f dyaw %.4f deg rho %.4f overlap %.3f %.3f s [", e[0], e[1], e[2],
-                  al.a_from_b.x - p.truth.x, al.a_from_b.y - p.truth.y,
+      std::printf("err %.1f %.1f %.1f: walls %.3f / %.3f dx %.4f dy %.4f dyaw %.4f deg rho %.4f overlap %.3f %.3f s [",
+                  e[0], e[1], e[2], al.walls_b_on_a, al.walls_a_on_b, al.a_from_b.x - p.truth.x,
+                  al.a_from_b.y - p.truth.y,
                   std::atan2(std::sin(al.a_from_b.yaw - p.truth.yaw), std::cos(al.a_from_b.yaw - p.truth.yaw)) /
                       core::kRadPerDeg,
                   al.correlation, al.overlap, al.seconds);
@@ -78,7 +79,8 @@ TEST(Align, RefusesATenMetreErrorInsteadOfMergingALookAlike) {
                             << al.a_from_b.y - p.truth.y << " correlation " << al.correlation << " shift " << al.shift
                             << " overlap " << al.overlap;
     if (std::getenv("ADIT_MERGE_VERBOSE"))
-      std::printf("err %.1f %.1f %.1f: refused: %s\n", e.x(), e.y(), e.z(), al.reason.c_str());
+      std::printf("err %.1f %.1f %.1f: refused: %s (walls %.3f / %.3f)\n", e.x(), e.y(), e.z(), al.reason.c_str(),
+                  al.walls_b_on_a, al.walls_a_on_b);
     EXPECT_FALSE(al.reason.empty());
   }
 }
@@ -164,4 +166,22 @@ TEST(Align, AcceptsAOneCellWalledCornerWindowTurnedTwoDegreesFromTheGuessOrTheTr
       EXPECT_LT(angleDiffDeg(al.a_from_b.yaw, truth.yaw), 0.2);
     }
   }
+}
+
+// The correlation of blurred walls is not the judge on its own: held to a correlation no map
+// reaches, a right alignment is still accepted because its walls lie on A's both ways, and a
+// look-alike 10 m off is still refused, saying how few walls agree.
+TEST(Align, WallsAgreeingBothWaysAcceptALowCorrelationAndALookAlikeStaysRefused) {
+  const Pair& p = pair();
+  const merge::CellClassifier cls{merge::CellParams{}};
+  merge::AlignParams strict;
+  strict.min_correlation = 0.99;
+  const merge::Alignment right = merge::alignMaps(p.a, p.b, p.truth * core::Pose2(0.5, 0, 0), strict, cls);
+  EXPECT_FALSE(right.refused) << right.reason;
+  EXPECT_LT(right.correlation, 0.99);
+  EXPECT_GT(std::min(right.walls_b_on_a, right.walls_a_on_b), strict.min_wall_agreement);
+  const merge::Alignment wrong = merge::alignMaps(p.a, p.b, p.truth * core::Pose2(0, 10, 0), strict, cls);
+  ASSERT_TRUE(wrong.refused);
+  EXPECT_LT(std::min(wrong.walls_b_on_a, wrong.walls_a_on_b), strict.min_wall_agreement);
+  EXPECT_NE(wrong.reason.find("of B's walls lie within"), std::string::npos) << wrong.reason;
 }

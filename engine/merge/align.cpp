@@ -94,6 +94,27 @@ cv::Mat toPixels(double yaw, double tx, double ty, double r) {
   return w;
 }
 
+// Smaller / larger eigenvalue of the structure tensor of `img` over `where`, and the direction
+// of the smaller (what a shift along it changes least).
+double structureConditioning(const cv::Mat& img, const cv::Mat& where, double& weakDirection) {
+  cv::Mat gx, gy;
+  cv::Sobel(img, gx, CV_32F, 1, 0);
+  cv::Sobel(img, gy, CV_32F, 0, 1);
+  double xx = 0, yy = 0, xy = 0;
+  for (int y = 0; y < img.rows; ++y) {
+    const float* a = gx.ptr<float>(y);
+    const float* b = gy.ptr<float>(y);
+    const std::uint8_t* m = where.ptr<std::uint8_t>(y);
+    for (int x = 0; x < img.cols; ++x)
+      if (m[x]) xx += a[x] * a[x], yy += b[x] * b[x], xy += a[x] * b[x];
+  }
+  const double tr = xx + yy, det = xx * yy - xy * xy, disc = std::sqrt(std::max(0.0, 0.25 * tr * tr - det));
+  const double big = 0.5 * tr + disc, small = 0.5 * tr - disc;
+  // Eigenvector of the smaller eigenvalue.
+  weakDirection = std::abs(xy) > 1e-12 ? std::atan2(small - xx, xy) : (xx <= yy ? 0.0 : 0.5 * core::kPi);
+  return big > 0 ? std::max(0.0, small) / big : 0.0;
+}
+
 // Share of `walls` (0/1 floats) where `where` is set that lie within tol pixels of `other`'s walls.
 double agreement(const cv::Mat& walls, const cv::Mat& other, const cv::Mat& where, double tol) {
   cv::Mat notOther = other < 0.5, dist;
@@ -260,6 +281,10 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
       const double tol = p.wall_agreement_tolerance / r;
       out.walls_b_on_a = agreement(wallsBinA, im.wallsA, knownA, tol);
       out.walls_a_on_b = agreement(im.wallsA, wallsBinA, knownBinA, tol);
+      // Image rows go with y: the direction is in the map's frame as it is.
+      double weak = 0;
+      out.conditioning = structureConditioning(tA, knownA & knownBinA, weak);
+      out.weak_direction_deg = core::rad2deg(std::remainder(weak, core::kPi));
     }
     out.levels.push_back({r, bestRho, std::chrono::duration<double>(std::chrono::steady_clock::now() - tl).count()});
   }
@@ -280,6 +305,12 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
         "of A's and {:.0f}% of A's of B's ({:.0f}% required both ways): the maps do not match here",
         out.correlation, p.min_correlation, 100 * out.walls_b_on_a, p.wall_agreement_tolerance, 100 * out.walls_a_on_b,
         100 * p.min_wall_agreement);
+  } else if (!out.refused && out.conditioning < p.min_conditioning) {
+    out.refused = true;
+    out.reason = fmt::format(
+        "the walls both maps know hardly pin the shift along {:.0f} deg (conditioning {:.3f}, {:.3f} required): a "
+        "straight stretch, where the result is wherever the guess put it; align by hand, or accept it after looking",
+        out.weak_direction_deg, out.conditioning, p.min_conditioning);
   } else if (!out.refused && out.overlap < p.min_overlap) {
     out.refused = true;
     out.reason = fmt::format(

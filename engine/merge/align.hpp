@@ -17,7 +17,9 @@
 // The result is refused (refused = true, reason says why) when ECC does not converge, when
 // the final correlation is below min_correlation and the walls do not agree both ways (the
 // correlation of blurred images also drops with walls drawn thinner or sparser than A's; the
-// distance of each map's walls to the other's does not), when less than min_overlap of what B
+// distance of each map's walls to the other's does not), when the walls both maps know do not
+// pin the shift in every direction (a straight stretch: the result there is wherever the guess
+// put it, below min_conditioning), when less than min_overlap of what B
 // observed lies on ground A knows (the correlation only sees that part: a look-alike place
 // can score well on a small overlap), or when it moved B farther from the guess
 // than max_correction / max_correction_deg (a localization is never that wrong; a pillar
@@ -49,6 +51,10 @@ struct Alignment {
   /// Both-way wall agreement at the result: the share of B's walls (where A knows the ground)
   /// within wall_agreement_tolerance of an A wall, and of A's walls (where B knows it) of a B wall.
   double walls_b_on_a = 0, walls_a_on_b = 0;
+  /// How well the walls both maps know pin the shift: the smaller over the larger eigenvalue of
+  /// the structure tensor of A's blurred walls there (about 0 along a straight stretch).
+  double conditioning = 0;
+  double weak_direction_deg = 0;  ///< the direction the shift is least pinned in
   std::vector<AlignLevel> levels;
   bool refused = false;
   std::string reason;  ///< why it was refused ("" if not)

@@ -26,6 +26,7 @@ struct AlignParams {
   int min_wall_component = 3;      ///< [cells] occupied specks smaller than this are ignored by the alignment
   double wall_depth = 0.15;        ///< [m] occupied cells this close to free ground are wall; deeper is rock
   double wall_agreement_tolerance = 0.10;  ///< [m] a wall this close to the other map's agrees
+  double min_conditioning = 0.05;          ///< refuse when the walls pin the shift less than this in some direction
   double min_wall_agreement = 0.7;         ///< a low correlation is accepted when this share of walls agrees both ways
   int min_wall_cells = 50;                 ///< B needs at least this many occupied cells to be aligned
 
@@ -51,6 +52,8 @@ struct AlignParams {
     v.field("wall_depth", wall_depth, {"m", "occupied cells this close to free ground are aligned on", 0.01, 10});
     v.field("wall_agreement_tolerance", wall_agreement_tolerance,
             {"m", "walls this close to the other map's agree (both-way check)", 0.01, 5});
+    v.field("min_conditioning", min_conditioning,
+            {"", "refuse when the walls pin the shift less than this in some direction (0..1)", 0, 1});
     v.field("min_wall_agreement", min_wall_agreement,
             {"", "share of walls agreeing both ways that accepts a low correlation", 0, 1});
   }

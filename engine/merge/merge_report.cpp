@@ -77,6 +77,8 @@ std::string mergeJson(const MergeReport& r) {
       {"correlation", r6(al.correlation)},
       {"walls_b_on_a", r6(al.walls_b_on_a)},
       {"walls_a_on_b", r6(al.walls_a_on_b)},
+      {"conditioning", r6(al.conditioning)},
+      {"weak_direction_deg", r6(al.weak_direction_deg)},
       {"min_correlation", r.params.align.min_correlation},
       {"overlap", r6(al.overlap)},
       {"min_overlap", r.params.align.min_overlap},

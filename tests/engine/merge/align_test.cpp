@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "engine/core/angles.hpp"
+#include "tests/engine/merge/paint.hpp"
 #include "tests/engine/merge/test_zone.hpp"
 #include "tests/support/error_text.hpp"
 
@@ -57,12 +58,14 @@ TEST(Align, RecoversTheTransformFromOneMetreAndFiveDegreesOff) {
     EXPECT_LT(angleDiffDeg(al.a_from_b.yaw, p.truth.yaw), 0.2) << e[0] << "," << e[1] << "," << e[2];
     EXPECT_GT(al.correlation, 0.6);
     if (std::getenv("ADIT_MERGE_VERBOSE")) {  // the figures of the merge note
-      std::printf("err %.1f %.1f %.1f: walls %.3f / %.3f dx %.4f dy %.4f dyaw %.4f deg rho %.4f overlap %.3f %.3f s [",
-                  e[0], e[1], e[2], al.walls_b_on_a, al.walls_a_on_b, al.a_from_b.x - p.truth.x,
-                  al.a_from_b.y - p.truth.y,
-                  std::atan2(std::sin(al.a_from_b.yaw - p.truth.yaw), std::cos(al.a_from_b.yaw - p.truth.yaw)) /
-                      core::kRadPerDeg,
-                  al.correlation, al.overlap, al.seconds);
+      std::printf(
+          "err %.1f %.1f %.1f: cond %.3f walls %.3f / %.3f dx %.4f dy %.4f dyaw %.4f deg rho %.4f overlap %.3f %.3f s "
+          "[",
+          e[0], e[1], e[2], al.conditioning, al.walls_b_on_a, al.walls_a_on_b, al.a_from_b.x - p.truth.x,
+          al.a_from_b.y - p.truth.y,
+          std::atan2(std::sin(al.a_from_b.yaw - p.truth.yaw), std::cos(al.a_from_b.yaw - p.truth.yaw)) /
+              core::kRadPerDeg,
+          al.correlation, al.overlap, al.seconds);
       for (const auto& l : al.levels) std::printf(" %.2f:%.4f/%.3fs", l.cell, l.correlation, l.seconds);
       std::printf(" ]\n");
     }
@@ -184,4 +187,23 @@ TEST(Align, WallsAgreeingBothWaysAcceptALowCorrelationAndALookAlikeStaysRefused)
   ASSERT_TRUE(wrong.refused);
   EXPECT_LT(std::min(wrong.walls_b_on_a, wrong.walls_a_on_b), strict.min_wall_agreement);
   EXPECT_NE(wrong.reason.find("of B's walls lie within"), std::string::npos) << wrong.reason;
+}
+
+// A window of a straight stretch (two parallel walls) pins nothing along it: refused as such,
+// with the direction, instead of merged wherever the guess put it.
+TEST(Align, AStraightStretchIsRefusedAsNotPinnedAlongIt) {
+  const core::GridMap a = test::paintRooms({{0, 4, 60, 9}}, 60, 13);  // a 5 m wide roadway along x
+  const merge::CellClassifier cls{merge::CellParams{}};
+  const core::Pose2 truth(0.3, 0.1, 1 * core::kRadPerDeg);
+  const core::GridMap b = windowOf(a, 20, 2, 9, truth, false);
+  const merge::Alignment al = merge::alignMaps(a, b, core::Pose2(0, 0, 0), merge::AlignParams{}, cls);
+  ASSERT_TRUE(al.refused);
+  EXPECT_NE(al.reason.find("straight stretch"), std::string::npos) << al.reason;
+  EXPECT_LT(std::abs(std::remainder(al.weak_direction_deg, 180.0)), 10) << al.weak_direction_deg;  // along x
+  // The corner window of the zone is well pinned.
+  const core::GridMap& zone = test::zoneTruth(0);
+  const merge::Alignment corner = merge::alignMaps(
+      zone, windowOf(zone, zone.origin.x - 1, zone.origin.y - 1, 22, truth, false), truth, merge::AlignParams{}, cls);
+  EXPECT_FALSE(corner.refused) << corner.reason;
+  EXPECT_GT(corner.conditioning, 0.2);
 }

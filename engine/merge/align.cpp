@@ -254,6 +254,13 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
         failure = e.err;
       }
     }
+    // A finer level that did not converge (ECC stops when the correlation would drop) keeps the
+    // coarser level's estimate: the checks below judge the result whatever level made it.
+    const bool kept = best.empty() && l < levels - 1;
+    if (kept) {
+      best = toPixels(yaw, tx, ty, r);
+      bestRho = NAN;
+    }
     if (best.empty()) {
       out.refused = true;
       out.reason = fmt::format("the correlation search did not converge at the {:.2f} m level ({})", r, failure);
@@ -265,7 +272,7 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
       // (what the sparse iteration measured already; the dense one measures the whole mask).
       cv::Mat w = best.clone();
       out.correlation =
-          sparse ? bestRho : sparseEcc(tA, iB, mask, nearWalls(tA, iB, best), w, 1, p.epsilon).correlation;
+          sparse && !kept ? bestRho : sparseEcc(tA, iB, mask, nearWalls(tA, iB, best), w, 1, p.epsilon).correlation;
     }
     if (l == 0) {  // how much of what B observed A knows, at the result
       cv::Mat knownAinBNow;

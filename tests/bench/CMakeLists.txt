@@ -41,3 +41,10 @@ adit_bench_pcl_library(adit_bench_pcl_two_step pcl_two_step.cpp)
 adit_bench(adit_bench_correct SOURCES correct_bench.cpp
   DEPS adit_correct adit_io_ros adit_io_pcl adit_io_files adit_test_sample_logs adit_bench_pcl_two_step)
 adit_bench(adit_bench_merge SOURCES merge_bench.cpp DEPS adit_merge)
+# The merge matrix (update kinds x guesses x seeds, one table): a plain program on the merge
+# tests' fixtures.
+add_executable(adit_merge_matrix merge_matrix.cpp ${PROJECT_SOURCE_DIR}/tests/engine/merge/test_zone.cpp)
+target_link_libraries(adit_merge_matrix PRIVATE adit_merge adit_sim adit_io_files)
+target_include_directories(adit_merge_matrix PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(adit_merge_matrix PRIVATE ADIT_MERGE_CACHE_DIR="${PROJECT_BINARY_DIR}/sample_cache/merge_zone")
+adit_warnings(adit_merge_matrix)

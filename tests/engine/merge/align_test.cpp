@@ -7,12 +7,15 @@
 #include <cstdlib>
 
 #include "engine/core/angles.hpp"
+#include "tests/engine/merge/map_windows.hpp"
 #include "tests/engine/merge/paint.hpp"
 #include "tests/engine/merge/test_zone.hpp"
 #include "tests/support/error_text.hpp"
 
 using namespace adit;
 using adit::test::errorOf;
+using adit::test::thickWalls;
+using adit::test::windowOf;
 
 namespace {
 
@@ -109,41 +112,6 @@ TEST(Align, AnUpdatePlacedEntirelyOutsideTheBaseIsAnError) {
   });
   EXPECT_NE(e.find("A.yaml"), std::string::npos) << e;
   EXPECT_NE(e.find("entirely outside"), std::string::npos) << e;
-}
-
-namespace {
-
-// A window of a clean map (one-cell walls, as a hand-drawn map or another tool's has them),
-// cut out in a frame turned by `yawDeg` and moved by `shift` from A's: every B cell takes the
-// A cell under its centre.
-core::GridMap windowOf(const core::GridMap& a, double x0, double y0, double size, const core::Pose2& aFromB,
-                       bool paintRock) {
-  const int n = static_cast<int>(size / a.resolution);
-  core::GridMap b(n, n, a.resolution, core::Pose2(x0, y0, 0));
-  for (int y = 0; y < n; ++y)
-    for (int x = 0; x < n; ++x) {
-      const Eigen::Vector2d q = aFromB * Eigen::Vector2d(x0 + (x + 0.5) * a.resolution, y0 + (y + 0.5) * a.resolution);
-      const int ax = static_cast<int>(std::floor((q.x() - a.origin.x) / a.resolution)),
-                ay = static_cast<int>(std::floor((q.y() - a.origin.y) / a.resolution));
-      b.at(x, y) = a.inside(ax, ay) ? a.at(ax, ay) : -1;
-      if (paintRock && b.at(x, y) < 0) b.at(x, y) = 100;  // drawn maps often paint the rock black
-    }
-  return b;
-}
-
-}  // namespace
-
-/// A's walls grown by `cells` into the rock behind them (a map built from scans has walls a few
-/// cells thick; their face on the free side stays where the wall is).
-core::GridMap thickWalls(const core::GridMap& m, int cells) {
-  core::GridMap out = m;
-  for (int y = 0; y < m.height; ++y)
-    for (int x = 0; x < m.width; ++x)
-      if (m.at(x, y) < 0)
-        for (int dy = -cells; dy <= cells; ++dy)
-          for (int dx = -cells; dx <= cells; ++dx)
-            if (m.inside(x + dx, y + dy) && m.at(x + dx, y + dy) == 100) out.at(x, y) = 100;
-  return out;
 }
 
 // Issue 21's refused merge, as far as it could be rebuilt here: a 22 m window of a clean map with

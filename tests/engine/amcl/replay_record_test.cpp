@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <random>
 
 #include "engine/amcl/particle_set.hpp"
 #include "engine/core/atomic_file.hpp"
@@ -111,6 +112,48 @@ TEST(ReplayFile, AFrameCountTheFileCannotHoldIsRefusedBeforeAllocating) {
   EXPECT_NE(errorOf(dir.file("huge.bin")).find("cannot fit"), std::string::npos);
   core::writeFileAtomic(dir.file("other.bin"), std::string("PK\x03\x04 not a replay"));
   EXPECT_NE(errorOf(dir.file("other.bin")).find("not a replay file"), std::string::npos);
+}
+
+}  // namespace adit::amcl
+
+namespace adit::amcl {
+
+// Damaged files (bytes flipped, cut, inserted: a USB stick, a killed writer) give an error
+// naming the file, or frames that pass the reader's checks; never a crash or a hang.
+TEST(ReplayFile, MutatedFilesGiveAnErrorNamingTheFileNeverACrash) {
+  core::TempFolder dir;
+  ReplayRecorder r(ReplayParams{});
+  std::vector<Eigen::Vector2d> scan = {{1, 2}, {3, 4}, {5, 6}};
+  for (int i = 0; i < 6; ++i) r.add(at(0.5 * i), core::Pose2(i, -i, 0.1 * i), particlesAlongX(7), scan);
+  writeReplay(dir.file("good.bin"), r.frames());
+  const std::string good = core::readFile(dir.file("good.bin"));
+  std::mt19937 rng(11);
+  int errors = 0, read = 0;
+  for (int k = 0; k < 500; ++k) {
+    std::string bytes = good;
+    const int edits = 1 + static_cast<int>(rng() % 4);
+    for (int e = 0; e < edits; ++e) {
+      const std::size_t pos = rng() % bytes.size();
+      switch (rng() % 3) {
+        case 0: bytes[pos] = static_cast<char>(rng()); break;
+        case 1: bytes.resize(pos); break;
+        default: bytes.insert(pos, 1 + rng() % 9, static_cast<char>(rng())); break;
+      }
+      if (bytes.empty()) bytes = "A";
+    }
+    const std::string path = dir.file("m" + std::to_string(k) + ".bin");
+    core::writeFileAtomic(path, bytes);
+    try {
+      const auto frames = readReplay(path);
+      ++read;
+      for (std::size_t i = 1; i < frames.size(); ++i) ASSERT_GE(frames[i].stamp, frames[i - 1].stamp);
+    } catch (const core::Error& e) {
+      ++errors;
+      ASSERT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_GT(errors, 400);  // nearly every damage is caught
+  EXPECT_EQ(errors + read, 500);
 }
 
 }  // namespace adit::amcl

@@ -318,6 +318,7 @@ bool MainWindow::closeProject() {
   cloudFrames_->clear();
   gridFrames_->clear();
   placementSaid_.clear();
+  hiddenApart_.clear();
   logs_.clear();
   results_->clear();
   plots_->clear();

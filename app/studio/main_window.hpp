@@ -8,6 +8,8 @@
 
 #include <QMainWindow>
 #include <QPointer>
+#include <QSet>
+#include <functional>
 #include <memory>
 
 #include "engine/project/project.hpp"
@@ -143,6 +145,7 @@ class MainWindow : public QMainWindow {
   void refreshFrames();
   /// Logs how a layer is placed (aligned by which runs, or why apart) when that changed.
   void sayPlacement(const QString& view, const QString& id, const QString& name, const QString& how, bool hidden);
+  void showPlaced(const QString& key, bool hide, const std::function<void(bool)>& setVisible);
   /// The pipeline report (index.html) in the system browser.
   void openReport(const QString& indexHtml);
   // Dialog-backed actions (main_window_menus.cpp)
@@ -179,6 +182,7 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<project::FrameBook> frames_;
   std::unique_ptr<ViewFrames> cloudFrames_, gridFrames_;
   QHash<QString, QString> placementSaid_;  // the placement last logged, per layer
+  QSet<QString> hiddenApart_;              // layers hidden because they are drawn apart
 };
 
 }  // namespace adit::studio

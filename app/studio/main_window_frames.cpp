@@ -50,11 +50,21 @@ void MainWindow::sayPlacement(const QString& view, const QString& id, const QStr
   placementSaid_.insert(key, said);
 }
 
+void MainWindow::showPlaced(const QString& key, bool hide, const std::function<void(bool)>& setVisible) {
+  // Hidden because it is apart; shown again once it is aligned (a layer the user hid stays so).
+  if (hide) {
+    if (!hiddenApart_.contains(key)) setVisible(false);
+    hiddenApart_.insert(key);
+  } else if (hiddenApart_.remove(key)) {
+    setVisible(true);
+  }
+}
+
 void MainWindow::placeCloudLayer(const QString& id, const std::string& frame, bool anchor) {
   cloudFrames_->add(id, frame, anchor, [this, id](const ViewFrames::Placement& p) {
     cloud_->setLayerTransform(id, p.view_T_layer.value_or(core::Pose3::Identity()));
     cloud_->layerList()->setLayerWarning(id, p.view_T_layer ? QString() : p.warning);
-    if (p.hide) cloud_->setLayerVisible(id, false);
+    showPlaced("3d:" + id, p.hide, [this, id](bool on) { cloud_->setLayerVisible(id, on); });
     sayPlacement(tr("3D view"), id, cloud_->layerList()->layerName(id), p.warning, p.hide);
     cloud_->render();
   });
@@ -65,7 +75,7 @@ void MainWindow::placeGridLayer(const QString& id, const std::string& frame, boo
     if (id.startsWith("trajectory:"))
       grid_->setLayerPlacement(id, planar(p.view_T_layer.value_or(core::Pose3::Identity())));
     grid_->layerList()->setLayerWarning(id, p.view_T_layer ? QString() : p.warning);
-    if (p.hide) grid_->setLayerVisible(id, false);
+    showPlaced("grid:" + id, p.hide, [this, id](bool on) { grid_->setLayerVisible(id, on); });
     sayPlacement(tr("grid view"), id, grid_->layerList()->layerName(id), p.warning, p.hide);
   });
 }

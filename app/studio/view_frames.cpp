@@ -48,8 +48,11 @@ void ViewFrames::add(const QString& id, const std::string& frame, bool anchor, P
                 layers_.end());
   prune();
   layers_.push_back({id, frame, anchor, std::move(place)});
-  // The first map or cloud sets the view's frame (a trajectory only while there is none).
-  if (layers_.size() == 1 || (anchor && !anchored_)) {
+  // The first map or cloud sets the view's frame (a trajectory only while there is none); a
+  // map or cloud the view cannot relate to its frame is what the user now looks at: it sets
+  // the frame, and the layers it cannot relate to go apart.
+  const bool unrelated = anchor && anchored_ && frame != frame_ && !(book_ && book_->transform(frame, frame_));
+  if (layers_.size() == 1 || (anchor && !anchored_) || unrelated) {
     const bool changed = frame_ != frame;
     frame_ = frame;
     anchored_ = anchored_ || anchor;

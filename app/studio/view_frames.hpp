@@ -4,7 +4,9 @@
 // into it when the project links the two frames, and otherwise drawn apart with a warning (in
 // the layer list's "Other frames" group, hidden when the view has a map or cloud to mislead
 // against). A map or cloud arriving in a view that had none gives the view its frame, and the
-// layers there are placed again; so are all when the project's links change.
+// layers there are placed again; a map or cloud in a frame the view cannot relate to its own
+// does the same (the file just opened is what the user looks at: the stale layers go apart).
+// All are placed again when the project's links change.
 
 #include <QString>
 #include <functional>

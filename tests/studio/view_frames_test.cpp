@@ -10,6 +10,7 @@
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/grid_map.hpp"
 #include "engine/io/grid_map_file.hpp"
+#include "engine/io/point_cloud_file.hpp"
 #include "engine/project/project.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "widgets/cloud_view.hpp"
@@ -135,6 +136,26 @@ class ViewFramesTest : public QObject {
     QVERIFY(w.openPath(q(f.dir.file("elsewhere/map.yaml"))));
     QVERIFY(!w.gridView()->layerList()->layerWarning(slam).isEmpty());
     QVERIFY(!w.gridView()->isLayerVisible(slam));  // hidden over the unrelated map
+    // The same in 3D: a cloud from elsewhere is what the view now shows; the SLAM trajectory
+    // goes apart.
+    adit::core::PointCloud c;
+    for (int i = 0; i < 500; ++i) c.points.emplace_back(0.01f * i, 0.0f, 0.0f);
+    adit::io::writePointCloud(f.dir.file("elsewhere/cloud.pcd"), c);
+    QVERIFY(w.openPath(q(f.dir.file("elsewhere/cloud.pcd"))));
+    QVERIFY(w.waitForJobs(60000));
+    const QString slam3d = q(f.slam + "/optimised.tum");
+    QVERIFY(!w.cloudView()->layerList()->layerWarning(slam3d).isEmpty());
+    QVERIFY(!w.cloudView()->isLayerVisible(slam3d));
+    QVERIFY(w.cloudView()->layerList()->layerWarning(q(f.dir.file("elsewhere/cloud.pcd"))).isEmpty());
+    // Then the SLAM run's own map: unrelated to the cloud from elsewhere, it is now what the
+    // view shows; its trajectory is back with it, the other cloud apart.
+    adit::io::writePointCloud(f.slam + "/map.pcd", c);
+    QVERIFY(w.openPath(q(f.slam + "/map.pcd")));
+    QVERIFY(w.waitForJobs(60000));
+    QVERIFY(w.cloudView()->layerList()->layerWarning(slam3d).isEmpty());
+    QVERIFY(w.cloudView()->isLayerVisible(slam3d));  // shown again, now that it is aligned
+    QVERIFY(!w.cloudView()->layerList()->layerWarning(q(f.dir.file("elsewhere/cloud.pcd"))).isEmpty());
+    QVERIFY(!w.cloudView()->isLayerVisible(q(f.dir.file("elsewhere/cloud.pcd"))));
     QVERIFY(w.closeProject());
     QVERIFY(w.gridView()->layers().isEmpty());
     QVERIFY(w.cloudView()->layerIds().isEmpty());

@@ -66,7 +66,7 @@ adit_qtest(ReplayPage GL SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/replay_page_
   FUNCTIONS scrubbingShowsTheStateRecordedAtThatTime playingAdvancesTheTimeAtTheChosenSpeed
             theEventsAreMarkedOnTheTimelineAtTheirTimes aRunOfAnotherStepSaysItHasNoReplay
             thePoseToolOnTheReplayMapFillsANewLocalizeFormOnTheSameMap)
-adit_qtest(ViewFrames GL SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/view_frames_test.cpp DEPS adit_studio adit_io_files
+adit_qtest(ViewFrames GL SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/view_frames_test.cpp DEPS adit_studio adit_io_files adit_io_pcl
   FUNCTIONS aTrajectoryInALinkedFrameIsDrawnAligned withoutALinkALayerIsDrawnApartWithAWarning
             aMapFromElsewhereSeparatesTheProjectsTrajectoriesAndCloseLeavesNothing)
 adit_qtest(GridMapView SOURCES grid_map_view_test.cpp DEPS adit_widgets

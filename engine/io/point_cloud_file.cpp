@@ -1,16 +1,22 @@
 #include "engine/io/point_cloud_file.hpp"
 
+#include <fmt/format.h>
+
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <ostream>
+#include <sstream>
+#include <vector>
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
@@ -118,6 +124,62 @@ int writePcd(CloudEncoding enc, const std::string& tmp, const pcl::PCLPointCloud
   return w.writeBinaryCompressed(tmp, blob, origin, orientation);
 }
 
+// What a PCD header announces, checked before PCL reads it (PCL's own header reader already
+// allocates the whole cloud): the data of a binary file must be in the file, an ASCII file
+// needs at least two bytes a point, and the cloud (PCL's buffer and ours) must fit in this
+// machine's memory. A header this cannot read is left to PCL to reject.
+void checkAnnouncedSize(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::uint64_t points = 0, width = 0, height = 1, step = 0, dataStart = 0;
+  std::vector<std::uint64_t> sizes, counts;
+  std::string line, data;
+  while (data.empty() && std::getline(in, line) && dataStart < (1u << 16)) {
+    dataStart += line.size() + 1;
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    std::uint64_t v = 0;
+    if (key == "SIZE" || key == "COUNT")
+      for (auto& list = key == "SIZE" ? sizes : counts; words >> v;) list.push_back(v);
+    else if (key == "WIDTH")
+      words >> width;
+    else if (key == "HEIGHT")
+      words >> height;
+    else if (key == "POINTS")
+      words >> points;
+    else if (key == "DATA")
+      words >> data;
+  }
+  if (data.empty() || sizes.empty()) return;
+  for (std::size_t i = 0; i < sizes.size(); ++i) step += sizes[i] * (i < counts.size() ? counts[i] : 1);
+  const std::uint64_t n = std::max(points, width * height);
+  if (step == 0 || n > (std::uint64_t(1) << 40)) {
+    if (n > (std::uint64_t(1) << 40))
+      throw core::Error(path, "header", fmt::format("announces {} points, more than any cloud Adit reads", n));
+    return;
+  }
+  std::error_code ec;
+  const std::uint64_t fileBytes = std::filesystem::file_size(path, ec);
+  const std::uint64_t bytes = n * step;
+  const auto gib = [](std::uint64_t b) { return static_cast<double>(b) / (1024.0 * 1024 * 1024); };
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  const std::uint64_t memory = pages > 0 && page > 0 ? static_cast<std::uint64_t>(pages) * page : 0;
+  const std::uint64_t need = bytes + n * 4 * sizeof(float);  // PCL's buffer + our points and intensity
+  if (memory && need > memory)
+    throw core::Error(path, "header",
+                      fmt::format("announces {} points ({:.1f} GiB to read), more than this machine's {:.1f} GiB of "
+                                  "memory",
+                                  n, gib(need), gib(memory)));
+  if (data == "binary" && dataStart + bytes > fileBytes)
+    throw core::Error(path, "header",
+                      fmt::format("announces {} points ({} bytes of binary data) but the file holds {} bytes after "
+                                  "its header (cut off?)",
+                                  n, bytes, fileBytes > dataStart ? fileBytes - dataStart : 0));
+  if (data == "ascii" && n > fileBytes / 2)
+    throw core::Error(path, "header",
+                      fmt::format("announces {} points, more than an ASCII file of {} bytes can hold", n, fileBytes));
+}
+
 }  // namespace
 
 core::PointCloud readPointCloud(const std::string& path, std::size_t* droppedNonFinite) {
@@ -132,6 +194,7 @@ core::PointCloud readPointCloud(const std::string& path, std::size_t* droppedNon
     if (kind == Kind::Pcd) {
       // PCL 1.13's PCDReader::read dereferences the first field unchecked: a file whose
       // header has no FIELDS (any non-PCD file) crashes it, so look at the header first.
+      checkAnnouncedSize(path);
       pcl::PCDReader reader;
       Eigen::Vector4f origin;
       Eigen::Quaternionf orientation;

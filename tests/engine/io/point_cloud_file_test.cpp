@@ -118,7 +118,9 @@ TEST(PointCloudFile, BadInputIsRejectedNamingTheFile) {
             "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\nHEIGHT 1\nPOINTS 3\nDATA "
             "binary\nabcdefgh");
   EXPECT_EQ(errorOf([&] { io::readPointCloud(dir.file("short.pcd")); }),
-            dir.file("short.pcd") + ": PCL cannot parse it as PCD (error -1)");
+            dir.file("short.pcd") +
+                ": header: announces 3 points (36 bytes of binary data) but the file holds 8 bytes after its header "
+                "(cut off?)");
   writeText(dir.file("garbage.ply"), "ply\nformat ascii 1.0\nelement vertex 2\nend_header\n1 2\n");
   EXPECT_EQ(errorOf([&] { io::readPointCloud(dir.file("garbage.ply")); }),
             dir.file("garbage.ply") + ": PCL cannot parse it as PLY (error -1)");
@@ -129,6 +131,23 @@ TEST(PointCloudFile, BadInputIsRejectedNamingTheFile) {
             "1 2 3\n");
   EXPECT_EQ(errorOf([&] { io::readPointCloud(dir.file("abc.pcd")); }),
             dir.file("abc.pcd") + ": the cloud has no x / y / z fields");
+}
+
+// A header announcing more than the file or the machine can hold is refused, with the size,
+// before anything is allocated.
+TEST(PointCloudFile, AnnouncedSizesBeyondTheFileOrTheMemoryAreRefusedBeforeReading) {
+  TempDir dir;
+  const std::string head = "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n";
+  writeText(dir.file("huge.pcd"),
+            head + "WIDTH 2000000000\nHEIGHT 10\nPOINTS 20000000000\nDATA binary_compressed\nxxxx");
+  const std::string e = errorOf([&] { io::readPointCloud(dir.file("huge.pcd")); });
+  EXPECT_NE(e.find("huge.pcd: header: announces 20000000000 points (521.5 GiB to read)"), std::string::npos) << e;
+  EXPECT_NE(e.find("GiB of memory"), std::string::npos) << e;
+  writeText(dir.file("ascii.pcd"), head + "WIDTH 1000000\nHEIGHT 1\nPOINTS 1000000\nDATA ascii\n1 2 3\n");
+  EXPECT_NE(errorOf([&] {
+              io::readPointCloud(dir.file("ascii.pcd"));
+            }).find("announces 1000000 points, more than an ASCII file of"),
+            std::string::npos);
 }
 
 TEST(PointCloudFile, FailedWritesLeaveTheExistingFileAsItWas) {

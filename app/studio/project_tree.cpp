@@ -1,4 +1,7 @@
 #include "app/studio/project_tree.hpp"
+#include "engine/review/review.hpp"
+
+#include <algorithm>
 
 #include <QApplication>
 #include <QClipboard>
@@ -132,6 +135,11 @@ void ProjectTree::refresh() {
       if (!v->run.empty()) text += tr(" (run %1)").arg(q(v->run));
       if (!v->parent.empty()) text += tr(" of %1").arg(q(v->parent));
       if (&*v == &m.current()) text += tr(" — current");
+      // Where its human check stands, and whether it went to the vehicles.
+      if (const auto* review = project_->reviewOf(m.id, v->id)) text += tr(" — review %1").arg(q(review->state()));
+      const auto exported = std::count_if(project_->bundles().begin(), project_->bundles().end(),
+                                          [&](const auto& b) { return b.map_id == m.id && b.version == v->id; });
+      if (exported > 0) text += tr(" — exported");
       item->setText(0, text);
     }
   }

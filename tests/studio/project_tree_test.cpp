@@ -5,7 +5,10 @@
 #include <QtTest>
 #include <filesystem>
 
+#include "engine/pipeline/pipeline_run.hpp"
+#include "engine/pipeline/recipe.hpp"
 #include "engine/project/project.hpp"
+#include "tests/engine/pipeline/room_recipe.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using adit::project::Project;
@@ -111,6 +114,24 @@ class ProjectTreeTest : public QObject {
     QCOMPARE(open.count(), 1);
     QCOMPARE(open[0][0].toString(), QString::fromStdString(p.folder()) + "/report/index.html");
     QCOMPARE(open[0][1].toString(), QString("report"));
+  }
+
+  void aMapVersionSaysWhereItsReviewStandsAndWhetherItWasExported() {
+    adit::test::TempDir dir;
+    Project p = Project::create(dir.file("room.adit"), "room");
+    const auto run = adit::pipeline::runPipeline(p, adit::pipeline::loadRecipe(adit::test::writeRoomRecipe(dir)), {});
+    QVERIFY(run.ok());
+    ProjectTree tree;
+    tree.setProject(&p);
+    QStringList versions;
+    for (int i = 0; i < tree.section("maps")->childCount(); ++i) versions << childTexts(tree.section("maps")->child(i));
+    // The edited version was reviewed, signed and bundled (the recipe's last tasks).
+    const QString edited = versions.filter(" edit ").value(0);
+    QVERIFY2(edited.contains("— review signed") && edited.contains("— exported"), qPrintable(versions.join(" | ")));
+    // The imported room it was edited from: neither reviewed nor exported.
+    const QString imported = versions.filter(" import").value(0);
+    QVERIFY2(!imported.isEmpty() && !imported.contains("review") && !imported.contains("exported"),
+             qPrintable(versions.join(" | ")));
   }
 
   void refreshingAfterAChangeShowsIt() {

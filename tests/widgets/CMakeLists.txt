@@ -46,9 +46,12 @@ adit_qtest(JobPanel SOURCES job_panel_test.cpp DEPS adit_widgets
   FUNCTIONS theRowFollowsTheJobsProgress theCancelButtonStopsTheWorkAtItsNextCheck aFailedJobShowsTheEnginesMessage
             anUnexpectedExceptionIsAnInternalErrorNotACrash etaComesFromTheStageRate clearFinishedRemovesOnlyFinishedJobs
             destroyingARunningJobCancelsAndWaitsForIt durationsPrintAsMinutesAndSeconds)
-adit_qtest(ProjectTree SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/project_tree_test.cpp DEPS adit_studio
+adit_qtest(ProjectTree SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/project_tree_test.cpp
+                                ${PROJECT_SOURCE_DIR}/tests/engine/pipeline/room_recipe.cpp
+  DEPS adit_studio adit_pipeline adit_io_files
   FUNCTIONS showsTheLogsRunsAndMapsOfAProjectFolder aMissingLogIsMarked activatingAnItemAsksToOpenItsFile
-            aPipelineReportIsListedAndOpensAsAReport refreshingAfterAChangeShowsIt)
+            aPipelineReportIsListedAndOpensAsAReport aMapVersionSaysWhereItsReviewStandsAndWhetherItWasExported
+            refreshingAfterAChangeShowsIt)
 adit_qtest(RunPlots SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/run_plots_test.cpp
                             ${PROJECT_SOURCE_DIR}/tests/studio/project_runs.cpp
   DEPS adit_studio adit_test_sample_logs

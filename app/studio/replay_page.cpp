@@ -49,13 +49,50 @@ QPen cosmetic(const QColor& c, double w) {
   return p;
 }
 
-core::Trajectory pathOf(const std::vector<report::ReplayRow>& rows, core::Stamp start) {
+// The estimate's path (stamps are the times since the first scan: only its shape is drawn).
+core::Trajectory pathOf(const std::vector<report::ReplayRow>& rows) {
   std::vector<core::StampedPose> poses;
   for (const auto& r : rows) {
-    const core::Stamp s = start + core::Duration::fromSeconds(r.t);
+    const core::Stamp s = core::Stamp::fromSeconds(r.t);
     if (poses.empty() || s > poses.back().stamp) poses.push_back({s, core::toPose3(r.pose)});
   }
   return core::Trajectory(std::move(poses));
+}
+
+// The status line of a run at a time.
+QString statusOf(const report::LocalizationReplay& replay, const report::LocalizationReplay::At& a,
+                 const QString& runName) {
+  if (!a.row) return QObject::tr("%1: before the first scan").arg(runName);
+  const report::ReplayRow& r = *a.row;
+  QString s = QObject::tr("%1 at %2 s: <b>%3</b> — x %4 m, y %5 m, heading %6°, std %7 m / %8°")
+                  .arg(runName)
+                  .arg(r.t, 0, 'f', 2)
+                  .arg(q(r.state))
+                  .arg(r.pose.x, 0, 'f', 2)
+                  .arg(r.pose.y, 0, 'f', 2)
+                  .arg(r.pose.yaw / core::kRadPerDeg, 0, 'f', 1)
+                  .arg(std::sqrt(std::max(0.0, r.cov_xy.trace())), 0, 'f', 3)
+                  .arg(r.std_yaw_deg, 0, 'f', 2);
+  if (a.frame)
+    s += QObject::tr("; %1 of %2 particles and %3 scan points of %4 s")
+             .arg(a.frame->particles.size())
+             .arg(r.particles)
+             .arg(a.frame->scan.size())
+             .arg(replay.frameTime(*a.frame), 0, 'f', 2);
+  if (a.truth) {
+    const double d = std::hypot(a.truth->x - r.pose.x, a.truth->y - r.pose.y);
+    const double dyaw = std::remainder(r.pose.yaw - a.truth->yaw, 2 * core::kPi) / core::kRadPerDeg;
+    s += QObject::tr("; error against the truth %1 m, %2°").arg(d, 0, 'f', 3).arg(dyaw, 0, 'f', 2);
+  }
+  if (!a.events.empty()) {
+    // The latest instant with events, all of them (a delocalization and its recovery can share it).
+    const double last = a.events.back()->t;
+    QStringList what;
+    for (const auto* e : a.events)
+      if (e->t == last) what << QObject::tr("<b>%1</b> %2").arg(q(e->kind), q(e->reason).toHtmlEscaped());
+    s += QObject::tr("<br>events at %1 s: %2").arg(last, 0, 'f', 2).arg(what.join("; "));
+  }
+  return s;
 }
 
 }  // namespace
@@ -191,8 +228,7 @@ bool ReplayPage::load(const QString& folder, const std::string& map, const std::
   replay_ = std::move(r);
   run_name_ = name;
   map_->setMap(grid, QFileInfo(q(replay_->mapPath())).fileName());
-  const core::Stamp start = core::Stamp::fromSeconds(0);
-  map_->addTrajectory(pathOf(replay_->rows(), start), tr("estimate (%1)").arg(name), kEstimate);
+  map_->addTrajectory(pathOf(replay_->rows()), tr("estimate (%1)").arg(name), kEstimate);
   if (!replay_->truth().empty()) map_->addTrajectory(replay_->truth(), tr("ground truth"), kTruth);
   timeline_->setDuration(replay_->duration());
   std::vector<widgets::TimelineBar::Mark> marks;
@@ -276,11 +312,11 @@ void ReplayPage::redraw() {
   std::vector<double> headings;
   if (a.frame && showParticles_->isChecked())
     for (const auto& q : a.frame->particles) pts.emplace_back(q.x(), q.y()), headings.push_back(q.z());
-  if (a.frame && showScan_->isChecked()) {
-    const core::Pose2& f = a.frame->pose;
-    const double c = std::cos(f.yaw), s = std::sin(f.yaw);
-    for (const auto& b : a.frame->scan) scan.emplace_back(f.x + c * b.x() - s * b.y(), f.y + s * b.x() + c * b.y());
-  }
+  if (a.frame && showScan_->isChecked())
+    for (const auto& b : a.frame->scan) {
+      const Eigen::Vector2d w = a.frame->pose * b.cast<double>();
+      scan.emplace_back(w.x(), w.y());
+    }
   particles_->setPoints(std::move(pts), std::move(headings));
   scan_->setPoints(std::move(scan));
   truth_->setVisible(a.truth && showTruth_->isChecked());
@@ -289,44 +325,10 @@ void ReplayPage::redraw() {
     truth_->setRotation(a.truth->yaw / core::kRadPerDeg);
   }
   time_->setText(tr("%1 / %2 s").arg(t_, 0, 'f', 1).arg(duration(), 0, 'f', 1));
-  status_->setText(replay_ ? statusText() : status_->text());
+  if (replay_) status_->setText(statusOf(*replay_, a, run_name_));
 }
 
-QString ReplayPage::statusText() const {
-  if (!replay_) return {};
-  const report::LocalizationReplay::At a = replay_->at(t_);
-  if (!a.row) return tr("%1: before the first scan").arg(run_name_);
-  const report::ReplayRow& r = *a.row;
-  QString s = tr("%1 at %2 s: <b>%3</b> — x %4 m, y %5 m, heading %6°, std %7 m / %8°")
-                  .arg(run_name_)
-                  .arg(r.t, 0, 'f', 2)
-                  .arg(q(r.state))
-                  .arg(r.pose.x, 0, 'f', 2)
-                  .arg(r.pose.y, 0, 'f', 2)
-                  .arg(r.pose.yaw / core::kRadPerDeg, 0, 'f', 1)
-                  .arg(std::sqrt(std::max(0.0, r.cov_xy.trace())), 0, 'f', 3)
-                  .arg(r.std_yaw_deg, 0, 'f', 2);
-  if (a.frame)
-    s += tr("; %1 of %2 particles and %3 scan points of %4 s")
-             .arg(a.frame->particles.size())
-             .arg(r.particles)
-             .arg(a.frame->scan.size())
-             .arg(replay_->frameTime(*a.frame), 0, 'f', 2);
-  if (a.truth) {
-    const double d = std::hypot(a.truth->x - r.pose.x, a.truth->y - r.pose.y);
-    const double dyaw = std::remainder(r.pose.yaw - a.truth->yaw, 2 * core::kPi) / core::kRadPerDeg;
-    s += tr("; error against the truth %1 m, %2°").arg(d, 0, 'f', 3).arg(dyaw, 0, 'f', 2);
-  }
-  if (!a.events.empty()) {
-    // The latest instant with events, all of them (a delocalization and its recovery can share it).
-    const double last = a.events.back()->t;
-    QStringList what;
-    for (const auto* e : a.events)
-      if (e->t == last) what << tr("<b>%1</b> %2").arg(q(e->kind), q(e->reason).toHtmlEscaped());
-    s += tr("<br>events at %1 s: %2").arg(last, 0, 'f', 2).arg(what.join("; "));
-  }
-  return s;
-}
+QString ReplayPage::statusText() const { return replay_ ? statusOf(*replay_, replay_->at(t_), run_name_) : QString(); }
 
 QPointF ReplayPage::estimateShownAt() const { return estimate_->isVisible() ? estimate_->pos() : QPointF(NAN, NAN); }
 std::size_t ReplayPage::particlesShown() const { return particles_->count(); }

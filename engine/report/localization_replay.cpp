@@ -39,25 +39,30 @@ LocalizationReplay LocalizationReplay::load(const std::string& folder, const std
                                             const std::string& truth) {
   LocalizationReplay r;
   const std::string csv = folder + "/covariance.csv";
-  const auto c =
-      readCsvColumns(csv, {"time", "x", "y", "yaw_deg", "std_x", "std_y", "std_yaw_deg", "cov_xy", "particles"});
-  const auto states = readCsvTextColumn(csv, "state");
-  if (c[0].empty()) throw core::Error(csv, "", "has no rows: the run localized no scan");
-  r.first_ = core::Stamp::fromSeconds(c[0].front());
-  const double t0 = c[0].front();
-  for (std::size_t i = 0; i < c[0].size(); ++i) {
-    ReplayRow row;
-    row.t = c[0][i] - t0;
-    if (!std::isfinite(row.t) || (!r.rows_.empty() && row.t < r.rows_.back().t))
-      throw core::Error(csv, "line " + std::to_string(i + 2), "the time is missing or goes back");
-    row.pose = core::Pose2(c[1][i], c[2][i], c[3][i] * core::kRadPerDeg);
-    row.cov_xy << c[4][i] * c[4][i], c[7][i], c[7][i], c[5][i] * c[5][i];
-    row.std_yaw_deg = c[6][i];
-    row.particles = std::isfinite(c[8][i]) && c[8][i] > 0 ? static_cast<std::size_t>(c[8][i]) : 0;
-    row.state = i < states.size() ? states[i] : "";
-    r.rows_.push_back(row);
-  }
-  r.events_ = readLocalizationSeries(folder).events;
+  // One pass over the file: the numbers and the state of every scan.
+  std::size_t line = 1;
+  double t0 = NAN;
+  forEachCsvRow(csv, {"time", "x", "y", "yaw_deg", "std_x", "std_y", "std_yaw_deg", "cov_xy", "particles", "state"},
+                [&](const std::vector<std::string>& c) {
+                  ++line;
+                  const double time = csvNumber(c[0]);
+                  if (r.rows_.empty()) t0 = time;
+                  ReplayRow row;
+                  row.t = time - t0;
+                  if (!std::isfinite(row.t) || (!r.rows_.empty() && row.t < r.rows_.back().t))
+                    throw core::Error(csv, "line " + std::to_string(line), "the time is missing or goes back");
+                  row.pose = core::Pose2(csvNumber(c[1]), csvNumber(c[2]), csvNumber(c[3]) * core::kRadPerDeg);
+                  const double sx = csvNumber(c[4]), sy = csvNumber(c[5]), sxy = csvNumber(c[7]);
+                  row.cov_xy << sx * sx, sxy, sxy, sy * sy;
+                  row.std_yaw_deg = csvNumber(c[6]);
+                  const double n = csvNumber(c[8]);
+                  row.particles = std::isfinite(n) && n > 0 ? static_cast<std::size_t>(n) : 0;
+                  row.state = c[9];
+                  r.rows_.push_back(row);
+                });
+  if (r.rows_.empty()) throw core::Error(csv, "", "has no rows: the run localized no scan");
+  r.first_ = core::Stamp::fromSeconds(t0);
+  r.events_ = readLocalizationEvents(folder, t0);
 
   const std::string jsonPath = folder + "/localize.json";
   nlohmann::json inputs, frames;

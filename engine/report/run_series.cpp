@@ -29,40 +29,35 @@ std::size_t columnIndex(const std::vector<std::string>& header, const std::strin
 
 }  // namespace
 
-std::vector<std::vector<double>> readCsvColumns(const std::string& path, const std::vector<std::string>& names) {
+double csvNumber(const std::string& cell) {
+  char* end = nullptr;
+  const double v = std::strtod(cell.c_str(), &end);
+  return end == cell.c_str() ? NAN : v;
+}
+
+void forEachCsvRow(const std::string& path, const std::vector<std::string>& names,
+                   const std::function<void(const std::vector<std::string>&)>& row) {
   std::istringstream in(core::readFile(path));
   std::string line;
   std::getline(in, line);
   const std::vector<std::string> header = split(line);
   std::vector<std::size_t> index;
   for (const std::string& n : names) index.push_back(columnIndex(header, n, path));
-  std::vector<std::vector<double>> cols(names.size());
+  std::vector<std::string> named(names.size());
   while (std::getline(in, line)) {
     if (line.empty()) continue;
     const std::vector<std::string> cells = split(line);
-    for (std::size_t c = 0; c < index.size(); ++c) {
-      char* end = nullptr;
-      const char* s = index[c] < cells.size() ? cells[index[c]].c_str() : "";
-      const double v = std::strtod(s, &end);
-      cols[c].push_back(end == s ? NAN : v);
-    }
+    for (std::size_t c = 0; c < index.size(); ++c) named[c] = index[c] < cells.size() ? cells[index[c]] : "";
+    row(named);
   }
-  return cols;
 }
 
-std::vector<std::string> readCsvTextColumn(const std::string& path, const std::string& name) {
-  std::istringstream in(core::readFile(path));
-  std::string line;
-  std::getline(in, line);
-  const std::vector<std::string> header = split(line);
-  const std::size_t index = columnIndex(header, name, path);
-  std::vector<std::string> out;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    const std::vector<std::string> cells = split(line);
-    out.push_back(index < cells.size() ? cells[index] : "");
-  }
-  return out;
+std::vector<std::vector<double>> readCsvColumns(const std::string& path, const std::vector<std::string>& names) {
+  std::vector<std::vector<double>> cols(names.size());
+  forEachCsvRow(path, names, [&](const std::vector<std::string>& cells) {
+    for (std::size_t c = 0; c < cells.size(); ++c) cols[c].push_back(csvNumber(cells[c]));
+  });
+  return cols;
 }
 
 LocalizationSeries readLocalizationSeries(const std::string& folder) {
@@ -76,21 +71,27 @@ LocalizationSeries readLocalizationSeries(const std::string& folder) {
     s.heading_std_deg.push_back(c[3][i]);
     s.agreement.push_back(c[4][i]);
   }
+  s.events = readLocalizationEvents(folder, t0);
+  return s;
+}
+
+std::vector<LocalizationSeries::Event> readLocalizationEvents(const std::string& folder, double firstScan) {
+  std::vector<LocalizationSeries::Event> out;
   const std::string events = folder + "/events.json";
   std::error_code ec;
-  if (!std::filesystem::exists(events, ec)) return s;
+  if (!std::filesystem::exists(events, ec)) return out;
   try {
     const nlohmann::json j = nlohmann::json::parse(core::readFile(events));
     for (const nlohmann::json& e : j.at("events")) {
       // The stamp is kept as text (all its digits).
       const nlohmann::json& time = e.at("time");
       const double t = time.is_string() ? std::stod(time.get<std::string>()) : time.get<double>();
-      s.events.push_back({t - t0, e.at("kind").get<std::string>(), e.value("reason", std::string())});
+      out.push_back({t - firstScan, e.at("kind").get<std::string>(), e.value("reason", std::string())});
     }
   } catch (const std::exception& e) {
     throw core::Error(events, "events", std::string("could not be read: ") + e.what());
   }
-  return s;
+  return out;
 }
 
 }  // namespace adit::report

@@ -3,6 +3,7 @@
 // scans.csv) read back by name, and a localize run's uncertainty over time with its events,
 // as the report's figures and the studio's Plots tab both draw them.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -13,8 +14,12 @@ namespace adit::report {
 /// a column it lacks.
 std::vector<std::vector<double>> readCsvColumns(const std::string& path, const std::vector<std::string>& names);
 
-/// One text column of such a file, by name ("" for a missing cell).
-std::vector<std::string> readCsvTextColumn(const std::string& path, const std::string& name);
+/// One pass over such a file: `row` gets each data row's named cells, in the order of `names`
+/// ("" for a missing cell). Throws as readCsvColumns.
+void forEachCsvRow(const std::string& path, const std::vector<std::string>& names,
+                   const std::function<void(const std::vector<std::string>&)>& row);
+/// A cell as a number (NaN when it is not one).
+double csvNumber(const std::string& cell);
 
 /// A localize run's covariance.csv and events.json, with times since its first scan [s].
 struct LocalizationSeries {
@@ -28,5 +33,7 @@ struct LocalizationSeries {
 
 /// Throws core::Error naming the file that cannot be read.
 LocalizationSeries readLocalizationSeries(const std::string& folder);
+/// The events.json of a localize run, with times since `firstScan` [s] (empty without the file).
+std::vector<LocalizationSeries::Event> readLocalizationEvents(const std::string& folder, double firstScan);
 
 }  // namespace adit::report

@@ -673,13 +673,7 @@ bool CloudView::pickAt(const QPoint& viewPos, QVector3D& out) {
       double p[3];
       vtkDataSet* data = d_->picker->GetDataSet();
       const vtkIdType id = d_->picker->GetPointId();
-      data->GetPoint(id, p);
-      if (vtkMatrix4x4* m = d_->picker->GetActor() ? d_->picker->GetActor()->GetUserMatrix() : nullptr) {
-        const double in[4] = {p[0], p[1], p[2], 1};
-        double moved[4];
-        m->MultiplyPoint(in, moved);  // the point where the view draws it
-        p[0] = moved[0], p[1] = moved[1], p[2] = moved[2];
-      }
+      d_->picker->GetPickPosition(p);  // the picked point where the view draws it (its layer's transform applied)
       out = QVector3D(static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]));
       hit = true;
       // What the point is: its layer, and its intensity when the cloud has one.

@@ -1,7 +1,5 @@
 #include "widgets/grid_map_view.hpp"
 
-#include <QTransform>
-
 #include <QGraphicsPixmapItem>
 #include <QGraphicsScene>
 #include <QGraphicsSimpleTextItem>
@@ -11,6 +9,7 @@
 #include <QScrollBar>
 #include <QSplitter>
 #include <QToolButton>
+#include <QTransform>
 #include <QVBoxLayout>
 #include <QWheelEvent>
 #include <cmath>

@@ -39,6 +39,7 @@ void MainWindow::refreshFrames() {
   }
   cloudFrames_->setBook(frames_.get());
   gridFrames_->setBook(frames_.get());
+  if (!cloud_->isEmpty()) cloud_->render();
 }
 
 void MainWindow::sayPlacement(const QString& view, const QString& id, const QString& name, const QString& how,
@@ -66,8 +67,8 @@ void MainWindow::placeCloudLayer(const QString& id, const std::string& frame, bo
     cloud_->layerList()->setLayerWarning(id, p.view_T_layer ? QString() : p.warning);
     showPlaced("3d:" + id, p.hide, [this, id](bool on) { cloud_->setLayerVisible(id, on); });
     sayPlacement(tr("3D view"), id, cloud_->layerList()->layerName(id), p.warning, p.hide);
-    cloud_->render();
   });
+  cloud_->render();  // once, after every layer the addition moved
 }
 
 void MainWindow::placeGridLayer(const QString& id, const std::string& frame, bool anchor) {

@@ -151,13 +151,18 @@ void checkAnnouncedSize(const std::string& path) {
       words >> data;
   }
   if (data.empty() || sizes.empty()) return;
-  for (std::size_t i = 0; i < sizes.size(); ++i) step += sizes[i] * (i < counts.size() ? counts[i] : 1);
-  const std::uint64_t n = std::max(points, width * height);
-  if (step == 0 || n > (std::uint64_t(1) << 40)) {
-    if (n > (std::uint64_t(1) << 40))
-      throw core::Error(path, "header", fmt::format("announces {} points, more than any cloud Adit reads", n));
-    return;
+  for (std::size_t i = 0; i < sizes.size(); ++i) {
+    const std::uint64_t count = i < counts.size() ? counts[i] : 1;
+    if (sizes[i] > 64 || count > (1u << 20)) return;  // not a header this can read: PCL rejects it
+    step += sizes[i] * count;
   }
+  constexpr std::uint64_t kMaxPoints = std::uint64_t(1) << 40;  // also keeps the products below from overflowing
+  if (points > kMaxPoints || static_cast<long double>(width) * height > kMaxPoints)
+    throw core::Error(
+        path, "header",
+        fmt::format("announces {} points ({} x {}), more than any cloud Adit reads", points, width, height));
+  const std::uint64_t n = std::max(points, width * height);
+  if (step == 0) return;
   std::error_code ec;
   const std::uint64_t fileBytes = std::filesystem::file_size(path, ec);
   const std::uint64_t bytes = n * step;

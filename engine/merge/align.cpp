@@ -42,7 +42,7 @@ cv::Mat wallMask(const core::GridMap& m, const CellClassifier& cls, int depth) {
 
 // Walls as 0/1 floats, without specks smaller than minComponent cells (dust, people: nothing
 // to align on, and each would be a blob of signal after the blur).
-cv::Mat wallImage(const core::GridMap& m, const cv::Mat& walls, int minComponent) {
+cv::Mat wallImage(const cv::Mat& walls, int minComponent) {
   cv::Mat occ = walls.clone();
   if (minComponent > 1) {
     cv::Mat labels, stats, centroids;
@@ -50,10 +50,10 @@ cv::Mat wallImage(const core::GridMap& m, const cv::Mat& walls, int minComponent
     std::vector<std::uint8_t> keep(static_cast<std::size_t>(n), 1);
     keep[0] = 0;
     for (int l = 1; l < n; ++l) keep[static_cast<std::size_t>(l)] = stats.at<int>(l, cv::CC_STAT_AREA) >= minComponent;
-    for (int y = 0; y < m.height; ++y) {
+    for (int y = 0; y < occ.rows; ++y) {
       const int* lr = labels.ptr<int>(y);
       auto* row = occ.ptr<std::uint8_t>(y);
-      for (int x = 0; x < m.width; ++x) row[x] = keep[static_cast<std::size_t>(lr[x])];
+      for (int x = 0; x < occ.cols; ++x) row[x] = keep[static_cast<std::size_t>(lr[x])];
     }
   }
   cv::Mat img;
@@ -194,11 +194,11 @@ Alignment alignMaps(const core::GridMap& a, const core::GridMap& b, const core::
   const int depth = std::max(1, static_cast<int>(std::lround(p.wall_depth / rf)));
   const core::GridMap aw = resample(a, core::Pose2(), win, cls);
   const cv::Mat wallsA = wallMask(aw, cls, depth);
-  im.wallsA = wallImage(aw, wallsA, p.min_wall_component);
+  im.wallsA = wallImage(wallsA, p.min_wall_component);
   im.knownA = knownImage(aw, cls, wallsA);
   const core::GridMap bw = resample(b, initial, win, cls);
   const cv::Mat wallsB = wallMask(bw, cls, depth);
-  im.wallsB = wallImage(bw, wallsB, p.min_wall_component);
+  im.wallsB = wallImage(wallsB, p.min_wall_component);
   im.knownB = knownImage(bw, cls, wallsB);
 
   double yaw = 0, tx = 0, ty = 0;  // metric window warp, identity = the guess

@@ -34,9 +34,8 @@ std::string normal(const std::string& p) {
   return (ec ? fs::path(p) : a).lexically_normal().string();
 }
 
-/// True when `path` is `folder` or inside it.
-bool inside(const std::string& path, const std::string& folder) {
-  const std::string f = normal(folder), p = normal(path);
+/// True when the normalised `path` is the normalised `folder` or inside it.
+bool inside(const std::string& p, const std::string& f) {
   return p == f || (p.size() > f.size() && p.compare(0, f.size(), f) == 0 && p[f.size()] == '/');
 }
 
@@ -52,6 +51,9 @@ std::optional<nlohmann::json> readJson(const std::string& path) {
 
 FrameBook::FrameBook(const Project* project) : project_(project) {
   if (!project_) return;
+  // The run folders, normalised once (each file's frame is looked up among them).
+  for (const RunRecord& r : project_->runs())
+    if (!r.output.empty()) run_folders_.push_back({normal(project_->outputFolder(r)), r.id});
   for (const RunRecord& r : project_->runs()) {
     if (r.status != RunStatus::Succeeded) continue;
     const std::string out = project_->outputFolder(r);
@@ -88,9 +90,11 @@ FrameBook::FrameBook(const Project* project) : project_(project) {
 std::string FrameBook::frameOf(const std::string& path) const { return frameOfPath(path, 0); }
 
 std::string FrameBook::frameOfPath(const std::string& path, int depth) const {
-  if (project_ && depth < kMaxDepth)
-    for (const RunRecord& r : project_->runs())
-      if (!r.output.empty() && inside(path, project_->outputFolder(r))) return frameOfRunOutput(r.id, depth + 1);
+  if (project_ && depth < kMaxDepth) {
+    const std::string p = normal(path);
+    for (const auto& [folder, run] : run_folders_)
+      if (inside(p, folder)) return frameOfRunOutput(run, depth + 1);
+  }
   std::error_code ec;
   const fs::path p = fs::absolute(path);
   const fs::path dir = fs::is_directory(p, ec) ? p : p.parent_path();
@@ -122,11 +126,11 @@ std::optional<core::Pose3> FrameBook::transform(const std::string& a, const std:
   }
   // Breadth first over the links, each usable both ways.
   std::map<std::string, std::pair<core::Pose3, std::string>> reached{{a, {core::Pose3::Identity(), ""}}};
-  std::queue<std::string> todo;
-  todo.push(a);
-  while (!todo.empty()) {
-    const std::string f = todo.front();
-    todo.pop();
+  std::queue<std::string> frontier;
+  frontier.push(a);
+  while (!frontier.empty()) {
+    const std::string f = frontier.front();
+    frontier.pop();
     const auto [f_T_a, via] = reached.at(f);
     for (const FrameLink& l : links_) {
       const bool forward = l.from == f, backward = l.to == f;
@@ -139,7 +143,7 @@ std::optional<core::Pose3> FrameBook::transform(const std::string& a, const std:
         if (how) *how = reached[g].second;
         return reached[g].first;
       }
-      todo.push(g);
+      frontier.push(g);
     }
   }
   return std::nullopt;

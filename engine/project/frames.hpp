@@ -15,6 +15,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/core/pose.hpp"
@@ -49,6 +50,7 @@ class FrameBook {
   std::string frameOfRunOutput(const std::string& runId, int depth) const;
   std::string frameOfPath(const std::string& path, int depth) const;
   const Project* project_;
+  std::vector<std::pair<std::string, std::string>> run_folders_;  ///< normalised output folder, run id
   std::vector<FrameLink> links_;
 };
 

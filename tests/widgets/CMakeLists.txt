@@ -87,7 +87,8 @@ adit_qtest(CloudLod SOURCES cloud_lod_test.cpp DEPS adit_widgets
 adit_qtest(CloudView GL SOURCES cloud_view_test.cpp DEPS adit_widgets
   FUNCTIONS aKnownCloudRendersLikeTheBaseline theTopPresetLooksStraightDownOrthographically
             theOverviewIsDrawnWhileTheCameraMovesAndTheFullCloudPartByPartWhenStill
-            aClickInThePickToolReportsTheCloudPointUnderTheCursor aMouseClickWithThePickAndMeasureToolsMarksAndReportsThePoints
+            aClickInThePickToolReportsTheCloudPointUnderTheCursor aPickOnAMovedLayerReportsThePointWhereItIsDrawn
+            aMouseClickWithThePickAndMeasureToolsMarksAndReportsThePoints
             measuringTwoPointsGivesTheirDistance
             layersCanBeHiddenAndTheColourModeChanged)
 # End to end: one program (its last test uses the first test's run); it simulates, so it

@@ -140,6 +140,29 @@ class CloudViewTest : public QObject {
     QVERIFY(!s.view.pickAt(QPoint(2, 2), p));  // the sky
   }
 
+  void aPickOnAMovedLayerReportsThePointWhereItIsDrawn() {
+    Shown s;
+    // The ramp moved 100 m along x (as a layer in another, linked frame is): the post's top
+    // is drawn, and reported, at (115, 5).
+    adit::core::Pose3 moved = adit::core::Pose3::Identity();
+    moved.translation() = Eigen::Vector3d(100, 0, 0);
+    s.view.setLayerTransform("ramp", moved);
+    s.view.setLayerVisible("gt", false);  // the camera frames the moved cloud alone
+    s.view.setLayerVisible("markers", false);
+    s.view.setCamera(CloudView::Camera::Top);
+    vtkRenderer* r = s.view.renderer();
+    r->SetWorldPoint(115.0, 5.0, 4.99, 1.0);
+    r->WorldToDisplay();
+    double d[3];
+    r->GetDisplayPoint(d);
+    const double dpr = s.view.vtkWidget()->devicePixelRatioF();
+    const int h = s.view.renderWindow()->GetSize()[1];
+    QVector3D p;
+    QVERIFY(s.view.pickAt(QPoint(static_cast<int>(d[0] / dpr), static_cast<int>((h - 1 - d[1]) / dpr)), p));
+    QVERIFY2(std::abs(p.x() - 115.0f) < 0.15f && std::abs(p.y() - 5.0f) < 0.15f,
+             qPrintable(QString("%1 %2 %3").arg(p.x()).arg(p.y()).arg(p.z())));
+  }
+
   void aMouseClickWithThePickAndMeasureToolsMarksAndReportsThePoints() {
     Shown s;
     s.view.setCamera(CloudView::Camera::Top);

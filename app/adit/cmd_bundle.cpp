@@ -28,7 +28,9 @@ void addBundleCommand(CLI::App& app, Streams io) {
   ex->add_option("--map", e->map, "The map id");
   ex->add_option("--out", e->out, "The bundle file (.aditbundle)")->required();
   ex->add_option("--key", e->key, "Signing key: a name in the keys folder or a .key file (default: default)");
-  ex->add_flag("--force", e->options.force, "Export without a signed review (the manifest records it)");
+  auto* force = ex->add_flag("--force", e->options.force, "Export without a signed review (the manifest records it)");
+  ex->add_option("--force-reason", e->options.force_reason, "With --force: why (recorded in the manifest and project)")
+      ->needs(force);
   ex->add_option("--amcl", e->options.amcl_params, "AMCL parameter file for the vehicle (default: the paper's Table 3)")
       ->check(CLI::ExistingFile);
   ex->add_option("--cloud", e->options.cloud, "Drone bundles: the global map (.pcd / .ply, or MAP@VERSION)");

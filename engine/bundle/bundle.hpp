@@ -41,8 +41,9 @@ struct BundleContents {
   std::string runs_json;    ///< the runs behind it with their parameters (JSON array), "" for none
   std::string review_json;  ///< the review (JSON object), "" when none
   bool review_signed = false;
-  bool forced = false;    ///< exported without a signed review, on purpose
-  bool demo_key = false;  ///< signed with a demo key made inside a project (the manifest says so)
+  bool forced = false;       ///< exported without a signed review, on purpose
+  std::string force_reason;  ///< why, as the engineer gave it ("" when not said)
+  bool demo_key = false;     ///< signed with a demo key made inside a project (the manifest says so)
   ZoneSet zones;
   std::string zone_set;  ///< its version in the project ("z0001"), "" when none
   std::string amcl_yaml, amcl_source;
@@ -61,6 +62,7 @@ struct BundleSummary {
   std::string file;
   std::string map_id, map_version, parent, created, tool, key_id;
   bool review_signed = false, forced = false;
+  std::string force_reason;
   bool demo_key = false;  ///< the manifest says it was signed with a demo key
   std::string signed_by;  ///< the reviewer, when signed
   std::vector<BundleFile> files;

@@ -79,6 +79,7 @@ BundleSummary exportBundle(const BundleContents& c, const KeyPair& key, const st
   j["review"] = c.review_json.empty() ? json() : json::parse(c.review_json);
   j["review_signed"] = c.review_signed;
   j["forced"] = c.forced;
+  if (c.forced) j["forced_reason"] = c.force_reason;
   // A demo key proves nothing about who exported the bundle: a vehicle's loader should refuse it.
   j["signing"] = {{"key_id", key.pub.id()}, {"key_name", key.pub.name}, {"demo_key", c.demo_key}};
   j["layers"] = {

@@ -99,6 +99,7 @@ BundleSummary summaryOf(const json& j, const std::string& file) {
   s.width = m.value("width", 0), s.height = m.value("height", 0), s.resolution = m.value("resolution", 0.0);
   s.created = j.value("created", ""), s.tool = j.value("tool", "");
   s.review_signed = j.value("review_signed", false), s.forced = j.value("forced", false);
+  if (j.contains("forced_reason") && j["forced_reason"].is_string()) s.force_reason = j["forced_reason"];
   if (j.contains("signing") && j["signing"].is_object()) s.demo_key = j["signing"].value("demo_key", false);
   if (j.contains("review") && j["review"].is_object() && j["review"].contains("signoff") &&
       j["review"]["signoff"].is_object())
@@ -142,11 +143,12 @@ std::string bundleSummaryText(const BundleSummary& s) {
   std::string out = fmt::format("bundle {}: map {}@{} (parent {}), {} x {} cells at {} m, {} files, {:.1f} kB\n",
                                 s.file, s.map_id, s.map_version, s.parent.empty() ? "none" : s.parent, s.width,
                                 s.height, s.resolution, s.files.size(), static_cast<double>(s.bytes) / 1e3);
-  out += fmt::format("created {} by {}; signed with key {}{}; review: {}\n", s.created, s.tool, s.key_id,
-                     s.demo_key ? " (a DEMO key made in the project: not for vehicles)" : "",
-                     s.review_signed ? "signed by " + s.signed_by
-                     : s.forced      ? "NOT signed (export forced)"
-                                     : "none");
+  out += fmt::format(
+      "created {} by {}; signed with key {}{}; review: {}\n", s.created, s.tool, s.key_id,
+      s.demo_key ? " (a DEMO key made in the project: not for vehicles)" : "",
+      s.review_signed ? "signed by " + s.signed_by
+      : s.forced ? "NOT signed (export forced" + (s.force_reason.empty() ? std::string() : ": " + s.force_reason) + ")"
+                 : "none");
   for (const BundleFile& f : s.files)
     out += fmt::format("  {:<20} {:>10} B  sha256 {}\n", f.name, f.size, f.sha256.substr(0, 16));
   return out;

@@ -113,10 +113,14 @@ ReviewPlan planReview(const Project& p, const std::string& mapId, const std::str
 const review::Review& reviewVersion(Project& p, const std::string& mapId, const std::string& version,
                                     core::Progress& progress, bool refresh) {
   if (const review::Review* r = p.reviewOf(mapId, version); r && !refresh) return *r;
-  const MapVersion v = versionOf(p, mapId, version);
   const ReviewPlan plan = planReview(p, mapId, version);
   const Step& step = stepNamed("review");
-  const RunRecord run = runStep(p, step, *step.makeParams(), plan.inputs, progress);
+  return adoptReviewRun(p, mapId, version, runStep(p, step, *step.makeParams(), plan.inputs, progress));
+}
+
+const review::Review& adoptReviewRun(Project& p, const std::string& mapId, const std::string& version,
+                                     const RunRecord& run) {
+  const MapVersion v = versionOf(p, mapId, version);
   runOrThrow(run);
   review::Review r = review::reviewFromJson(core::readFile(p.outputFolder(run) + "/findings.json"),
                                             p.outputFolder(run) + "/findings.json");
@@ -181,6 +185,7 @@ bundle::BundleSummary exportVersion(Project& p, const std::string& mapId, const 
     c.review_signed = r->signoff && r->signoff->map_sha256 == v.sha256;
   }
   c.forced = o.force && !c.review_signed;
+  if (c.forced) c.force_reason = o.force_reason;
   c.demo_key = o.demo_key;
   if (const ZoneSetRecord* z = p.zoneSets(mapId); z && !z->versions.empty()) {
     c.zones = bundle::readZoneSet(z->versions.back().json, p.file() + ": zones of " + mapId);
@@ -209,7 +214,7 @@ bundle::BundleSummary exportVersion(Project& p, const std::string& mapId, const 
   }
   bundle::BundleSummary s = bundle::exportBundle(c, key, outFile);
   p.addBundle({fs::absolute(outFile).lexically_normal().string(), core::sha256OfFile(outFile), mapId, version,
-               key.pub.id(), s.created, c.forced});
+               key.pub.id(), s.created, c.forced, c.force_reason});
   p.save();
   return s;
 }

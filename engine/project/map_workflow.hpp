@@ -32,6 +32,12 @@ ReviewPlan planReview(const Project& p, const std::string& mapId, const std::str
 const review::Review& reviewVersion(Project& p, const std::string& mapId, const std::string& version,
                                     core::Progress& progress, bool refresh = false);
 
+/// The review of a version from a finished run of the review step on it (planReview's inputs;
+/// the studio runs the step as a job, then calls this): stored in the project (replacing an
+/// unsigned one) and saved. Throws core::Error when the run failed or the review is signed.
+const review::Review& adoptReviewRun(Project& p, const std::string& mapId, const std::string& version,
+                                     const RunRecord& run);
+
 /// The edits of EDITS.json applied by a run of the edit step: the result is the map's next
 /// version (operation "edit", parent `version`); the findings the edits name are marked fixed
 /// in `version`'s review. Returns the new version's id. Saves the project.
@@ -40,6 +46,7 @@ std::string editVersion(Project& p, const std::string& mapId, const std::string&
 
 struct ExportOptions {
   bool force = false;        ///< without a signed review
+  std::string force_reason;  ///< why it was forced (recorded in the manifest and the project)
   bool demo_key = false;     ///< the key is a demo key made in the project (the manifest says so)
   std::string amcl_params;   ///< a parameter file; "" for Adit's defaults (the paper's Table 3)
   std::string cloud;         ///< a drone bundle: the global map (file or MAP@VERSION), "" for none

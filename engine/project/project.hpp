@@ -107,6 +107,7 @@ struct BundleRecord {
   std::string file;  ///< absolute (bundles leave the project)
   std::string sha256, map_id, version, key_id, created;
   bool forced = false;
+  std::string force_reason;  ///< when forced: why ("" when not said)
 };
 
 /// How a run ended, as the step runner reports it.

@@ -133,14 +133,12 @@ std::string ProjectJson::write(const Project& p) {
     j["zones"].push_back({{"map", z.map_id}, {"versions", versions}});
   }
   j["bundles"] = json::array();
-  for (const BundleRecord& b : p.bundles_)
-    j["bundles"].push_back({{"file", b.file},
-                            {"sha256", b.sha256},
-                            {"map", b.map_id},
-                            {"version", b.version},
-                            {"key_id", b.key_id},
-                            {"created", b.created},
-                            {"forced", b.forced}});
+  for (const BundleRecord& b : p.bundles_) {
+    json o = {{"file", b.file},     {"sha256", b.sha256},   {"map", b.map_id},   {"version", b.version},
+              {"key_id", b.key_id}, {"created", b.created}, {"forced", b.forced}};
+    if (b.forced) o["force_reason"] = b.force_reason;
+    j["bundles"].push_back(std::move(o));
+  }
   return j.dump(2) + "\n";
 }
 
@@ -254,6 +252,7 @@ int ProjectJson::read(Project& p, const std::string& text, const std::string& fi
       b.version = r.text(o, "version", path), b.key_id = r.text(o, "key_id", path),
       b.created = r.text(o, "created", path);
       b.forced = r.member(o, "forced", path, json::value_t::boolean).get<bool>();
+      if (o.contains("force_reason")) b.force_reason = r.text(o, "force_reason", path);
       p.bundles_.push_back(std::move(b));
     }
   }

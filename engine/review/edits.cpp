@@ -52,13 +52,21 @@ std::vector<MapEdit> readEdits(const std::string& text, const std::string& file)
       throw core::Error(file, where, "expected an object with an 'op'");
     MapEdit m;
     m.op = e["op"].get<std::string>();
-    if (m.op == "erase" || m.op == "fill_unknown") {
-      m.points = points(e.value("polygon", json()), file, where + ".polygon");
+    const bool area = m.op == "erase" || m.op == "fill_unknown";
+    if (area && e.contains("polygon")) {
+      if (e.contains("polyline")) throw core::Error(file, where, "give a polygon or a brushed polyline, not both");
+      m.points = points(e["polygon"], file, where + ".polygon");
       if (m.points.size() < 3) throw core::Error(file, where + ".polygon", "a polygon needs at least 3 points");
-    } else if (m.op == "wall") {
+    } else if (area || m.op == "wall") {
+      m.stroke = area;
       m.points = points(e.value("polyline", json()), file, where + ".polyline");
-      if (m.points.size() < 2) throw core::Error(file, where + ".polyline", "a wall needs at least 2 points");
-      m.width = e.value("width", 0.2);
+      const std::size_t least = area ? 1 : 2;
+      if (m.points.size() < least)
+        throw core::Error(
+            file, where + ".polyline",
+            area ? "expected a polygon, or a brushed polyline of at least 1 point" : "a wall needs at least 2 points");
+      const json& w = e.value("width", json(0.2));
+      m.width = w.is_number() ? w.get<double>() : -1;
       if (!(m.width > 0 && m.width < 10)) throw core::Error(file, where + ".width", "expected 0 < width < 10 m");
     } else {
       throw core::Error(file, where + ".op", "'" + m.op + "' is not an edit (erase, wall or fill_unknown)");
@@ -86,8 +94,9 @@ std::string editsJson(const std::vector<MapEdit>& edits) {
   for (const MapEdit& m : edits) {
     json pts = json::array();
     for (const Eigen::Vector2d& p : m.points) pts.push_back({p.x(), p.y()});
-    json e = {{"op", m.op}, {m.op == "wall" ? "polyline" : "polygon", pts}, {"fixes", m.fixes}, {"note", m.note}};
-    if (m.op == "wall") e["width"] = m.width;
+    const bool line = m.op == "wall" || m.stroke;
+    json e = {{"op", m.op}, {line ? "polyline" : "polygon", pts}, {"fixes", m.fixes}, {"note", m.note}};
+    if (line) e["width"] = m.width;
     if (m.op == "fill_unknown") e["value"] = m.value;
     a.push_back(e);
   }
@@ -101,9 +110,12 @@ core::GridMap applyEdits(const core::GridMap& map, const std::vector<MapEdit>& e
   for (const MapEdit& e : edits) {
     cv::Mat mask = cv::Mat::zeros(map.height, map.width, CV_8U);
     const std::vector<cv::Point> pts = cellsOf(e.points, map);
-    if (e.op == "wall") {
+    if (e.op == "wall" || e.stroke) {
       const int thickness = std::max(1, static_cast<int>(std::lround(e.width / map.resolution)));
-      cv::polylines(mask, std::vector<std::vector<cv::Point>>{pts}, false, 255, thickness, cv::LINE_8);
+      if (pts.size() == 1)  // a brush dab
+        cv::circle(mask, pts[0], std::max(0, thickness / 2), 255, cv::FILLED, cv::LINE_8);
+      else
+        cv::polylines(mask, std::vector<std::vector<cv::Point>>{pts}, false, 255, thickness, cv::LINE_8);
     } else {
       cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{pts}, 255);
     }

@@ -7,6 +7,8 @@
 // EDITS.json: { "edits": [ { "op": "erase", "polygon": [[x, y], ...], "fixes": ["F003"],
 //   "note": "..." }, { "op": "wall", "polyline": [[x, y], ...], "width": 0.2 },
 //   { "op": "fill_unknown", "polygon": [...], "value": "free" | "occupied" } ] }   [m]
+// An erase or a fill may instead be a brush stroke: "polyline" (one point or more) and "width"
+// (the brush's size) in place of "polygon", as the studio's brush tools record them.
 
 #include <string>
 #include <vector>
@@ -19,8 +21,9 @@ namespace adit::review {
 
 struct MapEdit {
   std::string op;                       ///< erase | wall | fill_unknown
-  std::vector<Eigen::Vector2d> points;  ///< [m] polygon (erase, fill_unknown) or polyline (wall)
-  double width = 0.2;                   ///< [m] a wall's thickness
+  std::vector<Eigen::Vector2d> points;  ///< [m] polygon (erase, fill_unknown) or polyline (wall, stroke)
+  bool stroke = false;                  ///< erase / fill_unknown: points are a brushed polyline
+  double width = 0.2;                   ///< [m] a wall's thickness, a stroke's brush size
   std::string value;                    ///< fill_unknown: free | occupied
   std::vector<std::string> fixes;       ///< the findings it fixes
   std::string note;

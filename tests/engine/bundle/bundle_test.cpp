@@ -104,9 +104,12 @@ TEST(Bundle, AnUnsignedReviewIsRefusedUnlessForcedAndTheManifestSaysSo) {
   EXPECT_NE(test::errorOf([&] { f.exported(); }).find("has no signed review"), std::string::npos);
   EXPECT_FALSE(fs::exists(f.dir.file("zone.aditbundle")));
   f.contents.forced = true;
+  f.contents.force_reason = "trial run on the test drift";
   const bundle::BundleSummary s = bundle::verifyBundle(f.exported(), f.key.pub);
   EXPECT_TRUE(s.forced);
-  EXPECT_NE(bundle::bundleSummaryText(s).find("NOT signed (export forced)"), std::string::npos);
+  EXPECT_EQ(s.force_reason, "trial run on the test drift");
+  EXPECT_NE(bundle::bundleSummaryText(s).find("NOT signed (export forced: trial run on the test drift)"),
+            std::string::npos);
 }
 
 TEST(Bundle, EveryKindOfDamageFailsVerifyWithItsOwnMessage) {

@@ -56,6 +56,34 @@ TEST(Edits, EraseWallAndFillChangeOnlyTheirCells) {
   EXPECT_EQ(g.at(10, 21), 100);
 }
 
+TEST(Edits, ABrushStrokeChangesTheCellsWithinHalfItsSizeOfTheStrokeAndSurvivesItsJson) {
+  const core::GridMap m = roadway();
+  // A 0.3 m eraser dragged along the lower wall from x = 3 to 4 m, and a dab of unknown-fill.
+  const auto edits = review::readEdits(R"({"edits": [
+      {"op": "erase", "polyline": [[3, 1.05], [4, 1.05]], "width": 0.3},
+      {"op": "fill_unknown", "polyline": [[6, 4.6]], "width": 0.4, "value": "occupied"}]})",
+                                       "b.json");
+  ASSERT_EQ(edits.size(), 2u);
+  EXPECT_TRUE(edits[0].stroke);
+  const core::GridMap e = review::applyEdits(m, edits);
+  EXPECT_EQ(e.at(70, 21), 0);     // on the stroke
+  EXPECT_EQ(e.at(58, 21), 0);     // its round start cap (2.9 m), within 0.15 m of the start
+  EXPECT_EQ(e.at(55, 21), 100);   // 0.25 m before the start: untouched
+  EXPECT_EQ(e.at(90, 21), 100);   // past its end
+  EXPECT_EQ(e.at(120, 92), 100);  // the dab (6 m, 4.6 m) filled unknown as rock
+  EXPECT_EQ(e.at(120, 97), -1);   // 0.25 m from it: still unknown
+  // Written back, the stroke reads as the same stroke.
+  const auto again = review::readEdits(review::editsJson(edits), "again.json");
+  ASSERT_EQ(again.size(), 2u);
+  EXPECT_TRUE(again[0].stroke);
+  EXPECT_DOUBLE_EQ(again[1].width, 0.4);
+  EXPECT_EQ(again[1].points.size(), 1u);
+  EXPECT_EQ(test::errorOf([] {
+              review::readEdits(R"({"edits": [{"op": "erase", "polyline": [[0, 0]], "width": "big"}]})", "e.json");
+            }),
+            "e.json: edits[0].width: expected 0 < width < 10 m");
+}
+
 TEST(Edits, ABadEditFileNamesTheEditAndWhatIsWrong) {
   EXPECT_EQ(test::errorOf([] { review::readEdits(R"({"edits": [{"op": "paint"}]})", "e.json"); }),
             "e.json: edits[0].op: 'paint' is not an edit (erase, wall or fill_unknown)");

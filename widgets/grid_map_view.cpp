@@ -230,6 +230,8 @@ void GridMapView::updateDetail() {
 void GridMapView::setOverlay(const core::GridMap& map, const QString& name, const QColor& colour) {
   delete overlay_;
   overlay_ = scene_->addPixmap(QPixmap::fromImage(overlayImage(map, colour)));
+  overlayMap_ = std::make_unique<core::GridMap>(map);
+  overlayPlacement_ = QTransform();
   overlay_->setTransform(imageToWorld(map));
   overlay_->setTransformationMode(Qt::FastTransformation);
   overlay_->setZValue(2);
@@ -240,6 +242,7 @@ void GridMapView::setOverlay(const core::GridMap& map, const QString& name, cons
 void GridMapView::clearOverlay() {
   delete overlay_;
   overlay_ = nullptr;
+  overlayMap_.reset();
   layerList_->removeLayer("overlay");
 }
 
@@ -386,6 +389,16 @@ void GridMapView::fitToWindow() {
   const double r = map_->resolution;
   view_->fitInView(QRectF(map_->origin.x, map_->origin.y, map_->width * r, map_->height * r), Qt::KeepAspectRatio);
   updateDetail();
+}
+
+void GridMapView::zoomToRect(const QRectF& world) {
+  view_->fitInView(world.normalized(), Qt::KeepAspectRatio);
+  updateDetail();
+}
+
+void GridMapView::setOverlayPlacement(const QTransform& view_T_overlay) {
+  overlayPlacement_ = view_T_overlay;
+  if (overlay_ && overlayMap_) overlay_->setTransform(imageToWorld(*overlayMap_) * overlayPlacement_);
 }
 
 double GridMapView::pixelsPerCell() const {

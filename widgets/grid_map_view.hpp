@@ -9,6 +9,7 @@
 
 #include <QColor>
 #include <QPointF>
+#include <QTransform>
 #include <QWidget>
 #include <memory>
 #include <vector>
@@ -47,6 +48,8 @@ class GridMapView : public QWidget {
   /// Another version of the map shown over it (the truth, the map before a blast).
   void setOverlay(const core::GridMap& map, const QString& name, const QColor& colour = QColor(230, 40, 120));
   void clearOverlay();
+  /// Draws the other version moved by a planar transform of the world (a merge's guess of B in A).
+  void setOverlayPlacement(const QTransform& view_T_overlay);
   /// Returns the layer's id ("trajectory:N"; "" for an empty trajectory).
   QString addTrajectory(const core::Trajectory& t, const QString& name, const QColor& colour);
   /// Where a trajectory layer is drawn, in world coordinates [m] (null when no such layer).
@@ -75,6 +78,8 @@ class GridMapView : public QWidget {
   /// One map cell per screen pixel.
   void zoomOneToOne();
   void zoomBy(double factor);
+  /// Shows a region of the world [m] (a review finding with a margin).
+  void zoomToRect(const QRectF& world);
   double pixelsPerCell() const;
 
   void setTool(Tool tool);
@@ -121,6 +126,8 @@ class GridMapView : public QWidget {
   int occupancyLevel_ = 0;  ///< the shown image has 2^level x 2^level cells per pixel
   QGraphicsPixmapItem* probability_ = nullptr;
   QGraphicsPixmapItem* overlay_ = nullptr;
+  std::unique_ptr<core::GridMap> overlayMap_;
+  QTransform overlayPlacement_;
   QHash<QString, QList<QGraphicsItem*>> trajectories_;  // by layer id
   int trajectoryCount_ = 0;
   QList<QGraphicsItem*> zones_;

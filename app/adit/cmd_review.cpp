@@ -82,8 +82,10 @@ void addReviewCommand(CLI::App& app, Streams io) {
   cmd->add_option("--version", o->version, "MAP@VERSION (default: the current version of --map, or of the only map)");
   cmd->add_option("--map", o->map, "The map id");
   cmd->add_flag("--refresh", o->refresh, "Find again (an unsigned review's decisions are dropped)");
-  auto* set = cmd->add_option("--set", o->set_id, "A finding to decide about (with STATUS: open, accepted, fixed)");
-  cmd->add_option("STATUS", o->set_status, "With --set: open, accepted or fixed")->needs(set);
+  auto* set =
+      cmd->add_option("--set", o->set_id, "A finding to decide about (with STATUS: open, accepted, fixed, noted)");
+  cmd->add_option("STATUS", o->set_status, "With --set: open, accepted, fixed or noted (noted needs --note)")
+      ->needs(set);
   cmd->add_option("--note", o->note, "With --set: why")->needs(set);
   cmd->add_option("--apply-edits", o->edits, "EDITS.json: the next version, made from these edits");
   auto* sign = cmd->add_flag("--sign", o->sign, "Sign the review off (refused while blocking findings are open)");

@@ -21,9 +21,14 @@ struct Options {
   QCommandLineOption size{"size", "Window size for --screenshot (default 1280x800).", "WxH", "1280x800"};
   QCommandLineOption page{"page",
                           "Page to show instead of a view: results, plots or replay (of a project's run: the "
-                          "newest with results, or the newest localize run for replay, unless --run).",
-                          "results|plots|replay"};
+                          "newest with results, or the newest localize run for replay, unless --run); review, zones "
+                          "or bundle (of a map version, --map); merge (of the newest merge run, unless --run).",
+                          "results|plots|replay|review|zones|merge|bundle"};
   QCommandLineOption run{"run", "With --page: the run of the project to show (its id, e.g. 0005).", "ID"};
+  QCommandLineOption map{"map",
+                         "With --page review, zones or bundle: the map version, MAP or MAP@VERSION (default: the "
+                         "first grid map's current version).",
+                         "MAP@VERSION"};
   QCommandLineOption time{
       "time", "With --page replay: the time to show, seconds since the first scan (default: halfway).", "SECONDS"};
 };
@@ -36,7 +41,7 @@ void describe(QCommandLineParser& parser, const Options& o) {
                                "Logs (.bag), maps (.yaml), clouds (.pcd/.ply), trajectories, scenarios, "
                                "run folders or a project to open",
                                "[FILE...]");
-  parser.addOptions({o.shot, o.view, o.size, o.page, o.run, o.time});
+  parser.addOptions({o.shot, o.view, o.size, o.page, o.run, o.map, o.time});
 }
 
 void name(QCoreApplication&) {
@@ -77,6 +82,7 @@ int main(int argc, char** argv) {
   options.size = parser.value(o.size);
   options.page = parser.value(o.page);
   options.run = parser.value(o.run);
+  options.map = parser.value(o.map);
   QString error;
   if (parser.isSet(o.time)) {
     bool ok = false;

@@ -70,6 +70,7 @@ MainWindow::MainWindow(Options options)
   tabs_->addTab(results_, widgets::icon("file"), tr("Results"));
   tabs_->addTab(plots_, widgets::icon("time"), tr("Plots"));
   tabs_->addTab(replay_, widgets::icon("play"), tr("Replay"));
+  buildPages();
   setCentralWidget(tabs_);
   cursor_->setObjectName("cursorCoordinates");
   cursor_->setMinimumWidth(360);
@@ -242,6 +243,7 @@ void MainWindow::refreshProject() {
     }
   }
   stepPage_->setCandidates(candidates, logOf);
+  refreshPages();
   updateTitle();
 }
 
@@ -383,6 +385,7 @@ bool MainWindow::saveImage(const QString& path) {
     case View::Results: img = results_->grab().toImage(); break;
     case View::Plots: img = plots_->grab().toImage(); break;
     case View::Replay: img = replay_->grab().toImage(); break;
+    default: img = tabs_->currentWidget()->grab().toImage(); break;
   }
   if (img.isNull() || !img.save(path)) {
     reportError(tr("Save image"), tr("%1: cannot be written").arg(path));

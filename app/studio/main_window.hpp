@@ -12,6 +12,7 @@
 #include <functional>
 #include <memory>
 
+#include "app/studio/page_host.hpp"
 #include "engine/project/project.hpp"
 
 class QLabel;
@@ -30,7 +31,10 @@ class PlotView;
 
 namespace adit::project {
 class FrameBook;
-}
+struct Step;
+class StepParams;
+class StepInputs;
+}  // namespace adit::project
 
 namespace adit::studio {
 class ProjectTree;
@@ -39,18 +43,19 @@ class ViewFrames;
 class InfoPage;
 class ReplayPage;
 class ResultsPage;
+class ReviewPage;
 class StepPage;
 class WelcomePage;
 struct LogContents;
 
-class MainWindow : public QMainWindow {
+class MainWindow : public QMainWindow, public PageHost {
   Q_OBJECT
  public:
   struct Options {
     bool interactive = true;      ///< dialogs for errors and questions
     bool persistSettings = true;  ///< restore / save layout and recent projects (QSettings)
   };
-  enum class View { Welcome, Cloud, Grid, Results, Plots, Replay };
+  enum class View { Welcome, Cloud, Grid, Results, Plots, Replay, Review };
 
   explicit MainWindow(Options options);
   MainWindow() : MainWindow(Options{}) {}
@@ -85,6 +90,16 @@ class MainWindow : public QMainWindow {
   StepPage* stepPage() const { return stepPage_; }
   /// Runs the step shown in the properties panel; nullptr if it cannot start (reported).
   widgets::Job* runShownStep();
+  /// Runs a step on a worker thread as a project run (begin, execute, finish, save), as the Run
+  /// button does; `done` gets the finished record (succeeded or failed, not cancelled). The
+  /// map versions its outputs declare go to `mapId` when given. nullptr if it cannot start (reported).
+  widgets::Job* runStepJob(const project::Step& step, std::shared_ptr<project::StepParams> params,
+                           project::StepInputs inputs, const RunDone& done, const QString& mapId = QString()) override;
+  // PageHost, for the workflow pages (main_window_pages.cpp)
+  project::Project* currentProject() const override { return project_.get(); }
+  bool projectChanged() override;
+  void say(const QString& message) override { info(message); }
+  void fail(const QString& title, const QString& message) override { reportError(title, message); }
   /// Simulates a sample scenario into the project (asks for a new project when none is
   /// open and the window is interactive).
   widgets::Job* simulateSample(const QString& scenarioPath);
@@ -99,6 +114,13 @@ class MainWindow : public QMainWindow {
   ResultsPage* resultsPage() const { return results_; }
   widgets::PlotView* plotView() const { return plots_; }
   ReplayPage* replayPage() const { return replay_; }
+  ReviewPage* reviewPage() const { return review_; }
+  /// The Review tab on a map version (its current one when `version` is empty).
+  bool reviewMapVersion(const QString& mapId, const QString& version = QString());
+  /// A workflow tab as --page shows it: review, zones or bundle of `ref` (MAP or MAP@VERSION;
+  /// "" for the first grid map's current version), merge of run `ref` ("" for the newest merge
+  /// run). False and *error when the project has nothing to show there.
+  bool showWorkflowPage(const QString& page, const QString& ref, QString* error);
   /// A project run's results, plots and (localize) replay, as selecting it in the project tree shows them.
   bool showRunResults(const QString& runId);
   widgets::JobPanel* jobPanel() const { return jobs_; }
@@ -114,6 +136,8 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildDocks();
+  void buildPages();  // the workflow tabs (main_window_pages.cpp)
+  void refreshPages();
   void buildMenus();
   void buildStepMenu(class QMenu* menu);
   void refreshRecent();
@@ -166,6 +190,7 @@ class MainWindow : public QMainWindow {
   ResultsPage* results_;
   widgets::PlotView* plots_;
   ReplayPage* replay_;
+  ReviewPage* review_ = nullptr;
   QTabWidget* tabs_;
   ProjectTree* tree_;
   QStackedWidget* properties_;

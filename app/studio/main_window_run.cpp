@@ -34,6 +34,14 @@ widgets::Job* MainWindow::runShownStep() {
     reportError(tr("Run"), tr("choose a step in the Run menu first"));
     return nullptr;
   }
+  return runStepJob(*step, stepPage_->params()->clone(), stepPage_->stepInputs(), [this](const project::RunRecord& r) {
+    if (r.status == project::RunStatus::Succeeded) openRunFolder(q(project_->outputFolder(r)));
+  });
+}
+
+widgets::Job* MainWindow::runStepJob(const project::Step& stepRef, std::shared_ptr<project::StepParams> params,
+                                     project::StepInputs given, const RunDone& done, const QString& mapId) {
+  const project::Step* step = &stepRef;
   if (!project_) {
     if (options_.interactive) newProjectDialog();
     if (!project_) {
@@ -41,8 +49,7 @@ widgets::Job* MainWindow::runShownStep() {
       return nullptr;
     }
   }
-  const project::StepInputs inputs = project::withParentMap(*project_, *step, stepPage_->stepInputs(), "");
-  std::shared_ptr<project::StepParams> params = stepPage_->params()->clone();
+  const project::StepInputs inputs = project::withParentMap(*project_, *step, std::move(given), mapId.toStdString());
   project::RunRecord run;
   try {
     project::checkInputs(*step, inputs);  // a missing input is said here, not recorded as a failed run
@@ -66,24 +73,29 @@ widgets::Job* MainWindow::runShownStep() {
   info(tr("started %1 into %2").arg(title, q(outDir)));
   const int generation = project_generation_;
   const QString id = q(run.id);
-  connect(job, &widgets::Job::finished, this, [this, job, result, generation, id, title](widgets::Job::State) {
-    if (generation != project_generation_ || !project_) return;  // its project was closed meanwhile
-    const project::RunOutcome outcome = project::runOutcomeOf(*result);
-    try {
-      project_->finishRun(id.toStdString(), outcome);
-      project_->save();
-    } catch (const core::Error& e) {
-      reportError(title, q(e.what()));
-    }
-    refreshProject();
-    for (const std::string& w : result->report.warnings) info(tr("%1: warning: %2").arg(title, q(w)));
-    if (outcome.status == project::RunStatus::Failed) return reportError(title, q(outcome.error));
-    if (outcome.status == project::RunStatus::Cancelled)
-      return info(tr("%1 cancelled; nothing was written").arg(title));
-    for (const QString& line : q(result->report.summary).split('\n', Qt::SkipEmptyParts)) info(line);
-    info(tr("%1 done in %2").arg(title, widgets::Job::formatDuration(job->elapsed())));
-    if (const auto* r = project_->run(id.toStdString())) openRunFolder(q(project_->outputFolder(*r)));
-  });
+  connect(job, &widgets::Job::finished, this,
+          [this, job, result, generation, id, title, done, mapId](widgets::Job::State) {
+            if (generation != project_generation_ || !project_) return;  // its project was closed meanwhile
+            const project::RunOutcome outcome = project::runOutcomeOf(*result);
+            try {
+              project_->finishRun(id.toStdString(), outcome, mapId.toStdString());
+              project_->save();
+            } catch (const core::Error& e) {
+              reportError(title, q(e.what()));
+            }
+            refreshProject();
+            for (const std::string& w : result->report.warnings) info(tr("%1: warning: %2").arg(title, q(w)));
+            const project::RunRecord* r = project_->run(id.toStdString());
+            if (outcome.status == project::RunStatus::Failed) reportError(title, q(outcome.error));
+            if (outcome.status == project::RunStatus::Cancelled)
+              info(tr("%1 cancelled; nothing was written").arg(title));
+            if (outcome.status == project::RunStatus::Succeeded) {
+              for (const QString& line : q(result->report.summary).split('\n', Qt::SkipEmptyParts)) info(line);
+              info(tr("%1 done in %2").arg(title, widgets::Job::formatDuration(job->elapsed())));
+            }
+            // The caller sees every ending (a refused merge is a failed run with its files kept).
+            if (r && done && (outcome.status != project::RunStatus::Cancelled)) done(*r);
+          });
   return job;
 }
 

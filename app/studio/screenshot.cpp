@@ -54,8 +54,13 @@ bool validate(const LaunchOptions& o, QString* error) {
     *error = "--view needs --screenshot";
     return false;
   }
-  if (!o.page.isEmpty() && o.page != "results" && o.page != "plots" && o.page != "replay") {
-    *error = QString("--page must be results, plots or replay, not '%1'").arg(o.page);
+  const QStringList pages = {"results", "plots", "replay", "review", "zones", "merge", "bundle"};
+  if (!o.page.isEmpty() && !pages.contains(o.page)) {
+    *error = QString("--page must be %1, not '%2'").arg(pages.join(", "), o.page);
+    return false;
+  }
+  if (!o.map.isEmpty() && o.page != "review" && o.page != "zones" && o.page != "bundle") {
+    *error = "--map needs --page review, zones or bundle";
     return false;
   }
   if (!o.page.isEmpty() && !o.view.isEmpty()) {
@@ -73,13 +78,18 @@ bool validate(const LaunchOptions& o, QString* error) {
   return true;
 }
 
-bool showPage(MainWindow& w, const QString& page, const QString& runId, double time, QString* error) {
+bool showPage(MainWindow& w, const LaunchOptions& o, QString* error) {
+  const QString& page = o.page;
+  const QString& runId = o.run;
+  const double time = o.time;
   if (page.isEmpty()) return true;
   const project::Project* p = w.project();
   if (!p) {
     *error = QString("--page %1 needs a project on the command line").arg(page);
     return false;
   }
+  if (page == "review" || page == "zones" || page == "merge" || page == "bundle")
+    return w.showWorkflowPage(page, page == "merge" ? runId : o.map, error);
   const project::RunRecord* chosen = nullptr;
   if (!runId.isEmpty()) {
     chosen = p->run(runId.toStdString());
@@ -123,7 +133,7 @@ int writeScreenshot(MainWindow& w, const LaunchOptions& o, bool openedAll) {
   openedAll = openedAll && w.errorCount() == 0;
   if (!o.page.isEmpty()) {
     QString error;
-    if (!showPage(w, o.page, o.run, o.time, &error)) {
+    if (!showPage(w, o, &error)) {
       std::fprintf(stderr, "adit-studio: %s\n", qPrintable(error));
       return 1;
     }
@@ -154,7 +164,7 @@ int launch(QApplication& app, const LaunchOptions& o) {
   const bool opened = w.openPaths(o.files);
   if (shot) return writeScreenshot(w, o, opened);
   QString error;
-  if (!showPage(w, o.page, o.run, o.time, &error)) std::fprintf(stderr, "adit-studio: %s\n", qPrintable(error));
+  if (!showPage(w, o, &error)) std::fprintf(stderr, "adit-studio: %s\n", qPrintable(error));
   return app.exec();
 }
 

@@ -14,8 +14,9 @@ struct LaunchOptions {
   QStringList files;
   QString screenshot;  ///< "" = interactive
   QString view;        ///< "", "3d", "grid"
-  QString page;        ///< "", "results", "plots" or "replay": a page instead of a view
-  QString run;         ///< with a page: the project's run ("" for the newest with results)
+  QString page;        ///< "", "results", "plots", "replay", "review", "zones", "merge", "bundle"
+  QString run;         ///< with a run's page: the project's run ("" for the newest with results)
+  QString map;         ///< with review, zones, bundle: MAP[@VERSION] ("" for the first map's current version)
   double time = -1;    ///< with the replay page: the time shown [s] (< 0: halfway)
   QString size = "1280x800";
 };
@@ -24,7 +25,7 @@ struct LaunchOptions {
 bool validate(const LaunchOptions& o, QString* error);
 /// Shows a page (LaunchOptions::page) of the opened project; false and *error when it cannot.
 /// `time`: the replay page's time [s] (< 0: halfway).
-bool showPage(MainWindow& w, const QString& page, const QString& runId, double time, QString* error);
+bool showPage(MainWindow& w, const LaunchOptions& o, QString* error);
 /// Runs the application; returns the exit code.
 int launch(QApplication& app, const LaunchOptions& o);
 /// --screenshot on an open window: waits for jobs, renders, writes `out`. 0 if written

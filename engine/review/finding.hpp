@@ -20,13 +20,13 @@ struct Finding {
   double x_min = 0, y_min = 0, x_max = 0, y_max = 0;  ///< [m] bounding box
   std::string summary;                                ///< one sentence for the table
   std::map<std::string, double> evidence;             ///< the numbers ("area_m2", "omega", ...)
-  std::string status = "open";                        ///< open | accepted | fixed
+  std::string status = "open";                        ///< open | accepted | fixed | noted
   std::string note;                                   ///< the engineer's, when the status was set
 };
 
 /// "blocking", "warning", "info" in that order of weight; false for anything else.
 bool isSeverity(const std::string& s);
-/// "open", "accepted", "fixed".
+/// "open", "accepted" (as it is), "fixed" (by an edit), "noted" (left, with a note saying why).
 bool isStatus(const std::string& s);
 
 }  // namespace adit::review

@@ -9,7 +9,7 @@
 namespace adit::review {
 
 bool isSeverity(const std::string& s) { return s == "blocking" || s == "warning" || s == "info"; }
-bool isStatus(const std::string& s) { return s == "open" || s == "accepted" || s == "fixed"; }
+bool isStatus(const std::string& s) { return s == "open" || s == "accepted" || s == "fixed" || s == "noted"; }
 
 std::vector<Finding> findFindings(const ReviewInput& in) {
   const core::GridMap& map = *in.map;

@@ -52,7 +52,9 @@ void setStatus(Review& r, const std::string& id, const std::string& status, cons
   if (r.signoff)
     throw core::Error("", "review of " + r.map_id + "@" + r.version, "is signed; its findings stay as signed");
   if (!isStatus(status))
-    throw core::Error("", "finding " + id, "'" + status + "' is not a status (open, accepted, fixed)");
+    throw core::Error("", "finding " + id, "'" + status + "' is not a status (open, accepted, fixed, noted)");
+  if (status == "noted" && note.empty())
+    throw core::Error("", "finding " + id, "a finding is noted with a note saying what was seen");
   for (Finding& f : r.findings)
     if (f.id == id) {
       f.status = status;

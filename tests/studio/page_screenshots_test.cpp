@@ -7,19 +7,22 @@
 #include <QtTest>
 #include <memory>
 
+#include "engine/core/progress.hpp"
+#include "engine/project/map_workflow.hpp"
 #include "tests/studio/project_runs.hpp"
+#include "tests/studio/workflow_project.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tests/widgets/gui_test_support.hpp"
 
 class PageScreenshotsTest : public QObject {
   Q_OBJECT
   std::unique_ptr<adit::test::TempDir> dir_;
-  QString project_;
+  QString project_, workflow_;
 
-  void compare(const QStringList& pageArgs, const QString& name) {
+  void compare(const QStringList& pageArgs, const QString& name, const QString& project = QString()) {
     const QString out = QString::fromStdString(dir_->file(name.toStdString() + ".png"));
     QProcess p;
-    p.start(ADIT_STUDIO, QStringList{project_, "--screenshot", out} + pageArgs);
+    p.start(ADIT_STUDIO, QStringList{project.isEmpty() ? project_ : project, "--screenshot", out} + pageArgs);
     QVERIFY(p.waitForFinished(120000));
     QVERIFY2(p.exitStatus() == QProcess::NormalExit && p.exitCode() == 0,
              qPrintable(name + ": " + QString::fromUtf8(p.readAllStandardError())));
@@ -39,10 +42,16 @@ class PageScreenshotsTest : public QObject {
     const auto r = adit::test::runKidnappedLocalization(p);
     QCOMPARE(QString(adit::project::toString(r.status)), QString("succeeded"));
     project_ = QString::fromStdString(dir_->file("kidnap.adit"));
+    // The workflow pages: the defective room, reviewed.
+    auto w = adit::test::makeWorkflowProject(*dir_);
+    adit::core::Progress progress;
+    adit::project::reviewVersion(w, "room", "v0001", progress);
+    workflow_ = QString::fromStdString(w.folder());
   }
   void theResultsPageLooksLikeItsBaseline() { compare({"--page", "results"}, "page_results_kidnap"); }
   void thePlotsPageLooksLikeItsBaseline() { compare({"--page", "plots"}, "page_plots_kidnap"); }
   void theReplayPageLooksLikeItsBaseline() { compare({"--page", "replay", "--time", "40"}, "page_replay_kidnap"); }
+  void theReviewPageLooksLikeItsBaseline() { compare({"--page", "review"}, "page_review_room", workflow_); }
 };
 
 QTEST_MAIN(PageScreenshotsTest)

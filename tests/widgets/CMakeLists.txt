@@ -69,6 +69,10 @@ adit_qtest(ReplayPage GL SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/replay_page_
   FUNCTIONS scrubbingShowsTheStateRecordedAtThatTime playingAdvancesTheTimeAtTheChosenSpeed
             theEventsAreMarkedOnTheTimelineAtTheirTimes aRunOfAnotherStepSaysItHasNoReplay
             thePoseToolOnTheReplayMapFillsANewLocalizeFormOnTheSameMap)
+adit_qtest(ReviewPage GL SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/review_page_test.cpp
+                                  ${PROJECT_SOURCE_DIR}/tests/studio/workflow_project.cpp
+  DEPS adit_studio adit_io_files
+  FUNCTIONS aReviewIsFoundFixedByEditsIntoANewVersionSignedAndKeptInTheProject aFindingChosenIsZoomedToWithItsEvidence)
 adit_qtest(ViewFrames GL SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/view_frames_test.cpp DEPS adit_studio adit_io_files adit_io_pcl
   FUNCTIONS aTrajectoryInALinkedFrameIsDrawnAligned withoutALinkALayerIsDrawnApartWithAWarning
             aMapFromElsewhereSeparatesTheProjectsTrajectoriesAndCloseLeavesNothing)
@@ -101,8 +105,10 @@ set_tests_properties(StudioE2e PROPERTIES TIMEOUT 900)
 # Each page of a run through --screenshot, compared with its baseline (tests/data/screenshots).
 adit_qtest(PageScreenshots GL SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/page_screenshots_test.cpp
                                       ${PROJECT_SOURCE_DIR}/tests/studio/project_runs.cpp
-  DEPS adit_studio adit_test_sample_logs
-  FUNCTIONS theResultsPageLooksLikeItsBaseline thePlotsPageLooksLikeItsBaseline theReplayPageLooksLikeItsBaseline)
+                                      ${PROJECT_SOURCE_DIR}/tests/studio/workflow_project.cpp
+  DEPS adit_studio adit_test_sample_logs adit_io_files
+  FUNCTIONS theResultsPageLooksLikeItsBaseline thePlotsPageLooksLikeItsBaseline theReplayPageLooksLikeItsBaseline
+            theReviewPageLooksLikeItsBaseline)
 target_compile_definitions(PageScreenshots PRIVATE ADIT_STUDIO="$<TARGET_FILE:adit-studio>")
 add_dependencies(PageScreenshots adit-studio)
 

@@ -138,6 +138,12 @@ TEST(Review, UnknownFindingsOrStatusesAreNamed) {
   r = reviewOf(m);
   EXPECT_NE(test::errorOf([&] { review::setStatus(r, "F001", "maybe", ""); }).find("'maybe' is not a status"),
             std::string::npos);
+  // Noted: left as it is, which needs a note saying why; then it is no longer open.
+  EXPECT_EQ(test::errorOf([&] { review::setStatus(r, "F001", "noted", ""); }),
+            "finding F001: a finding is noted with a note saying what was seen");
+  review::setStatus(r, "F001", "noted", "a pipe rack on the wall");
+  EXPECT_EQ(r.findings[0].status, "noted");
+  EXPECT_NE(r.state(), "open");
 }
 
 TEST(Review, TheJsonHoldsEverythingAndAMarkdownTableListsTheFindings) {

@@ -1,0 +1,77 @@
+// The workflow tabs (Review, and the zones, merge and bundle pages) and what they ask of the
+// window as their PageHost: the project, saved and shown again when they changed it.
+#include <QTabWidget>
+
+#include "app/studio/main_window.hpp"
+#include "app/studio/review_page.hpp"
+#include "engine/core/error.hpp"
+#include "engine/project/map_workflow.hpp"
+#include "widgets/icons.hpp"
+
+namespace adit::studio {
+
+void MainWindow::buildPages() {
+  review_ = new ReviewPage(this);
+  tabs_->addTab(review_, widgets::icon("pick"), tr("Review"));
+}
+
+void MainWindow::refreshPages() {
+  if (review_) review_->refresh();
+}
+
+bool MainWindow::projectChanged() {
+  bool saved = false;
+  if (project_) {
+    if (project_->readOnly()) {
+      reportError(tr("Save project"),
+                  tr("%1 is open read-only: the change is not saved").arg(QString::fromStdString(project_->file())));
+    } else {
+      saved = saveProject();
+    }
+  }
+  refreshProject();
+  return saved;
+}
+
+bool MainWindow::reviewMapVersion(const QString& mapId, const QString& version) {
+  const project::MapRecord* m = project_ ? project_->map(mapId.toStdString()) : nullptr;
+  if (!m) return false;
+  const QString v = version.isEmpty() ? QString::fromStdString(m->current().id) : version;
+  if (!review_->showVersion(mapId, v)) return false;
+  showView(View::Review);
+  return true;
+}
+
+bool MainWindow::showWorkflowPage(const QString& page, const QString& ref, QString* error) {
+  std::pair<std::string, std::string> version;
+  try {
+    version = project::mapVersionRef(*project_, ref.toStdString(), "");
+  } catch (const core::Error&) {
+    // No map named: the first grid map.
+    const project::MapRecord* grid = nullptr;
+    for (const project::MapRecord& m : project_->maps())
+      if (!grid && m.kind == project::ArtifactKind::GridMap) grid = &m;
+    if (!ref.isEmpty() || !grid) {
+      *error = ref.isEmpty() ? tr("the project has no grid map") : tr("the project has no map version %1").arg(ref);
+      return false;
+    }
+    version = {grid->id, grid->current().id};
+  }
+  const QString mapId = QString::fromStdString(version.first), v = QString::fromStdString(version.second);
+  if (page == "review") {
+    if (!reviewMapVersion(mapId, v)) {
+      *error = tr("%1@%2 cannot be reviewed").arg(mapId, v);
+      return false;
+    }
+    // The first open blocking finding (else the first finding) chosen, as an engineer starts.
+    if (const review::Review* r = review_->shownReview(); r && !r->findings.empty()) {
+      const auto blocking = r->openBlocking();
+      review_->selectFinding(QString::fromStdString(blocking.empty() ? r->findings.front().id : blocking.front()->id));
+    }
+    return true;
+  }
+  *error = tr("--page %1 is not available yet").arg(page);
+  return false;
+}
+
+}  // namespace adit::studio

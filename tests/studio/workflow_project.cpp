@@ -1,0 +1,25 @@
+#include "tests/studio/workflow_project.hpp"
+
+#include "engine/io/grid_map_file.hpp"
+
+namespace adit::test {
+
+core::GridMap defectiveRoom() {
+  core::GridMap m(260, 220, 0.05, core::Pose2(-1.0, -1.0, 0.0), core::GridMap::kUnknown);
+  for (int y = 20; y <= 180; ++y)
+    for (int x = 20; x <= 220; ++x) m.at(x, y) = (y == 20 || y == 180 || x == 20 || x == 220) ? 100 : 0;
+  m.at(60, 140) = 100;
+  for (int y = 60; y < 90; ++y)
+    for (int x = 120; x < 160; ++x) m.at(x, y) = core::GridMap::kUnknown;
+  return m;
+}
+
+project::Project makeWorkflowProject(const TempDir& dir, const std::string& name) {
+  io::writeGridMap(dir.file("room.yaml"), defectiveRoom());
+  project::Project p = project::Project::create(dir.file(name + ".adit"), name);
+  p.importMap("room", dir.file("room.yaml"));
+  p.save();
+  return p;
+}
+
+}  // namespace adit::test

@@ -44,6 +44,7 @@ class InfoPage;
 class ReplayPage;
 class ResultsPage;
 class ReviewPage;
+class ZonesPage;
 class StepPage;
 class WelcomePage;
 struct LogContents;
@@ -55,7 +56,7 @@ class MainWindow : public QMainWindow, public PageHost {
     bool interactive = true;      ///< dialogs for errors and questions
     bool persistSettings = true;  ///< restore / save layout and recent projects (QSettings)
   };
-  enum class View { Welcome, Cloud, Grid, Results, Plots, Replay, Review };
+  enum class View { Welcome, Cloud, Grid, Results, Plots, Replay, Review, Zones };
 
   explicit MainWindow(Options options);
   MainWindow() : MainWindow(Options{}) {}
@@ -115,6 +116,7 @@ class MainWindow : public QMainWindow, public PageHost {
   widgets::PlotView* plotView() const { return plots_; }
   ReplayPage* replayPage() const { return replay_; }
   ReviewPage* reviewPage() const { return review_; }
+  ZonesPage* zonesPage() const { return zones_; }
   /// The Review tab on a map version (its current one when `version` is empty).
   bool reviewMapVersion(const QString& mapId, const QString& version = QString());
   /// A workflow tab as --page shows it: review, zones or bundle of `ref` (MAP or MAP@VERSION;
@@ -191,6 +193,7 @@ class MainWindow : public QMainWindow, public PageHost {
   widgets::PlotView* plots_;
   ReplayPage* replay_;
   ReviewPage* review_ = nullptr;
+  ZonesPage* zones_ = nullptr;
   QTabWidget* tabs_;
   ProjectTree* tree_;
   QStackedWidget* properties_;

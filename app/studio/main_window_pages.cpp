@@ -1,11 +1,14 @@
 // The workflow tabs (Review, and the zones, merge and bundle pages) and what they ask of the
 // window as their PageHost: the project, saved and shown again when they changed it.
+#include <QApplication>
 #include <QTabWidget>
 
 #include "app/studio/main_window.hpp"
 #include "app/studio/review_page.hpp"
+#include "app/studio/zones_page.hpp"
 #include "engine/core/error.hpp"
 #include "engine/project/map_workflow.hpp"
+#include "widgets/grid_map_view.hpp"
 #include "widgets/icons.hpp"
 
 namespace adit::studio {
@@ -13,10 +16,13 @@ namespace adit::studio {
 void MainWindow::buildPages() {
   review_ = new ReviewPage(this);
   tabs_->addTab(review_, widgets::icon("pick"), tr("Review"));
+  zones_ = new ZonesPage(this);
+  tabs_->addTab(zones_, widgets::icon("navigate"), tr("Zones"));
 }
 
 void MainWindow::refreshPages() {
   if (review_) review_->refresh();
+  if (zones_) zones_->refresh();
 }
 
 bool MainWindow::projectChanged() {
@@ -63,11 +69,22 @@ bool MainWindow::showWorkflowPage(const QString& page, const QString& ref, QStri
       *error = tr("%1@%2 cannot be reviewed").arg(mapId, v);
       return false;
     }
+    QApplication::processEvents();  // laid out, so that the zoom fits the view it has
     // The first open blocking finding (else the first finding) chosen, as an engineer starts.
     if (const review::Review* r = review_->shownReview(); r && !r->findings.empty()) {
       const auto blocking = r->openBlocking();
       review_->selectFinding(QString::fromStdString(blocking.empty() ? r->findings.front().id : blocking.front()->id));
     }
+    return true;
+  }
+  if (page == "zones") {
+    if (!zones_->showVersion(mapId, v)) {
+      *error = tr("%1@%2 cannot be shown").arg(mapId, v);
+      return false;
+    }
+    showView(View::Zones);
+    QApplication::processEvents();  // laid out, so that the map fits the view it has
+    zones_->mapView()->fitToWindow();
     return true;
   }
   *error = tr("--page %1 is not available yet").arg(page);

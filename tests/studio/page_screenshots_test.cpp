@@ -46,12 +46,18 @@ class PageScreenshotsTest : public QObject {
     auto w = adit::test::makeWorkflowProject(*dir_);
     adit::core::Progress progress;
     adit::project::reviewVersion(w, "room", "v0001", progress);
+    w.addZoneSet("room", R"({"zones": [{"id": "K1", "type": "keepout", "name": "pillar",
+        "polygon": [[1, 1], [2, 1], [2, 2], [1, 2]]}, {"id": "S1", "type": "speed", "percent": 40,
+        "polygon": [[2, 2], [5, 2], [6, 5], [2, 4]]}],
+        "targets": [{"name": "dump 1", "kind": "dump", "x": 7, "y": 6, "yaw_deg": 90}]})");
+    w.save();
     workflow_ = QString::fromStdString(w.folder());
   }
   void theResultsPageLooksLikeItsBaseline() { compare({"--page", "results"}, "page_results_kidnap"); }
   void thePlotsPageLooksLikeItsBaseline() { compare({"--page", "plots"}, "page_plots_kidnap"); }
   void theReplayPageLooksLikeItsBaseline() { compare({"--page", "replay", "--time", "40"}, "page_replay_kidnap"); }
   void theReviewPageLooksLikeItsBaseline() { compare({"--page", "review"}, "page_review_room", workflow_); }
+  void theZonesPageLooksLikeItsBaseline() { compare({"--page", "zones"}, "page_zones_room", workflow_); }
 };
 
 QTEST_MAIN(PageScreenshotsTest)

@@ -73,6 +73,10 @@ adit_qtest(ReviewPage GL SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/review_page_
                                   ${PROJECT_SOURCE_DIR}/tests/studio/workflow_project.cpp
   DEPS adit_studio adit_io_files
   FUNCTIONS aReviewIsFoundFixedByEditsIntoANewVersionSignedAndKeptInTheProject aFindingChosenIsZoomedToWithItsEvidence)
+adit_qtest(ZonesPage GL SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/zones_page_test.cpp
+                                 ${PROJECT_SOURCE_DIR}/tests/studio/workflow_project.cpp
+  DEPS adit_studio adit_io_files
+  FUNCTIONS zonesAndTargetsDrawnOnTheMapAreSavedAsTheMapsZoneSet mixingPercentAndAbsoluteSpeedZonesIsRefusedWhenSaved)
 adit_qtest(ViewFrames GL SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/view_frames_test.cpp DEPS adit_studio adit_io_files adit_io_pcl
   FUNCTIONS aTrajectoryInALinkedFrameIsDrawnAligned withoutALinkALayerIsDrawnApartWithAWarning
             aMapFromElsewhereSeparatesTheProjectsTrajectoriesAndCloseLeavesNothing)
@@ -108,7 +112,7 @@ adit_qtest(PageScreenshots GL SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/page_sc
                                       ${PROJECT_SOURCE_DIR}/tests/studio/workflow_project.cpp
   DEPS adit_studio adit_test_sample_logs adit_io_files
   FUNCTIONS theResultsPageLooksLikeItsBaseline thePlotsPageLooksLikeItsBaseline theReplayPageLooksLikeItsBaseline
-            theReviewPageLooksLikeItsBaseline)
+            theReviewPageLooksLikeItsBaseline theZonesPageLooksLikeItsBaseline)
 target_compile_definitions(PageScreenshots PRIVATE ADIT_STUDIO="$<TARGET_FILE:adit-studio>")
 add_dependencies(PageScreenshots adit-studio)
 

@@ -80,6 +80,19 @@ BundleSummary exportBundle(const BundleContents& contents, const KeyPair& key, c
 /// masks have the map's geometry. Throws core::Error naming the bundle and the first problem.
 BundleSummary verifyBundle(const std::string& file, const PublicKey& trusted);
 
+/// One of verifyBundle's checks, as the studio's verify dialog lists them.
+struct BundleCheck {
+  std::string name;    ///< "signed with the trusted key"
+  std::string status;  ///< passed | failed | not checked
+  std::string detail;  ///< what passed (the key id, the file count), or the failure's message
+};
+
+/// verifyBundle's checks one by one: those passed, the first that failed (with the message
+/// verifyBundle throws), the rest not checked. Never throws for a bad bundle; `summary` gets
+/// the summary when every check passed.
+std::vector<BundleCheck> checkBundle(const std::string& file, const PublicKey& trusted,
+                                     BundleSummary* summary = nullptr);
+
 /// The manifest's summary without checking the signature (`adit bundle show`); hashes are
 /// not checked either.
 BundleSummary readBundleSummary(const std::string& file);

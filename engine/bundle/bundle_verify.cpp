@@ -35,12 +35,28 @@ json parsed(const std::string& bytes, const std::string& file, const std::string
   }
 }
 
-// The whole check; returns the manifest.
-json verified(const std::string& file, const std::vector<Member>& members, const PublicKey& trusted) {
+// The checks in the order verified() makes them; checkBundle lists them one by one.
+constexpr const char* kChecks[] = {
+    "archive readable (tar + zstd)",  "manifest and signature present",   "signed with the trusted key",
+    "manifest matches its signature", "manifest schema version",          "every file's size and SHA-256",
+    "no file outside the manifest",   "map loads as map_server loads it", "masks on the map's geometry"};
+constexpr std::size_t kCheckCount = sizeof(kChecks) / sizeof(kChecks[0]);
+
+struct Checks {
+  std::vector<BundleCheck>* out = nullptr;
+  void pass(std::string detail) const {
+    if (out && out->size() < kCheckCount) out->push_back({kChecks[out->size()], "passed", std::move(detail)});
+  }
+};
+
+// The whole check; returns the manifest. `c` hears of each check passed.
+json verified(const std::string& file, const std::vector<Member>& members, const PublicKey& trusted,
+              const Checks& c = {}) {
   const Member* manifest = find(members, kManifestName);
   const Member* sig = find(members, kSignatureName);
   if (!manifest) throw core::Error(file, "", "has no manifest.json (not an Adit bundle)");
   if (!sig) throw core::Error(file, "", "has no manifest.sig: the bundle is not signed");
+  c.pass("");
   const json s = parsed(sig->bytes, file, kSignatureName);
   if (!s.is_object() || s.value("algorithm", "") != "ed25519" || !s.contains("signature") ||
       !s["signature"].is_string())
@@ -49,10 +65,13 @@ json verified(const std::string& file, const std::vector<Member>& members, const
     throw core::Error(file, kSignatureName,
                       "was signed with key " + s.value("key_id", std::string("?")) + ", not the trusted key " +
                           trusted.id() + " (" + trusted.name + ")");
+  c.pass("key " + trusted.id() + " (" + trusted.name + ")");
   if (!verifyHex(trusted, manifest->bytes, s["signature"].get<std::string>()))
     throw core::Error(file, kManifestName, "does not match its signature: the manifest was changed after signing");
+  c.pass("Ed25519");
   const json j = parsed(manifest->bytes, file, kManifestName);
   core::checkReportHeader(j, kManifestFormat, kBundleSchemaVersion, file + ": manifest.json");
+  c.pass("version " + std::to_string(kBundleSchemaVersion));
   if (!j.contains("files") || !j["files"].is_array()) throw core::Error(file, "manifest.json: files", "missing");
   std::set<std::string> listed = {kManifestName, kSignatureName};
   for (const json& f : j["files"]) {
@@ -66,8 +85,10 @@ json verified(const std::string& file, const std::vector<Member>& members, const
       throw core::Error(file, "member " + name, "does not match its SHA-256 in the manifest (changed or damaged)");
     listed.insert(name);
   }
+  c.pass(std::to_string(files->size()) + " files");
   for (const Member& m : members)
     if (!listed.count(m.name)) throw core::Error(file, "member " + m.name, "is not in the manifest");
+  c.pass("");
   // The map loads as map_server would load it, and the masks lie on it.
   core::TempFolder tmp("adit-verify");
   for (const Member& m : members) {
@@ -78,13 +99,17 @@ json verified(const std::string& file, const std::vector<Member>& members, const
   const json& jm = j["map"];
   if (map.width != jm.value("width", 0) || map.height != jm.value("height", 0))
     throw core::Error(file, "map.yaml", "does not have the size the manifest says");
+  c.pass(std::to_string(map.width) + " x " + std::to_string(map.height) + " cells");
+  int masks = 0;
   for (const char* mask : {"keepout_mask.yaml", "speed_mask.yaml"}) {
     if (!find(members, mask)) continue;
     const core::GridMap m = io::readGridMap(tmp.file(mask)).map;
     if (m.width != map.width || m.height != map.height || std::abs(m.resolution - map.resolution) > 1e-9 ||
         std::abs(m.origin.x - map.origin.x) > 1e-6 || std::abs(m.origin.y - map.origin.y) > 1e-6)
       throw core::Error(file, mask, "does not have the map's geometry (size, resolution, origin)");
+    ++masks;
   }
+  c.pass(masks ? std::to_string(masks) + " masks" : "no masks");
   return j;
 }
 
@@ -116,6 +141,24 @@ BundleSummary verifyBundle(const std::string& file, const PublicKey& trusted) {
   std::error_code ec;
   s.bytes = std::filesystem::file_size(file, ec);
   return s;
+}
+
+std::vector<BundleCheck> checkBundle(const std::string& file, const PublicKey& trusted, BundleSummary* summary) {
+  std::vector<BundleCheck> out;
+  const Checks c{&out};
+  try {
+    const std::vector<Member> members = readArchive(file);
+    c.pass(std::to_string(members.size()) + " members");
+    BundleSummary s = summaryOf(verified(file, members, trusted, c), file);
+    s.key_id = trusted.id();
+    std::error_code ec;
+    s.bytes = std::filesystem::file_size(file, ec);
+    if (summary) *summary = s;
+  } catch (const core::Error& e) {
+    out.push_back({out.size() < kCheckCount ? kChecks[out.size()] : "manifest fields", "failed", e.what()});
+  }
+  for (std::size_t k = out.size(); k < kCheckCount; ++k) out.push_back({kChecks[k], "not checked", ""});
+  return out;
 }
 
 BundleSummary readBundleSummary(const std::string& file) {

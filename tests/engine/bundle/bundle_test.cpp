@@ -227,3 +227,26 @@ TEST(Keys, ASecretKeyIsPrivateAndNeverOverwritten) {
   EXPECT_NE(test::errorOf([&] { bundle::createKey(dir.file("keys"), "../x"); }).find("key name"), std::string::npos);
   EXPECT_EQ(bundle::listKeys(dir.file("keys")).size(), 1u);
 }
+
+TEST(Bundle, ChecksAreListedOneByOneUpToTheFirstThatFails) {
+  Fixture f;
+  const std::string good = f.exported();
+  bundle::BundleSummary s;
+  const auto all = bundle::checkBundle(good, f.key.pub, &s);
+  ASSERT_EQ(all.size(), 9u);
+  for (const auto& c : all) EXPECT_EQ(c.status, "passed") << c.name << ": " << c.detail;
+  EXPECT_EQ(s.map_version, "v0002");
+  EXPECT_EQ(all[2].detail, "key " + f.key.pub.id() + " (site)");
+  // Another key: the archive and the manifest pass, the key fails with verifyBundle's message, the rest is not checked.
+  const bundle::KeyPair other = bundle::createKey(f.dir.file("keys"), "other");
+  const auto wrong = bundle::checkBundle(good, other.pub);
+  ASSERT_EQ(wrong.size(), 9u);
+  EXPECT_EQ(wrong[1].status, "passed");
+  EXPECT_EQ(wrong[2].status, "failed");
+  EXPECT_EQ(wrong[2].detail, test::errorOf([&] { bundle::verifyBundle(good, other.pub); }));
+  EXPECT_EQ(wrong[3].status, "not checked");
+  EXPECT_EQ(wrong[8].status, "not checked");
+  // Not a bundle at all: the first check fails.
+  core::writeFileAtomic(f.dir.file("junk.aditbundle"), "not a tar");
+  EXPECT_EQ(bundle::checkBundle(f.dir.file("junk.aditbundle"), f.key.pub)[0].status, "failed");
+}

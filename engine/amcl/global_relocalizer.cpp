@@ -36,7 +36,7 @@ struct Node {
 }  // namespace
 
 GlobalRelocalizer::GlobalRelocalizer(const LikelihoodField& field, const RelocalizerParams& p, double sigma)
-    : field_(field), p_(p), res_(p.resolution), origin_(field.origin()) {
+    : p_(p), res_(p.resolution), origin_(field.origin()) {
   w_ = std::max(1, static_cast<int>(std::ceil(field.width() * field.resolution() / res_)));
   h_ = std::max(1, static_cast<int>(std::ceil(field.height() * field.resolution() / res_)));
   // Level 0: the best score of the fine cells inside each search cell, as 0..255.

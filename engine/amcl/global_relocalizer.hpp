@@ -43,7 +43,6 @@ class GlobalRelocalizer {
   };
   std::uint8_t at(const Level& l, int x, int y) const;
 
-  const LikelihoodField& field_;
   const RelocalizerParams& p_;
   int w_ = 0, h_ = 0;
   double res_ = 0.1;

@@ -34,6 +34,7 @@ class Reader {
     pos_ = pos;
   }
   std::uint64_t pos() const { return pos_; }
+  std::uint64_t size() const { return size_; }
 
   void read(char* out, std::uint64_t n, const char* what) {
     if (pos_ + n > size_) {
@@ -154,6 +155,21 @@ void scan200(Reader& r, BagLayout& layout) {
   }
 }
 
+// Version 1.2 bags are a sequence of records (file header, message definitions, messages,
+// index records) with no chunks. Walking their headers bounds every length rosbag will
+// read by the file (Reader::header), before rosbag allocates for one.
+void scan102(Reader& r) {
+  std::uint32_t data_len = 0;
+  const Fields head = r.header(&data_len, "the file header");
+  if (op(head, "the file header") != kOpBagHeader) throw Corrupt{"the first record is not a file header"};
+  r.skip(data_len);
+  for (std::uint64_t record = 1; r.pos() < r.size(); ++record) {
+    const std::string what = "record " + std::to_string(record) + " (byte " + std::to_string(r.pos()) + ")";
+    r.header(&data_len, what.c_str());
+    r.skip(data_len);
+  }
+}
+
 }  // namespace
 
 BagLayout checkBagLayout(const std::string& path) {
@@ -176,6 +192,11 @@ BagLayout checkBagLayout(const std::string& path) {
   if (magic == kMagic102) {
     layout.version = "1.2";
     layout.compressions = {"none"};
+    try {
+      scan102(r);
+    } catch (const Corrupt& c) {
+      throw core::Error(path, "", "truncated or corrupt bag (" + c.reason + ")");
+    }
     return layout;
   }
   if (magic != kMagic200) {

@@ -12,7 +12,7 @@ namespace adit::io::detail {
 
 struct BagLayout {
   std::uint64_t file_size = 0;
-  std::string version;                    ///< "2.0" (or "1.2", which is not checked further)
+  std::string version;                    ///< "2.0" or "1.2" (whose records are only walked, not interpreted)
   std::vector<std::string> compressions;  ///< distinct chunk compressions, in order none, lz4, bz2
   std::uint32_t chunk_count = 0;
   std::uint32_t connection_count = 0;

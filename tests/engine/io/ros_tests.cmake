@@ -9,4 +9,6 @@ adit_gtest(adit_io_ros_tests io
     engine/io/bag_cloud_layout_test.cpp
     engine/io/bag_ros_messages_test.cpp
     engine/io/bag_independent_reader_test.cpp
-    engine/io/bag_sample_test.cpp)
+    engine/io/bag_sample_test.cpp
+    engine/io/ros_wire_test.cpp
+    engine/io/bag_format_test.cpp)

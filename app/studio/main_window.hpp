@@ -45,6 +45,7 @@ class ReplayPage;
 class ResultsPage;
 class ReviewPage;
 class ZonesPage;
+class BundlePage;
 class StepPage;
 class WelcomePage;
 struct LogContents;
@@ -56,7 +57,7 @@ class MainWindow : public QMainWindow, public PageHost {
     bool interactive = true;      ///< dialogs for errors and questions
     bool persistSettings = true;  ///< restore / save layout and recent projects (QSettings)
   };
-  enum class View { Welcome, Cloud, Grid, Results, Plots, Replay, Review, Zones };
+  enum class View { Welcome, Cloud, Grid, Results, Plots, Replay, Review, Zones, Bundle };
 
   explicit MainWindow(Options options);
   MainWindow() : MainWindow(Options{}) {}
@@ -101,6 +102,7 @@ class MainWindow : public QMainWindow, public PageHost {
   bool projectChanged() override;
   void say(const QString& message) override { info(message); }
   void fail(const QString& title, const QString& message) override { reportError(title, message); }
+  bool showRun(const QString& runId) override;
   /// Simulates a sample scenario into the project (asks for a new project when none is
   /// open and the window is interactive).
   widgets::Job* simulateSample(const QString& scenarioPath);
@@ -117,6 +119,7 @@ class MainWindow : public QMainWindow, public PageHost {
   ReplayPage* replayPage() const { return replay_; }
   ReviewPage* reviewPage() const { return review_; }
   ZonesPage* zonesPage() const { return zones_; }
+  BundlePage* bundlePage() const { return bundle_; }
   /// The Review tab on a map version (its current one when `version` is empty).
   bool reviewMapVersion(const QString& mapId, const QString& version = QString());
   /// A workflow tab as --page shows it: review, zones or bundle of `ref` (MAP or MAP@VERSION;
@@ -194,6 +197,7 @@ class MainWindow : public QMainWindow, public PageHost {
   ReplayPage* replay_;
   ReviewPage* review_ = nullptr;
   ZonesPage* zones_ = nullptr;
+  BundlePage* bundle_ = nullptr;
   QTabWidget* tabs_;
   ProjectTree* tree_;
   QStackedWidget* properties_;

@@ -3,6 +3,7 @@
 #include <QApplication>
 #include <QTabWidget>
 
+#include "app/studio/bundle_page.hpp"
 #include "app/studio/main_window.hpp"
 #include "app/studio/review_page.hpp"
 #include "app/studio/zones_page.hpp"
@@ -18,11 +19,21 @@ void MainWindow::buildPages() {
   tabs_->addTab(review_, widgets::icon("pick"), tr("Review"));
   zones_ = new ZonesPage(this);
   tabs_->addTab(zones_, widgets::icon("navigate"), tr("Zones"));
+  bundle_ = new BundlePage(this);
+  tabs_->addTab(bundle_, widgets::icon("save"), tr("Bundle"));
 }
 
 void MainWindow::refreshPages() {
   if (review_) review_->refresh();
   if (zones_) zones_->refresh();
+  if (bundle_) bundle_->refresh();
+}
+
+bool MainWindow::showRun(const QString& runId) {
+  if (!showRunResults(runId)) return false;
+  const project::RunRecord* r = project_->run(runId.toStdString());
+  showView(r && r->step == "localize" ? View::Replay : View::Results);
+  return true;
 }
 
 bool MainWindow::projectChanged() {
@@ -85,6 +96,14 @@ bool MainWindow::showWorkflowPage(const QString& page, const QString& ref, QStri
     showView(View::Zones);
     QApplication::processEvents();  // laid out, so that the map fits the view it has
     zones_->mapView()->fitToWindow();
+    return true;
+  }
+  if (page == "bundle") {
+    if (!bundle_->showVersion(mapId, v)) {
+      *error = tr("%1@%2 cannot be shown").arg(mapId, v);
+      return false;
+    }
+    showView(View::Bundle);
     return true;
   }
   *error = tr("--page %1 is not available yet").arg(page);

@@ -34,6 +34,8 @@ class PageHost {
   virtual bool projectChanged() = 0;
   virtual void say(const QString& message) = 0;
   virtual void fail(const QString& title, const QString& message) = 0;
+  /// Shows a run's results (and its replay, for a localize run), as choosing it in the project tree does.
+  virtual bool showRun(const QString& runId) = 0;
 };
 
 }  // namespace adit::studio

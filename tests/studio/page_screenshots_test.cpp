@@ -22,6 +22,10 @@ class PageScreenshotsTest : public QObject {
   void compare(const QStringList& pageArgs, const QString& name, const QString& project = QString()) {
     const QString out = QString::fromStdString(dir_->file(name.toStdString() + ".png"));
     QProcess p;
+    // No signing keys of this machine's user on the bundle page: a key folder of the test's own.
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("ADIT_CONFIG_DIR", QString::fromStdString(dir_->file("config")));
+    p.setProcessEnvironment(env);
     p.start(ADIT_STUDIO, QStringList{project.isEmpty() ? project_ : project, "--screenshot", out} + pageArgs);
     QVERIFY(p.waitForFinished(120000));
     QVERIFY2(p.exitStatus() == QProcess::NormalExit && p.exitCode() == 0,
@@ -58,6 +62,7 @@ class PageScreenshotsTest : public QObject {
   void theReplayPageLooksLikeItsBaseline() { compare({"--page", "replay", "--time", "40"}, "page_replay_kidnap"); }
   void theReviewPageLooksLikeItsBaseline() { compare({"--page", "review"}, "page_review_room", workflow_); }
   void theZonesPageLooksLikeItsBaseline() { compare({"--page", "zones"}, "page_zones_room", workflow_); }
+  void theBundlePageLooksLikeItsBaseline() { compare({"--page", "bundle"}, "page_bundle_room", workflow_); }
 };
 
 QTEST_MAIN(PageScreenshotsTest)

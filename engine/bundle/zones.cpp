@@ -7,6 +7,7 @@
 
 #include "engine/core/angles.hpp"
 #include "engine/core/error.hpp"
+#include "engine/core/json_text.hpp"
 
 namespace adit::bundle {
 namespace {
@@ -29,12 +30,7 @@ std::string textOf(const json& o, const char* key, const std::string& file, cons
 }  // namespace
 
 ZoneSet readZoneSet(const std::string& text, const std::string& file) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw core::Error(file, "byte " + std::to_string(e.byte), "not valid JSON");
-  }
+  json j = core::parseJsonText(text, file);
   if (!j.is_object()) throw core::Error(file, "", "expected an object with 'zones' and 'targets'");
   ZoneSet z;
   std::set<std::string> ids;

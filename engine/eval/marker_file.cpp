@@ -21,7 +21,7 @@ std::vector<Marker> fromJson(const std::string& path, const std::string& text) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // syntax, or a number no double holds
     throw core::Error(path, "", std::string("is not valid JSON: ") + e.what());
   }
   if (!j.is_object() || !j.contains("markers") || j["markers"].is_null())

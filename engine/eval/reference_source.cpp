@@ -18,7 +18,7 @@ ReferenceSource resolveReference(const std::string& path) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(core::readFile(manifest));
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // syntax, or a number no double holds
     throw core::Error(manifest, "", std::string("is not valid JSON: ") + e.what());
   }
   ReferenceSource out;

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/core/error.hpp"
+#include "engine/core/json_text.hpp"
 #include "engine/core/report_header.hpp"
 #include "engine/project/step_registry.hpp"
 
@@ -143,12 +144,7 @@ std::string ProjectJson::write(const Project& p) {
 }
 
 int ProjectJson::read(Project& p, const std::string& text, const std::string& file) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw core::Error(file, "byte " + std::to_string(e.byte), "not valid JSON");
-  }
+  json j = core::parseJsonText(text, file);
   if (!j.is_object()) throw core::Error(file, "", "not an Adit project (expected a JSON object)");
   const Reader r(file);
   if (r.text(j, "format") != "adit-project") throw core::Error(file, "key 'format'", "not an Adit project file");

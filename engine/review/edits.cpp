@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "engine/core/error.hpp"
+#include "engine/core/json_text.hpp"
 
 namespace adit::review {
 namespace {
@@ -36,12 +37,7 @@ std::vector<cv::Point> cellsOf(const std::vector<Eigen::Vector2d>& pts, const co
 }  // namespace
 
 std::vector<MapEdit> readEdits(const std::string& text, const std::string& file) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw core::Error(file, "byte " + std::to_string(e.byte), "not valid JSON");
-  }
+  json j = core::parseJsonText(text, file);
   if (!j.is_object() || !j.contains("edits") || !j["edits"].is_array())
     throw core::Error(file, "key 'edits'", "expected a list of edits");
   std::vector<MapEdit> out;

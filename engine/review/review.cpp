@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/core/error.hpp"
+#include "engine/core/json_text.hpp"
 #include "engine/core/markdown_table.hpp"
 #include "engine/core/report_header.hpp"
 #include "engine/core/utc_time.hpp"
@@ -115,12 +116,7 @@ std::string reviewJson(const Review& r) {
 }
 
 Review reviewFromJson(const std::string& body, const std::string& where) {
-  json j;
-  try {
-    j = json::parse(body);
-  } catch (const json::parse_error& e) {
-    throw core::Error(where, "byte " + std::to_string(e.byte), "not valid JSON");
-  }
+  json j = core::parseJsonText(body, where);
   core::checkReportHeader(j, "adit-review", 1, where);
   Review r;
   r.map_id = text(j, "map", where);

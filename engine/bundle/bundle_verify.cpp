@@ -9,6 +9,7 @@
 #include "engine/bundle/archive.hpp"
 #include "engine/bundle/bundle.hpp"
 #include "engine/bundle/bundle_manifest.hpp"
+#include "engine/bundle/manifest_fields.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/report_header.hpp"
@@ -32,6 +33,8 @@ json parsed(const std::string& bytes, const std::string& file, const std::string
     return json::parse(bytes);
   } catch (const json::parse_error& e) {
     throw core::Error(file, member, "not valid JSON (byte " + std::to_string(e.byte) + ")");
+  } catch (const json::exception& e) {  // a number no double holds: out_of_range.406
+    throw core::Error(file, member, std::string("not valid JSON: ") + e.what());
   }
 }
 
@@ -58,13 +61,14 @@ json verified(const std::string& file, const std::vector<Member>& members, const
   if (!sig) throw core::Error(file, "", "has no manifest.sig: the bundle is not signed");
   c.pass("");
   const json s = parsed(sig->bytes, file, kSignatureName);
-  if (!s.is_object() || s.value("algorithm", "") != "ed25519" || !s.contains("signature") ||
+  const ManifestFields sf(file, kSignatureName);
+  if (!s.is_object() || sf.text(s, "", "algorithm") != "ed25519" || !s.contains("signature") ||
       !s["signature"].is_string())
     throw core::Error(file, kSignatureName, "is not an Ed25519 signature");
-  if (s.value("key_id", "") != trusted.id() || s.value("public_key", "") != trusted.text())
+  if (sf.text(s, "", "key_id") != trusted.id() || sf.text(s, "", "public_key") != trusted.text())
     throw core::Error(file, kSignatureName,
-                      "was signed with key " + s.value("key_id", std::string("?")) + ", not the trusted key " +
-                          trusted.id() + " (" + trusted.name + ")");
+                      "was signed with key " + sf.text(s, "", "key_id", "?") + ", not the trusted key " + trusted.id() +
+                          " (" + trusted.name + ")");
   c.pass("key " + trusted.id() + " (" + trusted.name + ")");
   if (!verifyHex(trusted, manifest->bytes, s["signature"].get<std::string>()))
     throw core::Error(file, kManifestName, "does not match its signature: the manifest was changed after signing");
@@ -72,16 +76,21 @@ json verified(const std::string& file, const std::vector<Member>& members, const
   const json j = parsed(manifest->bytes, file, kManifestName);
   core::checkReportHeader(j, kManifestFormat, kBundleSchemaVersion, file + ": manifest.json");
   c.pass("version " + std::to_string(kBundleSchemaVersion));
-  if (!j.contains("files") || !j["files"].is_array()) throw core::Error(file, "manifest.json: files", "missing");
+  const ManifestFields mf(file, kManifestName);
+  const json* files = mf.array(j, "", "files");
+  if (!files) throw core::Error(file, "manifest.json: files", "missing");
   std::set<std::string> listed = {kManifestName, kSignatureName};
-  for (const json& f : j["files"]) {
-    const std::string name = f.value("path", "");
+  for (std::size_t i = 0; i < files->size(); ++i) {
+    const json& f = (*files)[i];
+    const std::string path = "files[" + std::to_string(i) + "].";
+    const std::string name = mf.text(f, path, "path");
     const Member* m = find(members, name);
     if (!m) throw core::Error(file, "member " + name, "is in the manifest but not in the bundle");
-    if (m->bytes.size() != f.value("size", std::uint64_t(0)))
+    const std::uint64_t size = mf.size(f, path, "size");
+    if (m->bytes.size() != size)
       throw core::Error(file, "member " + name,
-                        fmt::format("is {} bytes, the manifest says {}", m->bytes.size(), f.value("size", 0)));
-    if (core::sha256Hex(m->bytes) != f.value("sha256", ""))
+                        fmt::format("is {} bytes, the manifest says {}", m->bytes.size(), size));
+    if (core::sha256Hex(m->bytes) != mf.text(f, path, "sha256"))
       throw core::Error(file, "member " + name, "does not match its SHA-256 in the manifest (changed or damaged)");
     listed.insert(name);
   }
@@ -96,8 +105,9 @@ json verified(const std::string& file, const std::vector<Member>& members, const
     core::writeFileAtomic(tmp.file(m.name), m.bytes);
   }
   const core::GridMap map = io::readGridMap(tmp.file("map.yaml")).map;
-  const json& jm = j["map"];
-  if (map.width != jm.value("width", 0) || map.height != jm.value("height", 0))
+  const json* jm = mf.object(j, "", "map");
+  if (!jm) throw core::Error(file, "manifest.json: map", "missing");
+  if (map.width != mf.integer(*jm, "map.", "width") || map.height != mf.integer(*jm, "map.", "height"))
     throw core::Error(file, "map.yaml", "does not have the size the manifest says");
   c.pass(std::to_string(map.width) + " x " + std::to_string(map.height) + " cells");
   int masks = 0;
@@ -118,19 +128,28 @@ json verified(const std::string& file, const std::vector<Member>& members, const
 BundleSummary summaryOf(const json& j, const std::string& file) {
   BundleSummary s;
   s.file = file;
-  if (!j.contains("map") || !j["map"].is_object()) throw core::Error(file, "manifest.json: map", "missing");
-  const json& m = j["map"];
-  s.map_id = m.value("id", ""), s.map_version = m.value("version", ""), s.parent = m.value("parent", "");
-  s.width = m.value("width", 0), s.height = m.value("height", 0), s.resolution = m.value("resolution", 0.0);
-  s.created = j.value("created", ""), s.tool = j.value("tool", "");
-  s.review_signed = j.value("review_signed", false), s.forced = j.value("forced", false);
+  const ManifestFields f(file, kManifestName);
+  const json* m = f.object(j, "", "map");
+  if (!m) throw core::Error(file, "manifest.json: map", "missing");
+  s.map_id = f.text(*m, "map.", "id"), s.map_version = f.text(*m, "map.", "version");
+  s.parent = f.text(*m, "map.", "parent");
+  s.width = f.integer(*m, "map.", "width"), s.height = f.integer(*m, "map.", "height");
+  s.resolution = f.number(*m, "map.", "resolution");
+  s.created = f.text(j, "", "created"), s.tool = f.text(j, "", "tool");
+  s.review_signed = f.flag(j, "", "review_signed"), s.forced = f.flag(j, "", "forced");
   if (j.contains("forced_reason") && j["forced_reason"].is_string()) s.force_reason = j["forced_reason"];
-  if (j.contains("signing") && j["signing"].is_object()) s.demo_key = j["signing"].value("demo_key", false);
+  if (const json* signing = f.object(j, "", "signing")) s.demo_key = f.flag(*signing, "signing.", "demo_key");
   if (j.contains("review") && j["review"].is_object() && j["review"].contains("signoff") &&
-      j["review"]["signoff"].is_object())
-    s.signed_by = j["review"]["signoff"].value("name", "") + " (" + j["review"]["signoff"].value("role", "") + ")";
-  for (const json& f : j.value("files", json::array()))
-    s.files.push_back({f.value("path", ""), f.value("size", std::uint64_t(0)), f.value("sha256", "")});
+      j["review"]["signoff"].is_object()) {
+    const json& so = j["review"]["signoff"];
+    s.signed_by = f.text(so, "review.signoff.", "name") + " (" + f.text(so, "review.signoff.", "role") + ")";
+  }
+  if (const json* files = f.array(j, "", "files"))
+    for (std::size_t i = 0; i < files->size(); ++i) {
+      const json& e = (*files)[i];
+      const std::string path = "files[" + std::to_string(i) + "].";
+      s.files.push_back({f.text(e, path, "path"), f.size(e, path, "size"), f.text(e, path, "sha256")});
+    }
   return s;
 }
 
@@ -167,7 +186,7 @@ BundleSummary readBundleSummary(const std::string& file) {
   if (!manifest) throw core::Error(file, "", "has no manifest.json (not an Adit bundle)");
   BundleSummary s = summaryOf(parsed(manifest->bytes, file, kManifestName), file);
   if (const Member* sig = find(members, kSignatureName))
-    s.key_id = parsed(sig->bytes, file, kSignatureName).value("key_id", "");
+    s.key_id = ManifestFields(file, kSignatureName).text(parsed(sig->bytes, file, kSignatureName), "", "key_id");
   std::error_code ec;
   s.bytes = std::filesystem::file_size(file, ec);
   return s;

@@ -1,6 +1,7 @@
 #include "engine/io/ros_messages.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "engine/core/error.hpp"
 #include "engine/io/ros_time.hpp"
@@ -93,8 +94,10 @@ core::LaserScan2D fromRos(const sensor_msgs::LaserScan& msg) {
     const double beams = std::round(span / msg.angle_increment) + 1;
     // Drivers round the last angle either way: allow one beam more or less.
     if (beams < 1 || std::abs(static_cast<double>(msg.ranges.size()) - beams) > 1) {
-      throw bad("LaserScan has " + std::to_string(msg.ranges.size()) + " ranges but its angles give " +
-                std::to_string(static_cast<long long>(beams)));
+      // beams may be far beyond any integer type (angle_increment 1e-40): printed as a double.
+      char given[32];
+      std::snprintf(given, sizeof given, "%.15g", beams);
+      throw bad("LaserScan has " + std::to_string(msg.ranges.size()) + " ranges but its angles give " + given);
     }
   }
   if (!msg.intensities.empty() && msg.intensities.size() != msg.ranges.size()) {

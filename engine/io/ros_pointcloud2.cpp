@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <optional>
@@ -15,6 +16,11 @@ namespace {
 using sensor_msgs::PointField;
 
 core::Error bad(const std::string& reason) { return core::Error("", "", reason); }
+
+constexpr double kMaxFloat = std::numeric_limits<float>::max();
+/// [s] Per-point times further from the header stamp than this are not a scan's (a sweep
+/// lasts a fraction of a second): refused before they reach a stamp or a float.
+constexpr double kMaxPointTime = 1e6;
 
 std::size_t sizeOf(std::uint8_t datatype) {
   switch (datatype) {
@@ -126,20 +132,22 @@ core::LidarScan fromRos(const sensor_msgs::PointCloud2& msg) {
   std::vector<double> times;  // raw per-point times [s] (scaled, not yet normalised)
   scan.points.reserve(std::size_t{msg.width} * msg.height);
   times.reserve(std::size_t{msg.width} * msg.height);
-  for (std::uint32_t row = 0; row < msg.height; ++row) {
+  const std::uint32_t rows = msg.width == 0 ? 0 : msg.height;  // no points: data may be empty
+  for (std::uint32_t row = 0; row < rows; ++row) {
     const std::uint8_t* row_data = msg.data.data() + std::size_t{row} * msg.row_step;
     for (std::uint32_t col = 0; col < msg.width; ++col) {
       const std::uint8_t* p = row_data + std::size_t{col} * msg.point_step;
       const Eigen::Vector3d xyz(fx.read(p), fy.read(p), fz.read(p));
       const double t = time ? time->read(p) * time_scale : 0.0;
-      if (!xyz.allFinite() || !std::isfinite(t) || xyz.isZero(0.0)) {
+      // A coordinate beyond a float's range (a float64 field) would not survive the cast either.
+      if (!xyz.allFinite() || !std::isfinite(t) || xyz.isZero(0.0) || xyz.cwiseAbs().maxCoeff() > kMaxFloat) {
         ++scan.dropped_non_finite;
         continue;
       }
       core::LidarPoint point;
       point.position = xyz.cast<float>();
       const double i = intensity ? intensity->read(p) : 0.0;
-      point.intensity = std::isfinite(i) ? static_cast<float>(i) : 0.f;
+      point.intensity = std::isfinite(i) && std::abs(i) <= kMaxFloat ? static_cast<float>(i) : 0.f;
       const double r = ring ? ring->read(p) : (msg.height > 1 ? row : 0);
       point.ring = static_cast<std::uint16_t>(std::clamp(std::isfinite(r) ? r : 0.0, 0.0, 65535.0));
       scan.points.push_back(point);
@@ -157,6 +165,13 @@ core::LidarScan fromRos(const sensor_msgs::PointCloud2& msg) {
     if (absolute) {
       for (double& t : times) t -= header_s;
       earliest -= header_s;
+    }
+    const double latest = *std::max_element(times.begin(), times.end());
+    if (std::abs(earliest) > kMaxPointTime || std::abs(latest) > kMaxPointTime) {
+      char range[160];
+      std::snprintf(range, sizeof range, "from %.9g to %.9g s from its header stamp; a scan's points lie within %g s",
+                    earliest, latest, kMaxPointTime);
+      throw bad(std::string("PointCloud2 has per-point times ") + range);
     }
   }
   const core::Duration shift = core::Duration::fromSeconds(earliest);

@@ -11,4 +11,5 @@ adit_gtest(adit_io_ros_tests io
     engine/io/bag_independent_reader_test.cpp
     engine/io/bag_sample_test.cpp
     engine/io/ros_wire_test.cpp
-    engine/io/bag_format_test.cpp)
+    engine/io/bag_format_test.cpp
+    engine/io/ros_decode_test.cpp)

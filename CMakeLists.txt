@@ -15,6 +15,7 @@ option(ADIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(ADIT_BUILD_TESTS "Build the GoogleTest suites and end-to-end tests" ON)
 option(ADIT_BUILD_BENCH "Build the Google Benchmark programs in tests/bench" ON)
 option(ADIT_BUILD_GUI "Build adit-studio (Qt 5 + VTK 9) and its widgets" ON)
+option(ADIT_BUILD_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; instruments the whole build)" OFF)
 
 find_program(ADIT_CCACHE ccache)
 if(ADIT_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
@@ -31,6 +32,20 @@ if(ADIT_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Fuzzing: every library is built with libFuzzer's coverage and ASan + UBSan (a UB report
+# aborts, so the fuzzer counts it); the targets in tests/fuzz add libFuzzer's main.
+set(ADIT_FUZZ OFF)
+if(ADIT_BUILD_FUZZ)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    set(ADIT_FUZZ ON)
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                        -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+  else()
+    message(WARNING "ADIT_BUILD_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++); no fuzz targets")
+  endif()
+endif()
+
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/adit_version.hpp @ONLY)
 
 add_subdirectory(engine)
@@ -43,4 +58,7 @@ include(AditPackaging)
 if(ADIT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(ADIT_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

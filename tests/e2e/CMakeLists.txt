@@ -1,6 +1,7 @@
 # End-to-end tests: run the built `adit` CLI and the main job as a user would.
-add_executable(adit_e2e_tests cli_test.cpp correct_cli_test.cpp eval_cli_test.cpp localize_cli_test.cpp merge_cli_test.cpp
-                              project_cli_test.cpp review_bundle_cli_test.cpp run_command.cpp)
+add_executable(adit_e2e_tests cli_test.cpp correct_cli_test.cpp damaged_input_cli_test.cpp eval_cli_test.cpp
+                              localize_cli_test.cpp merge_cli_test.cpp project_cli_test.cpp review_bundle_cli_test.cpp
+                              run_command.cpp)
 target_link_libraries(adit_e2e_tests PRIVATE adit_test_bag_support adit_test_support adit_test_sample_logs adit_io_files
                                              adit_io_pcl adit_eval adit_merge adit_project nlohmann_json::nlohmann_json GTest::gtest
                                              GTest::gtest_main)

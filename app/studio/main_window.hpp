@@ -46,6 +46,7 @@ class ResultsPage;
 class ReviewPage;
 class ZonesPage;
 class BundlePage;
+class MergePage;
 class StepPage;
 class WelcomePage;
 struct LogContents;
@@ -57,7 +58,7 @@ class MainWindow : public QMainWindow, public PageHost {
     bool interactive = true;      ///< dialogs for errors and questions
     bool persistSettings = true;  ///< restore / save layout and recent projects (QSettings)
   };
-  enum class View { Welcome, Cloud, Grid, Results, Plots, Replay, Review, Zones, Bundle };
+  enum class View { Welcome, Cloud, Grid, Results, Plots, Replay, Review, Zones, Merge, Bundle };
 
   explicit MainWindow(Options options);
   MainWindow() : MainWindow(Options{}) {}
@@ -120,6 +121,7 @@ class MainWindow : public QMainWindow, public PageHost {
   ReviewPage* reviewPage() const { return review_; }
   ZonesPage* zonesPage() const { return zones_; }
   BundlePage* bundlePage() const { return bundle_; }
+  MergePage* mergePage() const { return merge_; }
   /// The Review tab on a map version (its current one when `version` is empty).
   bool reviewMapVersion(const QString& mapId, const QString& version = QString());
   /// A workflow tab as --page shows it: review, zones or bundle of `ref` (MAP or MAP@VERSION;
@@ -198,6 +200,7 @@ class MainWindow : public QMainWindow, public PageHost {
   ReviewPage* review_ = nullptr;
   ZonesPage* zones_ = nullptr;
   BundlePage* bundle_ = nullptr;
+  MergePage* merge_ = nullptr;
   QTabWidget* tabs_;
   ProjectTree* tree_;
   QStackedWidget* properties_;

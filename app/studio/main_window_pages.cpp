@@ -5,6 +5,7 @@
 
 #include "app/studio/bundle_page.hpp"
 #include "app/studio/main_window.hpp"
+#include "app/studio/merge_page.hpp"
 #include "app/studio/review_page.hpp"
 #include "app/studio/zones_page.hpp"
 #include "engine/core/error.hpp"
@@ -19,6 +20,8 @@ void MainWindow::buildPages() {
   tabs_->addTab(review_, widgets::icon("pick"), tr("Review"));
   zones_ = new ZonesPage(this);
   tabs_->addTab(zones_, widgets::icon("navigate"), tr("Zones"));
+  merge_ = new MergePage(this);
+  tabs_->addTab(merge_, widgets::icon("grid"), tr("Merge"));
   bundle_ = new BundlePage(this);
   tabs_->addTab(bundle_, widgets::icon("save"), tr("Bundle"));
 }
@@ -26,6 +29,7 @@ void MainWindow::buildPages() {
 void MainWindow::refreshPages() {
   if (review_) review_->refresh();
   if (zones_) zones_->refresh();
+  if (merge_) merge_->refresh();
   if (bundle_) bundle_->refresh();
 }
 
@@ -60,6 +64,24 @@ bool MainWindow::reviewMapVersion(const QString& mapId, const QString& version) 
 }
 
 bool MainWindow::showWorkflowPage(const QString& page, const QString& ref, QString* error) {
+  if (page == "merge") {
+    // The run named, or the newest merge run (refused ones too: they are what needs looking at).
+    const project::RunRecord* run = ref.isEmpty() ? nullptr : project_->run(ref.toStdString());
+    for (auto r = project_->runs().rbegin(); ref.isEmpty() && r != project_->runs().rend() && !run; ++r)
+      if (r->step == "merge" && r->status != project::RunStatus::Running) run = &*r;
+    if (!run || run->step != "merge") {
+      *error = ref.isEmpty() ? tr("the project has no merge run") : tr("run %1 is not a merge run").arg(ref);
+      return false;
+    }
+    showView(View::Merge);
+    QApplication::processEvents();
+    if (!merge_->showMergeRun(QString::fromStdString(run->id))) {
+      *error = tr("merge run %1 cannot be shown: %2").arg(ref, merge_->numbersText());
+      return false;
+    }
+    merge_->setLayout(1);
+    return true;
+  }
   std::pair<std::string, std::string> version;
   try {
     version = project::mapVersionRef(*project_, ref.toStdString(), "");

@@ -55,6 +55,13 @@ class PageScreenshotsTest : public QObject {
         "polygon": [[2, 2], [5, 2], [6, 5], [2, 4]]}],
         "targets": [{"name": "dump 1", "kind": "dump", "x": 7, "y": 6, "yaw_deg": 90}]})");
     w.save();
+    // A map update after the blast, merged from a guess 0.14 m off.
+    adit::test::writeRoomUpdate(dir_->file("update.yaml"), 30, 20);
+    const auto merged = adit::test::runInProject(w, "merge",
+                                                 {{"base", w.absolutePath(w.map("room")->current().path)},
+                                                  {"update", dir_->file("update.yaml")},
+                                                  {"initial", "29.9,20.1,0"}});
+    QCOMPARE(QString(adit::project::toString(merged.status)), QString("succeeded"));
     workflow_ = QString::fromStdString(w.folder());
   }
   void theResultsPageLooksLikeItsBaseline() { compare({"--page", "results"}, "page_results_kidnap"); }
@@ -62,6 +69,7 @@ class PageScreenshotsTest : public QObject {
   void theReplayPageLooksLikeItsBaseline() { compare({"--page", "replay", "--time", "40"}, "page_replay_kidnap"); }
   void theReviewPageLooksLikeItsBaseline() { compare({"--page", "review"}, "page_review_room", workflow_); }
   void theZonesPageLooksLikeItsBaseline() { compare({"--page", "zones"}, "page_zones_room", workflow_); }
+  void theMergePageLooksLikeItsBaseline() { compare({"--page", "merge"}, "page_merge_room", workflow_); }
   void theBundlePageLooksLikeItsBaseline() { compare({"--page", "bundle"}, "page_bundle_room", workflow_); }
 };
 

@@ -14,6 +14,16 @@ core::GridMap defectiveRoom() {
   return m;
 }
 
+void writeRoomUpdate(const std::string& yamlPath, double dx, double dy) {
+  core::GridMap m(330, 220, 0.05, core::Pose2(-1.0 - dx, -1.0 - dy, 0.0), core::GridMap::kUnknown);
+  for (int y = 20; y <= 180; ++y)
+    for (int x = 20; x <= 220; ++x) m.at(x, y) = (y == 20 || y == 180 || x == 20 || x == 220) ? 100 : 0;
+  // The corridor the blast opened: x 10 .. 13.5 m, y 3 .. 5 m.
+  for (int y = 80; y <= 120; ++y)
+    for (int x = 220; x <= 290; ++x) m.at(x, y) = (y == 80 || y == 120 || x == 290) ? 100 : 0;
+  io::writeGridMap(yamlPath, m);
+}
+
 project::Project makeWorkflowProject(const TempDir& dir, const std::string& name) {
   io::writeGridMap(dir.file("room.yaml"), defectiveRoom());
   project::Project p = project::Project::create(dir.file(name + ".adit"), name);

@@ -18,6 +18,11 @@ core::GridMap defectiveRoom();
 /// The hole's centre [m].
 constexpr double kHoleX = 6.0, kHoleY = 2.75;
 
+/// The room after a blast, mapped on the update drive in the drive's own frame: the right wall
+/// opened between y 3 and 5 m into a new 3.5 m corridor, every cell at (x - dx, y - dy), so
+/// that B lies in A at (dx, dy, 0). Written as a map_server map; no defects.
+void writeRoomUpdate(const std::string& yamlPath, double dx, double dy);
+
 /// NAME.adit in `dir` with map "room" imported from defectiveRoom() (version v0001).
 project::Project makeWorkflowProject(const TempDir& dir, const std::string& name = "workflow");
 

@@ -85,6 +85,10 @@ adit_qtest(BundlePage GL SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/bundle_page_
             aDamagedBundleFailsItsCheckAndTheRestIsNotChecked)
 target_compile_definitions(BundlePage PRIVATE ADIT_CLI="$<TARGET_FILE:adit>")
 add_dependencies(BundlePage adit)
+adit_qtest(MergePage GL SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/merge_page_test.cpp
+                                 ${PROJECT_SOURCE_DIR}/tests/studio/workflow_project.cpp
+  DEPS adit_studio adit_io_files
+  FUNCTIONS aDraggedGuessMakesTheRefusedMergeRightAndAcceptKeepsC rejectRestoresAAsANewVersionAndTheHistoryRestoresAny)
 adit_qtest(ViewFrames GL SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/view_frames_test.cpp DEPS adit_studio adit_io_files adit_io_pcl
   FUNCTIONS aTrajectoryInALinkedFrameIsDrawnAligned withoutALinkALayerIsDrawnApartWithAWarning
             aMapFromElsewhereSeparatesTheProjectsTrajectoriesAndCloseLeavesNothing)
@@ -120,7 +124,8 @@ adit_qtest(PageScreenshots GL SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/page_sc
                                       ${PROJECT_SOURCE_DIR}/tests/studio/workflow_project.cpp
   DEPS adit_studio adit_test_sample_logs adit_io_files
   FUNCTIONS theResultsPageLooksLikeItsBaseline thePlotsPageLooksLikeItsBaseline theReplayPageLooksLikeItsBaseline
-            theReviewPageLooksLikeItsBaseline theZonesPageLooksLikeItsBaseline theBundlePageLooksLikeItsBaseline)
+            theReviewPageLooksLikeItsBaseline theZonesPageLooksLikeItsBaseline theMergePageLooksLikeItsBaseline
+            theBundlePageLooksLikeItsBaseline)
 target_compile_definitions(PageScreenshots PRIVATE ADIT_STUDIO="$<TARGET_FILE:adit-studio>")
 add_dependencies(PageScreenshots adit-studio)
 

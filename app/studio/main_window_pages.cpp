@@ -102,7 +102,9 @@ bool MainWindow::showWorkflowPage(const QString& page, const QString& ref, QStri
       *error = tr("%1@%2 cannot be reviewed").arg(mapId, v);
       return false;
     }
-    QApplication::processEvents();  // laid out, so that the zoom fits the view it has
+    QApplication::processEvents();  // laid out, so that the maps fit the views they have
+    review_->mapView()->fitToWindow();
+    review_->wallBandView()->fitToWindow();
     // The first open blocking finding (else the first finding) chosen, as an engineer starts.
     if (const review::Review* r = review_->shownReview(); r && !r->findings.empty()) {
       const auto blocking = r->openBlocking();

@@ -21,3 +21,6 @@ add_test(NAME Readme.TestCommandIsWhatCiRuns
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_ci_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(MainJob.RunsOnTheSampleLogsAndRoundTripsEveryFormat Readme.TestCommandIsWhatCiRuns
                      Localize.RecoversFromKidnappingAndGlobalStartAndStaysLocalizedWhileLoading PROPERTIES LABELS e2e)
+# The main job's project (a SLAM run, a grid made from its trajectory, a merge) is what the
+# studio's review of a map with a 3D map behind it is tested on.
+set_tests_properties(MainJob.RunsOnTheSampleLogsAndRoundTripsEveryFormat PROPERTIES FIXTURES_SETUP main_job_project)

@@ -3,6 +3,7 @@
 // apply the edits (a new version), review the new version and sign it off. Everything persists
 // in the project; sign-off is refused while a blocking finding is open.
 #include <QGraphicsView>
+#include <QProcess>
 #include <QUndoStack>
 #include <QtTest>
 #include <memory>
@@ -139,6 +140,28 @@ class ReviewPageTest : public QObject {
     QVERIFY2(page->evidenceText().contains("area_m2"), qPrintable(page->evidenceText()));
     // No SLAM run is behind an imported map: no wall band, and the page says so.
     QCOMPARE(page->wallBandPointsShown(), std::size_t(0));
+  }
+
+  void theThreeDWallBandIsShownBesideTheGridOfAMapMadeFromASlamRun() {
+    // A copy of the main job's project: its map "loop" is a grid made from a SLAM run's trajectory.
+    const QString copy = QString::fromStdString(dir_->file("demo.adit"));
+    QProcess cp;
+    cp.start("cp", {"-r", ADIT_MAIN_JOB_PROJECT, copy});
+    QVERIFY(cp.waitForFinished(60000) && cp.exitCode() == 0);
+    MainWindow w(MainWindow::Options{false, false});
+    w.resize(1280, 800);
+    w.show();
+    QVERIFY(w.openProject(copy));
+    QVERIFY(w.reviewMapVersion("loop"));
+    adit::studio::ReviewPage* page = w.reviewPage();
+    // The band: the SLAM map's points within 0.15 m of the 2D LiDARs' height, drawn on the grid.
+    QVERIFY2(page->wallBandPointsShown() > 1000, qPrintable(QString::number(page->wallBandPointsShown())));
+    QVERIFY(page->wallBandView()->hasMap());
+    QCOMPARE(page->wallBandView()->map()->width, page->mapView()->map()->width);
+    // A map made from the simulator's truth trajectory (the update drive's) has no 3D map behind it.
+    QVERIFY(w.reviewMapVersion("zone-update"));
+    QCOMPARE(w.reviewPage()->wallBandPointsShown(), std::size_t(0));
+    QVERIFY(w.closeProject());
   }
 };
 

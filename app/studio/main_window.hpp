@@ -124,6 +124,9 @@ class MainWindow : public QMainWindow, public PageHost {
   MergePage* mergePage() const { return merge_; }
   /// The Review tab on a map version (its current one when `version` is empty).
   bool reviewMapVersion(const QString& mapId, const QString& version = QString());
+  /// A map version in a workflow tab: "review", "zones", "merge" (as base A) or "bundle"
+  /// (the project tree's context menu).
+  bool openWorkflow(const QString& page, const QString& mapId, const QString& version);
   /// A workflow tab as --page shows it: review, zones or bundle of `ref` (MAP or MAP@VERSION;
   /// "" for the first grid map's current version), merge of run `ref` ("" for the newest merge
   /// run). False and *error when the project has nothing to show there.

@@ -134,6 +134,15 @@ void MainWindow::buildMenus() {
   QMenu* run = menuBar()->addMenu(tr("&Run"));
   buildStepMenu(run);
 
+  // The workflow tabs, on the current version of the map chosen there (or the first map).
+  QMenu* maps = menuBar()->addMenu(tr("&Map"));
+  make(maps, tr("&Review and Sign Off..."), "reviewMap", "pick", QKeySequence(), [this] { showView(View::Review); });
+  make(maps, tr("Vehicle &Zones and Targets..."), "drawZones", "navigate", QKeySequence(),
+       [this] { showView(View::Zones); });
+  make(maps, tr("&Merge a Map Update..."), "mergeUpdate", "grid", QKeySequence(), [this] { showView(View::Merge); });
+  make(maps, tr("&Export or Verify a Bundle..."), "exportBundle", "save", QKeySequence(),
+       [this] { showView(View::Bundle); });
+
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   make(help, tr("&User Guide"), "userGuide", nullptr, QKeySequence::HelpContents, [this] { showUserGuide(this); });
   make(help, tr("Pipeline &Report"), "openReport", nullptr, QKeySequence(), [this] {

@@ -6,6 +6,7 @@
 #include "app/studio/bundle_page.hpp"
 #include "app/studio/main_window.hpp"
 #include "app/studio/merge_page.hpp"
+#include "app/studio/project_tree.hpp"
 #include "app/studio/review_page.hpp"
 #include "app/studio/zones_page.hpp"
 #include "engine/core/error.hpp"
@@ -24,6 +25,16 @@ void MainWindow::buildPages() {
   tabs_->addTab(merge_, widgets::icon("grid"), tr("Merge"));
   bundle_ = new BundlePage(this);
   tabs_->addTab(bundle_, widgets::icon("save"), tr("Bundle"));
+  connect(tree_, &ProjectTree::workflowRequested, this, &MainWindow::openWorkflow);
+}
+
+bool MainWindow::openWorkflow(const QString& page, const QString& mapId, const QString& version) {
+  if (page == "review") return reviewMapVersion(mapId, version);
+  const bool shown = page == "zones"   ? zones_->showVersion(mapId, version)
+                     : page == "merge" ? merge_->setBase(mapId, version)
+                                       : bundle_->showVersion(mapId, version);
+  if (shown) showView(page == "zones" ? View::Zones : page == "merge" ? View::Merge : View::Bundle);
+  return shown;
 }
 
 void MainWindow::refreshPages() {

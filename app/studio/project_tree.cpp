@@ -128,9 +128,11 @@ void ProjectTree::refresh() {
     mapItem->setData(0, PathRole, q(project_->absolutePath(m.current().path)));
     mapItem->setData(0, KindRole, kind);
     mapItem->setIcon(0, iconOfKind(kind));
+    mapItem->setData(0, MapVersionRole, q(m.id + "@" + m.current().id));
     mapItem->setToolTip(0, tr("%1 versions; current %2").arg(m.versions.size()).arg(q(m.current().id)));
     for (auto v = m.versions.rbegin(); v != m.versions.rend(); ++v) {
       auto* item = fileItem(mapItem, q(project_->absolutePath(v->path)), kind, q(v->run));
+      item->setData(0, MapVersionRole, q(m.id + "@" + v->id));
       QString text = q(v->id) + " " + q(v->operation);
       if (!v->run.empty()) text += tr(" (run %1)").arg(q(v->run));
       if (!v->parent.empty()) text += tr(" of %1").arg(q(v->parent));
@@ -168,6 +170,16 @@ void ProjectTree::contextMenu(const QPoint& pos) {
   if (kind == "grid_map")
     menu.addAction(tr("Compare with the shown map"), this, [=] { emit openAsOverlayRequested(path); });
   if (kind == "run") menu.addAction(tr("Run again with these parameters"), this, [=] { emit rerunRequested(run); });
+  const QString version = item->data(0, MapVersionRole).toString();
+  if (kind == "grid_map" && !version.isEmpty()) {
+    menu.addSeparator();
+    const QString id = version.section('@', 0, 0), v = version.section('@', 1);
+    for (const auto& [page, text] : {std::pair{"review", tr("Review and sign off %1")},
+                                     {"zones", tr("Vehicle zones over %1")},
+                                     {"merge", tr("Merge an update into %1")},
+                                     {"bundle", tr("Export %1 as a bundle")}})
+      menu.addAction(text.arg(version), this, [=] { emit workflowRequested(page, id, v); });
+  }
   if (kind == "log" && run.isEmpty())
     menu.addAction(tr("Remove from project"), this, [=] { emit removeLogRequested(path); });
   menu.addSeparator();

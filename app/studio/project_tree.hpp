@@ -16,8 +16,9 @@ class ProjectTree : public QTreeWidget {
   Q_OBJECT
  public:
   /// Item data roles: the item's absolute path, its project::ArtifactKind name (or
-  /// "run" / "section"), and for runs and their outputs the run id.
-  enum Role { PathRole = Qt::UserRole, KindRole, RunRole };
+  /// "run" / "section"), for runs and their outputs the run id, for maps and their versions
+  /// "map@version" (a map: its current one).
+  enum Role { PathRole = Qt::UserRole, KindRole, RunRole, MapVersionRole };
 
   explicit ProjectTree(QWidget* parent = nullptr);
 
@@ -33,6 +34,8 @@ class ProjectTree : public QTreeWidget {
   void openAsOverlayRequested(const QString& path);
   void removeLogRequested(const QString& path);
   void rerunRequested(const QString& runId);
+  /// A map version's context menu: "review", "zones", "merge" (as base A) or "bundle".
+  void workflowRequested(const QString& page, const QString& mapId, const QString& version);
   /// The selection changed to an item (nullptr-like empty strings when none).
   void itemSelected(const QString& path, const QString& kind, const QString& runId);
 

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "app/studio/main_window.hpp"
+#include "app/studio/project_tree.hpp"
 #include "app/studio/review_page.hpp"
 #include "engine/io/grid_map_file.hpp"
 #include "tests/studio/workflow_project.hpp"
@@ -140,6 +141,26 @@ class ReviewPageTest : public QObject {
     QVERIFY2(page->evidenceText().contains("area_m2"), qPrintable(page->evidenceText()));
     // No SLAM run is behind an imported map: no wall band, and the page says so.
     QCOMPARE(page->wallBandPointsShown(), std::size_t(0));
+  }
+
+  void eachWorkflowTabOpensOnTheMapVersionTheTreeOffers() {
+    MainWindow w(MainWindow::Options{false, false});
+    w.show();
+    QVERIFY(w.openProject(project_));
+    for (const auto& [page, view] : {std::pair{"zones", MainWindow::View::Zones},
+                                     {"merge", MainWindow::View::Merge},
+                                     {"bundle", MainWindow::View::Bundle},
+                                     {"review", MainWindow::View::Review}}) {
+      QVERIFY2(w.openWorkflow(page, "room", "v0001"), page);
+      QCOMPARE(w.currentView(), view);
+    }
+    QCOMPARE(w.reviewPage()->version(), QString("v0001"));
+    QVERIFY(!w.openWorkflow("zones", "room", "v0042"));
+    // The map version items carry what the context menu opens.
+    auto* maps = w.projectTree()->section("maps");
+    QVERIFY(maps && maps->childCount() == 1);
+    QCOMPARE(maps->child(0)->child(0)->data(0, adit::studio::ProjectTree::MapVersionRole).toString(),
+             QString("room@v0001"));
   }
 
   void theThreeDWallBandIsShownBesideTheGridOfAMapMadeFromASlamRun() {

@@ -67,7 +67,9 @@ class PageScreenshotsTest : public QObject {
   void theResultsPageLooksLikeItsBaseline() { compare({"--page", "results"}, "page_results_kidnap"); }
   void thePlotsPageLooksLikeItsBaseline() { compare({"--page", "plots"}, "page_plots_kidnap"); }
   void theReplayPageLooksLikeItsBaseline() { compare({"--page", "replay", "--time", "40"}, "page_replay_kidnap"); }
-  void theReviewPageLooksLikeItsBaseline() { compare({"--page", "review"}, "page_review_room", workflow_); }
+  void theReviewPageLooksLikeItsBaseline() {
+    compare({"--page", "review", "--map", "room@v0001"}, "page_review_room", workflow_);
+  }
   void theZonesPageLooksLikeItsBaseline() { compare({"--page", "zones"}, "page_zones_room", workflow_); }
   void theMergePageLooksLikeItsBaseline() { compare({"--page", "merge"}, "page_merge_room", workflow_); }
   void theBundlePageLooksLikeItsBaseline() { compare({"--page", "bundle"}, "page_bundle_room", workflow_); }

@@ -91,6 +91,7 @@ BundlePage::BundlePage(PageHost* host, QWidget* parent)
   file_->setPlaceholderText(tr("bundle file (.aditbundle)"));
   log_->setPlaceholderText(tr("log (.bag) of a drive on this map"));
   pose_->setPlaceholderText(tr("start pose x,y,yaw_deg"));
+  pose_->setToolTip(tr("The start pose x,y,yaw_deg in the map, or a simulator folder whose truth gives it"));
   map_->layerList()->hide();
   map_->setObjectName("bundleMap");
 
@@ -338,10 +339,11 @@ QString BundlePage::exportBundle() {
     exportNote_->setText(tr("<b>Refused:</b> %1").arg(q(e.what()).toHtmlEscaped()));
     return QString();
   }
-  exportNote_->setText(tr("<b>Exported</b> %1 (%2, %3 files, signed with key %4)")
-                           .arg(out_->text(), sizeText(s.bytes))
-                           .arg(s.files.size())
-                           .arg(q(s.key_id)));
+  QString files;
+  for (const bundle::BundleFile& f : s.files)
+    files += QString("<br>&nbsp;&nbsp;%1 — %2 B").arg(q(f.name).toHtmlEscaped()).arg(f.size);
+  exportNote_->setText(tr("<b>Exported</b> %1 (%2, signed with key %3):%4")
+                           .arg(out_->text().toHtmlEscaped(), sizeText(s.bytes), q(s.key_id), files));
   host_->say(tr("bundle %1 exported from %2@%3").arg(out_->text(), q(mapId), q(version)));
   host_->projectChanged();
   file_->setText(out_->text());
@@ -413,7 +415,11 @@ widgets::Job* BundlePage::replayAgainstBundle(const QString& log, const QString&
   in.set("log", log.toStdString());
   in.set("bundle", verified_file_.toStdString());
   in.set("bundle-key", verified_key_.toStdString());
-  if (!initialPose.isEmpty()) in.set("initial-pose", initialPose.toStdString());
+  // A start pose typed as x,y,yaw_deg, or a simulator folder whose truth gives it.
+  if (QFileInfo(initialPose).isDir())
+    in.set("initial-pose-from", initialPose.toStdString());
+  else if (!initialPose.isEmpty())
+    in.set("initial-pose", initialPose.toStdString());
   return host_->runStepJob(
       step, std::shared_ptr<project::StepParams>(step.makeParams()), in,
       [this](const project::RunRecord& r) {

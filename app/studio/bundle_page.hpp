@@ -57,7 +57,8 @@ class BundlePage : public QWidget {
   /// "name: passed|failed|not checked" per check of the last verify.
   QStringList checks() const;
   widgets::GridMapView* bundleMap() const { return map_; }
-  /// Runs localize on `log` against the last verified bundle (as a project run); nullptr when it cannot start.
+  /// Runs localize on `log` against the last verified bundle (as a project run) from `initialPose`
+  /// (x,y,yaw_deg, or a simulator folder: its truth's start); nullptr when it cannot start.
   widgets::Job* replayAgainstBundle(const QString& log, const QString& initialPose);
 
  private:

@@ -227,9 +227,11 @@ void ZoneEditor::redraw() {
     const bool chosen = QString("target:%1").arg(i) == selection_;
     QPen pen(QColor(20, 120, 220), chosen ? 3 : 2);
     pen.setCosmetic(true);
-    auto* arrow = s->addPath(arrowPath(0.8), pen, QBrush(QColor(20, 120, 220)));
+    // 18 screen pixels long at any zoom: drawn in device pixels, where y points down.
+    auto* arrow = s->addPath(arrowPath(18), pen, QBrush(QColor(20, 120, 220)));
+    arrow->setFlag(QGraphicsItem::ItemIgnoresTransformations);
     arrow->setPos(t.x, t.y);
-    arrow->setRotation(t.yaw * 180.0 / M_PI);
+    arrow->setRotation(-t.yaw * 180.0 / M_PI);
     arrow->setZValue(11);
     items_ << arrow;
     items_ << addLabel(s, QString::fromStdString(t.name + " (" + t.kind + ")"), QPointF(t.x, t.y), QColor(20, 90, 180));

@@ -2,6 +2,7 @@
 // the exported bundle's keepout mask; the bundle exported from the GUI passes `adit bundle
 // verify`; an unsigned version is refused unless forced with a reason (recorded); verify lists
 // each check, and a damaged bundle fails its check.
+#include <QFileInfo>
 #include <QProcess>
 #include <QtTest>
 #include <fstream>
@@ -136,6 +137,35 @@ class BundlePageTest : public QObject {
     QCOMPARE(c.value(2), QString("signed with the trusted key: failed"));
     QCOMPARE(c.filter(": not checked").size(), 6);
     QVERIFY(!page->bundleMap()->hasMap());
+  }
+
+  void aDriveIsReplayedAgainstAVerifiedBundle() {
+    // The main job's project: its bundle of zone@v0002 and the drive after the blast.
+    const QString copy = QString::fromStdString(dir_->file("demo.adit"));
+    QProcess cp;
+    cp.start("cp", {"-r", ADIT_MAIN_JOB_PROJECT, copy});
+    QVERIFY(cp.waitForFinished(60000) && cp.exitCode() == 0);
+    MainWindow w(MainWindow::Options{false, false});
+    w.resize(1280, 800);
+    w.show();
+    QVERIFY(w.openProject(copy));
+    const auto* earlier = w.project()->run("0011");  // the CLI's replay against the bundle
+    QVERIFY(earlier && earlier->input("log") && earlier->input("initial-pose-from"));
+    const QString log = QString::fromStdString(w.project()->absolutePath(earlier->input("log")->value));
+    const QString from = QString::fromStdString(w.project()->absolutePath(earlier->input("initial-pose-from")->value));
+    adit::studio::BundlePage* page = w.bundlePage();
+    QVERIFY(page->verify(copy + "/bundles/zone-v0002.aditbundle", copy + "/keys/demo.pub"));
+    const std::size_t runs = w.project()->runs().size();
+    QVERIFY(page->replayAgainstBundle(log, from));
+    QVERIFY(w.waitForJobs(300000));
+    QCOMPARE(w.project()->runs().size(), runs + 1);
+    const auto& replay = w.project()->runs().back();
+    QVERIFY2(replay.status == adit::project::RunStatus::Succeeded, replay.error.c_str());
+    QCOMPARE(QString::fromStdString(replay.step), QString("localize"));
+    QVERIFY(replay.input("bundle"));
+    // Shown as selecting it would: the replay of the drive on the bundle's map.
+    QCOMPARE(w.currentView(), MainWindow::View::Replay);
+    QVERIFY(w.closeProject());
   }
 };
 

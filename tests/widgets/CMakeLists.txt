@@ -86,8 +86,10 @@ adit_qtest(BundlePage GL SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/bundle_page_
   DEPS adit_studio adit_io_files
   FUNCTIONS aKeepoutDrawnInTheStudioIsInTheExportedBundleThatAditVerifies
             anUnsignedVersionIsRefusedUnlessForcedWithAReasonThatIsRecorded
-            aDamagedBundleFailsItsCheckAndTheRestIsNotChecked)
-target_compile_definitions(BundlePage PRIVATE ADIT_CLI="$<TARGET_FILE:adit>")
+            aDamagedBundleFailsItsCheckAndTheRestIsNotChecked aDriveIsReplayedAgainstAVerifiedBundle)
+target_compile_definitions(BundlePage PRIVATE ADIT_CLI="$<TARGET_FILE:adit>"
+                                              ADIT_MAIN_JOB_PROJECT="${PROJECT_BINARY_DIR}/tests/e2e/main-job/demo.adit")
+set_tests_properties(BundlePage.aDriveIsReplayedAgainstAVerifiedBundle PROPERTIES FIXTURES_REQUIRED main_job_project)
 add_dependencies(BundlePage adit)
 adit_qtest(MergePage GL SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/merge_page_test.cpp
                                  ${PROJECT_SOURCE_DIR}/tests/studio/workflow_project.cpp

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 
 #include "engine/core/error.hpp"
 
@@ -14,7 +15,8 @@ namespace {
 constexpr char kMagic200[] = "#ROSBAG V2.0\n";
 constexpr char kMagic102[] = "#ROSBAG V1.2\n";
 constexpr std::size_t kMagicSize = 13;
-constexpr std::uint8_t kOpBagHeader = 0x03, kOpChunk = 0x05, kOpChunkInfo = 0x06, kOpConnection = 0x07;
+constexpr std::uint8_t kOpBagHeader = 0x03, kOpIndexData = 0x04, kOpChunk = 0x05, kOpChunkInfo = 0x06,
+                       kOpConnection = 0x07;
 constexpr std::uint32_t kMaxHeader = 1u << 24;  // record headers are small; more means garbage
 
 struct Corrupt {
@@ -55,8 +57,20 @@ class Reader {
   Fields header(std::uint32_t* data_len, const char* what) {
     const std::uint32_t len = u32(what);
     if (len > kMaxHeader) throw Corrupt{std::string(what) + " has an implausible header length " + std::to_string(len)};
-    std::string bytes(len, '\0');
-    read(bytes.data(), len, what);
+    const Fields fields = dataFields(len, what);
+    *data_len = u32(what);
+    if (pos_ + *data_len > size_) {
+      throw Corrupt{std::string("the file ends inside ") + what + " (" + std::to_string(*data_len) +
+                    " data bytes at byte " + std::to_string(pos_) + " of " + std::to_string(size_) + ")"};
+    }
+    return fields;
+  }
+
+  /// Reads `n` bytes of "length, name=value" fields: a record header, or a connection
+  /// record's data (its connection header, which rosbag parses without checking the lengths).
+  Fields dataFields(std::uint64_t n, const char* what) {
+    std::string bytes(n, '\0');
+    read(bytes.data(), n, what);
     Fields fields;
     for (std::size_t i = 0; i < bytes.size();) {
       if (i + 4 > bytes.size()) throw Corrupt{std::string("malformed header field in ") + what};
@@ -69,11 +83,6 @@ class Reader {
       const auto eq = field.find('=');
       if (eq == std::string::npos) throw Corrupt{std::string("header field without '=' in ") + what};
       fields[field.substr(0, eq)] = field.substr(eq + 1);
-    }
-    *data_len = u32(what);
-    if (pos_ + *data_len > size_) {
-      throw Corrupt{std::string("the file ends inside ") + what + " (" + std::to_string(*data_len) +
-                    " data bytes at byte " + std::to_string(pos_) + " of " + std::to_string(size_) + ")"};
     }
     return fields;
   }
@@ -105,6 +114,58 @@ std::string printable(const std::string& bytes) {
   return out;
 }
 
+// The records inside an uncompressed chunk (connection records, whose data is a header too,
+// and messages), each within the chunk. Returns where they start, relative to the chunk's data.
+std::set<std::uint64_t> chunkRecords(Reader& r, std::uint64_t len, std::uint64_t chunk_pos) {
+  std::set<std::uint64_t> starts;
+  const std::uint64_t begin = r.pos(), end = begin + len;
+  while (r.pos() < end) {
+    const std::uint64_t at = r.pos();
+    const std::string what =
+        "the record at byte " + std::to_string(at - begin) + " of the chunk at byte " + std::to_string(chunk_pos);
+    std::uint32_t data_len = 0;
+    const Fields f = r.header(&data_len, what.c_str());
+    if (r.pos() + data_len > end) throw Corrupt{what + " runs past the end of its chunk"};
+    if (f.count("op") && op(f, what.c_str()) == kOpConnection)
+      r.dataFields(data_len, what.c_str());
+    else
+      r.skip(data_len);
+    starts.insert(at - begin);
+  }
+  return starts;
+}
+
+// A chunk's contents (when uncompressed) and the index data records after it: every message
+// offset lies inside the chunk's uncompressed size, at a record when the chunk is uncompressed.
+// rosbag follows these offsets into its chunk buffer without checking them.
+void checkChunk(Reader& r, const Fields& chunk, std::uint32_t data_len, std::uint64_t pos, std::uint64_t index_pos) {
+  const bool plain = chunk.at("compression") == "none";
+  const std::uint32_t size = field<std::uint32_t>(chunk, "size", "a chunk");
+  std::set<std::uint64_t> starts;
+  if (plain) {
+    if (size != data_len) throw Corrupt{"the uncompressed chunk at byte " + std::to_string(pos) + " has a wrong size"};
+    starts = chunkRecords(r, data_len, pos);
+  } else {
+    r.skip(data_len);
+  }
+  while (r.pos() < index_pos) {
+    const std::string what = "the index data record at byte " + std::to_string(r.pos());
+    std::uint32_t len = 0;
+    const Fields f = r.header(&len, what.c_str());
+    if (op(f, what.c_str()) != kOpIndexData) break;
+    const auto count = field<std::uint32_t>(f, "count", what.c_str());
+    if (field<std::uint32_t>(f, "ver", what.c_str()) != 1 || std::uint64_t{count} * 12 != len)
+      throw Corrupt{what + " has " + std::to_string(len) + " bytes for " + std::to_string(count) + " entries"};
+    for (std::uint32_t i = 0; i < count; ++i) {
+      r.skip(8);  // the message's time
+      const std::uint32_t offset = r.u32(what.c_str());
+      if (plain ? !starts.count(offset) : offset >= size)
+        throw Corrupt{what + " points at byte " + std::to_string(offset) + " of the chunk at byte " +
+                      std::to_string(pos) + ", where no message record starts"};
+    }
+  }
+}
+
 void scan200(Reader& r, BagLayout& layout) {
   std::uint32_t data_len = 0;
   const Fields head = r.header(&data_len, "the file header");
@@ -122,7 +183,7 @@ void scan200(Reader& r, BagLayout& layout) {
     if (op(r.header(&data_len, "a connection record"), "a connection record") != kOpConnection) {
       throw Corrupt{"expected " + std::to_string(layout.connection_count) + " connection records in the index"};
     }
-    r.skip(data_len);
+    r.dataFields(data_len, "the connection header of a connection record");
   }
   std::vector<std::uint64_t> chunk_positions;
   for (std::uint32_t i = 0; i < layout.chunk_count; ++i) {
@@ -148,6 +209,7 @@ void scan200(Reader& r, BagLayout& layout) {
       seen[2] = true;
     else
       throw Corrupt{"chunk at byte " + std::to_string(pos) + " has unknown compression '" + printable(c) + "'"};
+    checkChunk(r, chunk, data_len, pos, index_pos);
   }
   const char* names[3] = {"none", "lz4", "bz2"};
   for (int i = 0; i < 3; ++i) {

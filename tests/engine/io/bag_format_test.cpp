@@ -2,7 +2,11 @@
 // inputs are what the fuzz target adit_fuzz_bag found (tests/fuzz).
 #include <gtest/gtest.h>
 
+#include <cstring>
+
+#include "engine/core/atomic_file.hpp"
 #include "engine/io/bag_reader.hpp"
+#include "engine/io/bag_writer.hpp"
 #include "tests/support/error_text.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -28,4 +32,54 @@ TEST(BagFormat, AVersion12BagCutInsideARecordIsRefusedNamingTheRecord) {
   test::writeText(path, bytes);
   EXPECT_EQ(test::errorOf([&] { io::LogReader log(path); }),
             path + ": truncated or corrupt bag (the file ends inside record 1 (byte 29) at byte 33 of 36)");
+}
+
+TEST(BagFormat, AConnectionHeaderWhoseFieldRunsPastItsRecordIsRefused) {
+  // What adit_fuzz_bag found: a field length inside a connection record's data (its connection
+  // header) beyond the record made rosbag's header parser read past its buffer.
+  test::TempDir dir;
+  const std::string path = dir.file("conn.bag");
+  {
+    io::LogWriter w(path, io::BagCompression::None);
+    core::JointStateSample j;
+    j.names = {"articulation"};
+    j.positions = {0.1};
+    w.write("/joint_states", core::Stamp::fromSeconds(100), j);
+    w.close();
+  }
+  std::string bytes = core::readFile(path);
+  const auto at = bytes.rfind("type=sensor_msgs/JointState");  // in the index connection record's data
+  ASSERT_NE(at, std::string::npos);
+  const std::uint32_t len = 4095;
+  std::memcpy(bytes.data() + at - 4, &len, 4);
+  test::writeText(path, bytes);
+  EXPECT_EQ(
+      test::errorOf([&] { io::LogReader log(path); }),
+      path + ": truncated or corrupt bag (malformed header field in the connection header of a connection record)");
+}
+
+TEST(BagFormat, EveryCompressionOfAValidBagPassesTheCheck) {
+  test::TempDir dir;
+  for (const auto c : {io::BagCompression::None, io::BagCompression::LZ4, io::BagCompression::BZ2}) {
+    const std::string path = dir.file(std::string(io::toString(c)) + ".bag");
+    {
+      io::LogWriter w(path, c);
+      for (int i = 0; i < 50; ++i) {
+        core::JointStateSample j;
+        j.names = {"articulation"};
+        j.positions = {0.01 * i};
+        w.write("/joint_states", core::Stamp::fromSeconds(100 + 0.1 * i), j);
+        w.write("/vehicle_mode", core::Stamp::fromSeconds(100 + 0.1 * i), core::ModeSample{{}, "loading"});
+      }
+      w.close();
+    }
+    EXPECT_EQ(test::errorOf([&] {
+                const io::LogReader log(path);
+                io::LogStream s = log.stream({"/joint_states", "/vehicle_mode"});
+                while (s.next()) {
+                }
+              }),
+              "no error")
+        << path;
+  }
 }

@@ -65,7 +65,12 @@ void writeFileAtomic(const std::string& path, const std::function<void(std::ostr
     if (!out) throw Error(path, "", std::string("cannot open for writing: ") + std::strerror(errno));
     write(out);
     out.flush();
-    if (!out) throw Error(path, "", "write failed (disk full?)");
+    if (!out) {
+      const int e = errno;  // ENOSPC, EFBIG, EDQUOT, EIO: the system's word for it
+      throw Error(path, "",
+                  std::string("write failed: ") + (e ? std::strerror(e) : "unknown error") +
+                      " (is the disk full?); the previous file is kept");
+    }
   });
 }
 

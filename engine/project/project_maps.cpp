@@ -79,18 +79,39 @@ const MapVersion& Project::importMap(const std::string& id, const std::string& p
   const MapRecord* m = map(id);
   std::string n = std::to_string((m ? m->versions.size() : 0) + 1);
   const std::string vid = "v" + std::string(n.size() < 4 ? 4 - n.size() : 0, '0') + n;
-  // The map is copied in, so that the version cannot change under the project.
+  // The map is copied in, so that the version cannot change under the project: into a
+  // partial folder first, renamed to the version's once every file is there, so that a copy
+  // cut short (a kill, a full disk) leaves no version folder and does not block the next one.
   const fs::path dir = fs::path(folder_) / "maps" / id / vid;
+  const fs::path partial = fs::path(dir.string() + ".partial");
   std::error_code ec;
-  if (fs::exists(dir, ec)) throw core::Error(dir.string(), "", "exists already; the project's maps folder was edited");
-  core::createFolder(dir.string());
+  if (fs::exists(dir, ec)) {
+    // A folder no version records is what an import killed between the copy and the save left:
+    // set aside (nothing is deleted), so that it does not block this import.
+    bool recorded = false;
+    for (const MapVersion& v : m ? m->versions : std::vector<MapVersion>{})
+      recorded = recorded || fs::path(absolutePath(v.path)).parent_path() == dir;
+    if (recorded) throw core::Error(dir.string(), "", "exists already; the project's maps folder was edited");
+    fs::path aside;
+    for (int k = 1; aside.empty() || fs::exists(aside, ec); ++k)
+      aside = fs::path(dir.string() + ".unrecorded-" + std::to_string(k));
+    fs::rename(dir, aside, ec);
+    if (ec) throw core::Error(dir.string(), "", "exists already and cannot be set aside: " + ec.message());
+  }
+  fs::remove_all(partial, ec);  // what an import cut short left
+  core::createFolder(partial.string());
   std::string copied;
   for (const std::string& f : artifactFiles(path)) {
-    const fs::path to = dir / fs::path(f).filename();
+    const fs::path to = partial / fs::path(f).filename();
     fs::copy_file(f, to, ec);
-    if (ec) throw core::Error(f, "", "cannot be copied into the project: " + ec.message());
-    if (copied.empty()) copied = to.string();
+    if (ec) {
+      fs::remove_all(partial, ec);
+      throw core::Error(f, "", "cannot be copied into the project: " + ec.message());
+    }
+    if (copied.empty()) copied = (dir / fs::path(f).filename()).string();
   }
+  fs::rename(partial, dir, ec);
+  if (ec) throw core::Error(dir.string(), "", "cannot be made from the copied files: " + ec.message());
   MapVersion v;
   v.operation = m ? "remap" : "import";
   v.parent = "";

@@ -1,5 +1,5 @@
 # Helpers shared by the test programs: temporary folders and small fixtures.
-adit_library(adit_test_support SOURCES temp_dir.cpp DEPS adit_core)
+adit_library(adit_test_support SOURCES fault_injection.cpp temp_dir.cpp DEPS adit_core)
 include(${CMAKE_CURRENT_SOURCE_DIR}/ros.cmake)
 
 # Simulated sample logs, cached in the build tree.

@@ -52,14 +52,4 @@ TEST(ProjectLock, ASecondProcessGetsTheHoldersPidAndTheLockGoesWithTheHolder) {
   close(ready[1]);
 }
 
-TEST(ProjectLock, AReadOnlyFolderIsSaidAsSuch) {
-  if (geteuid() == 0) GTEST_SKIP() << "root writes into read-only folders";
-  test::TempDir dir;
-  Project::create(dir.file("zone"), "zone");
-  std::filesystem::remove(dir.file("zone.adit/project.lock"));
-  std::filesystem::permissions(dir.file("zone.adit"),
-                               std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
-  const std::string msg = test::errorOf([&] { Project::open(dir.file("zone")); });
-  std::filesystem::permissions(dir.file("zone.adit"), std::filesystem::perms::owner_all);
-  EXPECT_NE(msg.find("is read-only here"), std::string::npos) << msg;
-}
+// A read-only project folder: ProjectFaults.AReadOnlyProjectFolderIsSaidAsSuchEvenToRoot.

@@ -23,6 +23,7 @@
 #include "app/studio/map_version_box.hpp"
 #include "app/studio/page_host.hpp"
 #include "app/studio/replay_items.hpp"
+#include "app/studio/tool_column.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/progress.hpp"
@@ -155,18 +156,7 @@ ReviewPage::ReviewPage(PageHost* host, QWidget* parent)
   // Centre: the edit tools over the map.
   auto* editBar = new QVBoxLayout;
   const auto toolButton = [&](const QString& text, const QString& tip, MapEditTools::Tool t, const QString& name) {
-    auto* b = new QToolButton;
-    b->setText(text);
-    b->setToolTip(tip);
-    b->setObjectName(name);
-    b->setCheckable(true);
-    b->setAutoExclusive(true);
-    b->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
-    connect(b, &QToolButton::toggled, this, [this, t](bool on) {
-      if (on) tools_->setTool(t);
-    });
-    editBar->addWidget(b);
-    return b;
+    return addToolButton(editBar, text, tip, name, [this, t] { tools_->setTool(t); });
   };
   toolButton(tr("Pan"), tr("Pan and zoom the map"), MapEditTools::Tool::None, "toolNavigate")->setChecked(true);
   toolButton(tr("Erase"), tr("Brush: the cells under it become free"), MapEditTools::Tool::Erase, "toolErase");
@@ -183,20 +173,7 @@ ReviewPage::ReviewPage(PageHost* host, QWidget* parent)
   brush_->setToolTip(tr("Brush size (a wall's thickness)"));
   connect(brush_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double v) { tools_->setBrush(v); });
   editBar->addWidget(brush_);
-  auto* undo = new QToolButton;
-  undo->setIcon(widgets::icon("undo"));
-  undo->setToolTip(tr("Undo the last edit"));
-  undo->setObjectName("undoEdit");
-  connect(undo, &QToolButton::clicked, tools_->undoStack(), &QUndoStack::undo);
-  auto* redo = new QToolButton;
-  redo->setIcon(widgets::icon("redo"));
-  redo->setToolTip(tr("Redo"));
-  redo->setObjectName("redoEdit");
-  connect(redo, &QToolButton::clicked, tools_->undoStack(), &QUndoStack::redo);
-  auto* undoRedo = new QHBoxLayout;
-  undoRedo->addWidget(undo);
-  undoRedo->addWidget(redo);
-  editBar->addLayout(undoRedo);
+  addUndoRedo(editBar, tools_->undoStack(), "Edit");
   editBar->addWidget(apply_);
   editBar->addWidget(discard_);
   editBar->addStretch(1);

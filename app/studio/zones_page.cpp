@@ -16,10 +16,10 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
-#include <tuple>
 
 #include "app/studio/map_version_box.hpp"
 #include "app/studio/page_host.hpp"
+#include "app/studio/tool_column.hpp"
 #include "app/studio/zone_editor.hpp"
 #include "engine/bundle/masks.hpp"
 #include "engine/core/error.hpp"
@@ -101,18 +101,7 @@ ZonesPage::ZonesPage(PageHost* host, QWidget* parent)
 
   auto* tools = new QVBoxLayout;
   const auto toolButton = [&](const QString& text, const QString& tip, ZoneEditor::Tool t, const QString& name) {
-    auto* b = new QToolButton;
-    b->setText(text);
-    b->setToolTip(tip);
-    b->setObjectName(name);
-    b->setCheckable(true);
-    b->setAutoExclusive(true);
-    b->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
-    connect(b, &QToolButton::toggled, this, [this, t](bool on) {
-      if (on) editor_->setTool(t);
-    });
-    tools->addWidget(b);
-    return b;
+    return addToolButton(tools, text, tip, name, [this, t] { editor_->setTool(t); });
   };
   toolButton(tr("Select"), tr("Choose, drag a vertex, a zone or a target; drag elsewhere to pan"),
              ZoneEditor::Tool::Select, "toolSelect")
@@ -123,18 +112,7 @@ ZonesPage::ZonesPage(PageHost* host, QWidget* parent)
              ZoneEditor::Tool::Speed, "toolSpeed");
   toolButton(tr("Target"), tr("Press at the target's position, drag towards its heading"), ZoneEditor::Tool::Target,
              "toolTarget");
-  auto* undoRedo = new QHBoxLayout;
-  for (const auto& [iconName, tip, name] :
-       {std::tuple{"undo", tr("Undo"), "undoZones"}, {"redo", tr("Redo"), "redoZones"}}) {
-    auto* b = new QToolButton;
-    b->setIcon(widgets::icon(iconName));
-    b->setToolTip(tip);
-    b->setObjectName(name);
-    connect(b, &QToolButton::clicked, editor_->undoStack(),
-            QString(name) == "undoZones" ? &QUndoStack::undo : &QUndoStack::redo);
-    undoRedo->addWidget(b);
-  }
-  tools->addLayout(undoRedo);
+  addUndoRedo(tools, editor_->undoStack(), "Zones");
   tools->addStretch(1);
   auto* centre = new QWidget;
   auto* centreLayout = new QHBoxLayout(centre);

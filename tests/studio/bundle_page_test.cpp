@@ -141,10 +141,7 @@ class BundlePageTest : public QObject {
 
   void aDriveIsReplayedAgainstAVerifiedBundle() {
     // The main job's project: its bundle of zone@v0002 and the drive after the blast.
-    const QString copy = QString::fromStdString(dir_->file("demo.adit"));
-    QProcess cp;
-    cp.start("cp", {"-r", ADIT_MAIN_JOB_PROJECT, copy});
-    QVERIFY(cp.waitForFinished(60000) && cp.exitCode() == 0);
+    const QString copy = QString::fromStdString(adit::test::copyProject(ADIT_MAIN_JOB_PROJECT, *dir_));
     MainWindow w(MainWindow::Options{false, false});
     w.resize(1280, 800);
     w.show();

@@ -3,7 +3,6 @@
 // apply the edits (a new version), review the new version and sign it off. Everything persists
 // in the project; sign-off is refused while a blocking finding is open.
 #include <QGraphicsView>
-#include <QProcess>
 #include <QUndoStack>
 #include <QtTest>
 #include <memory>
@@ -165,10 +164,7 @@ class ReviewPageTest : public QObject {
 
   void theThreeDWallBandIsShownBesideTheGridOfAMapMadeFromASlamRun() {
     // A copy of the main job's project: its map "loop" is a grid made from a SLAM run's trajectory.
-    const QString copy = QString::fromStdString(dir_->file("demo.adit"));
-    QProcess cp;
-    cp.start("cp", {"-r", ADIT_MAIN_JOB_PROJECT, copy});
-    QVERIFY(cp.waitForFinished(60000) && cp.exitCode() == 0);
+    const QString copy = QString::fromStdString(adit::test::copyProject(ADIT_MAIN_JOB_PROJECT, *dir_));
     MainWindow w(MainWindow::Options{false, false});
     w.resize(1280, 800);
     w.show();

@@ -1,5 +1,7 @@
 #include "tests/studio/workflow_project.hpp"
 
+#include <filesystem>
+
 #include "engine/io/grid_map_file.hpp"
 
 namespace adit::test {
@@ -30,6 +32,13 @@ project::Project makeWorkflowProject(const TempDir& dir, const std::string& name
   p.importMap("room", dir.file("room.yaml"));
   p.save();
   return p;
+}
+
+std::string copyProject(const std::string& folder, const TempDir& dir) {
+  const std::string copy = dir.file(std::filesystem::path(folder).filename().string());
+  std::filesystem::copy(folder, copy, std::filesystem::copy_options::recursive);
+  std::filesystem::remove(copy + "/project.lock");  // the copy is a project of its own, not locked
+  return copy;
 }
 
 }  // namespace adit::test

@@ -26,4 +26,7 @@ void writeRoomUpdate(const std::string& yamlPath, double dx, double dy);
 /// NAME.adit in `dir` with map "room" imported from defectiveRoom() (version v0001).
 project::Project makeWorkflowProject(const TempDir& dir, const std::string& name = "workflow");
 
+/// A copy of a project folder in `dir` (so that a test may change it); returns the copy's path.
+std::string copyProject(const std::string& folder, const TempDir& dir);
+
 }  // namespace adit::test

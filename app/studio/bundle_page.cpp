@@ -12,6 +12,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QShowEvent>
 #include <QSplitter>
 #include <QTreeWidget>
 #include <QVBoxLayout>
@@ -188,6 +189,12 @@ void BundlePage::listKeys() {
 
 void BundlePage::refresh() {
   versions_->setProject(host_->currentProject());
+  listKeys();
+  if (isVisible()) listContents();  // it reads the map; shown again when the tab is
+}
+
+void BundlePage::showEvent(QShowEvent* e) {
+  QWidget::showEvent(e);
   listKeys();
   listContents();
 }

@@ -61,6 +61,9 @@ class BundlePage : public QWidget {
   /// (x,y,yaw_deg, or a simulator folder: its truth's start); nullptr when it cannot start.
   widgets::Job* replayAgainstBundle(const QString& log, const QString& initialPose);
 
+ protected:
+  void showEvent(QShowEvent* e) override;
+
  private:
   void listContents();
   void listKeys();

@@ -1,5 +1,7 @@
 #include "app/studio/map_version_box.hpp"
 
+#include <QShowEvent>
+
 #include "engine/project/project.hpp"
 
 namespace adit::studio {
@@ -11,9 +13,18 @@ MapVersionBox::MapVersionBox(QWidget* parent) : QComboBox(parent) {
   setObjectName("mapVersion");
   setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   setMinimumContentsLength(18);
-  connect(this, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int) {
-    if (!mapId().isEmpty()) emit versionChosen(mapId(), version());
-  });
+  connect(this, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int) { announce(); });
+}
+
+void MapVersionBox::announce() {
+  if (mapId().isEmpty()) return;
+  pending_ = !isVisible();
+  if (!pending_) emit versionChosen(mapId(), version());
+}
+
+void MapVersionBox::showEvent(QShowEvent* e) {
+  QComboBox::showEvent(e);
+  if (pending_) announce();
 }
 
 void MapVersionBox::setProject(const project::Project* p, bool gridOnly) {
@@ -33,7 +44,7 @@ void MapVersionBox::setProject(const project::Project* p, bool gridOnly) {
   const int k = findData(keep);
   setCurrentIndex(k >= 0 ? k : (count() > 0 ? 0 : -1));
   block.unblock();
-  if (currentData().toString() != keep && !mapId().isEmpty()) emit versionChosen(mapId(), version());
+  if (currentData().toString() != keep) announce();
 }
 
 QString MapVersionBox::mapId() const { return currentData().toString().section('@', 0, 0); }

@@ -1,7 +1,9 @@
 #pragma once
 // MapVersionBox: a combo box of a project's map versions ("zone@v0002 — merge — review
 // ready"), newest first per map, the current version marked. The workflow pages choose the
-// version they work on with it.
+// version they work on with it. A choice made while the box is hidden (a project opened with
+// the tab in the background) is announced when it is shown, so that a tab loads its map and
+// 3D map only when the engineer goes there.
 
 #include <QComboBox>
 
@@ -26,6 +28,13 @@ class MapVersionBox : public QComboBox {
 
  signals:
   void versionChosen(const QString& mapId, const QString& version);
+
+ protected:
+  void showEvent(QShowEvent* e) override;
+
+ private:
+  void announce();
+  bool pending_ = false;
 };
 
 }  // namespace adit::studio

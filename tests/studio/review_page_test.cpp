@@ -162,6 +162,18 @@ class ReviewPageTest : public QObject {
              QString("room@v0001"));
   }
 
+  void aTabInTheBackgroundLoadsItsMapOnlyWhenShown() {
+    MainWindow w(MainWindow::Options{false, false});
+    w.show();
+    QVERIFY(w.openProject(project_));
+    QApplication::processEvents();
+    QVERIFY(w.reviewPage()->mapId().isEmpty());  // opening the project loaded nothing for the hidden tab
+    w.showView(MainWindow::View::Review);
+    QApplication::processEvents();
+    QCOMPARE(w.reviewPage()->mapId(), QString("room"));
+    QVERIFY(w.reviewPage()->mapView()->hasMap());
+  }
+
   void theThreeDWallBandIsShownBesideTheGridOfAMapMadeFromASlamRun() {
     // A copy of the main job's project: its map "loop" is a grid made from a SLAM run's trajectory.
     const QString copy = QString::fromStdString(adit::test::copyProject(ADIT_MAIN_JOB_PROJECT, *dir_));

@@ -73,7 +73,8 @@ adit_qtest(ReviewPage GL SOURCES ${PROJECT_SOURCE_DIR}/tests/studio/review_page_
                                   ${PROJECT_SOURCE_DIR}/tests/studio/workflow_project.cpp
   DEPS adit_studio adit_io_files
   FUNCTIONS aReviewIsFoundFixedByEditsIntoANewVersionSignedAndKeptInTheProject aFindingChosenIsZoomedToWithItsEvidence
-            eachWorkflowTabOpensOnTheMapVersionTheTreeOffers theThreeDWallBandIsShownBesideTheGridOfAMapMadeFromASlamRun)
+            eachWorkflowTabOpensOnTheMapVersionTheTreeOffers aTabInTheBackgroundLoadsItsMapOnlyWhenShown
+            theThreeDWallBandIsShownBesideTheGridOfAMapMadeFromASlamRun)
 target_compile_definitions(ReviewPage PRIVATE ADIT_MAIN_JOB_PROJECT="${PROJECT_BINARY_DIR}/tests/e2e/main-job/demo.adit")
 set_tests_properties(ReviewPage.theThreeDWallBandIsShownBesideTheGridOfAMapMadeFromASlamRun
                      PROPERTIES FIXTURES_REQUIRED main_job_project)

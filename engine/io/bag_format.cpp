@@ -5,7 +5,11 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
+#include <sstream>
+
+#include <roslz4/lz4s.h>
 
 #include "engine/core/error.hpp"
 
@@ -27,7 +31,7 @@ using Fields = std::map<std::string, std::string>;
 
 class Reader {
  public:
-  Reader(std::ifstream& in, std::uint64_t size) : in_(in), size_(size) {}
+  Reader(std::istream& in, std::uint64_t size) : in_(in), size_(size) {}
 
   void seek(std::uint64_t pos) {
     if (pos > size_) throw Corrupt{"offset " + std::to_string(pos) + " is past the end of the file"};
@@ -90,7 +94,7 @@ class Reader {
   void skip(std::uint64_t n) { seek(pos_ + n); }
 
  private:
-  std::ifstream& in_;
+  std::istream& in_;
   std::uint64_t size_;
   std::uint64_t pos_ = 0;
 };
@@ -135,16 +139,38 @@ std::set<std::uint64_t> chunkRecords(Reader& r, std::uint64_t len, std::uint64_t
   return starts;
 }
 
-// A chunk's contents (when uncompressed) and the index data records after it: every message
-// offset lies inside the chunk's uncompressed size, at a record when the chunk is uncompressed.
-// rosbag follows these offsets into its chunk buffer without checking them.
+// An LZ4 chunk's records, after decompressing it as rosbag will (LZ4 expands at most 255
+// times, which bounds the size the chunk claims before anything is allocated for it). Nothing
+// when it does not decompress: rosbag refuses it then, naming the message that needs it.
+std::optional<std::set<std::uint64_t>> lz4ChunkRecords(Reader& r, std::uint32_t data_len, std::uint32_t size,
+                                                       std::uint64_t pos) {
+  const std::string where = "the LZ4 chunk at byte " + std::to_string(pos);
+  if (size > 255ull * data_len + 65536)
+    throw Corrupt{where + " claims " + std::to_string(size) + " bytes from " + std::to_string(data_len)};
+  std::string packed(data_len, '\0');
+  r.read(packed.data(), data_len, where.c_str());
+  std::string unpacked(size, '\0');
+  unsigned int out = size;
+  if (roslz4_buffToBuffDecompress(packed.data(), data_len, unpacked.data(), &out) != ROSLZ4_OK || out != size)
+    return std::nullopt;
+  std::istringstream in(unpacked);
+  Reader chunk(in, size);
+  return chunkRecords(chunk, size, pos);
+}
+
+// A chunk's contents (uncompressed, or LZ4 that decompresses; BZ2 chunks are not opened, for
+// the cost) and the index data records after it: every message offset lies at a record of the
+// chunk (inside its size otherwise). rosbag follows these offsets into its chunk buffer
+// without checking them.
 void checkChunk(Reader& r, const Fields& chunk, std::uint32_t data_len, std::uint64_t pos, std::uint64_t index_pos) {
-  const bool plain = chunk.at("compression") == "none";
+  const std::string compression = chunk.at("compression");
   const std::uint32_t size = field<std::uint32_t>(chunk, "size", "a chunk");
-  std::set<std::uint64_t> starts;
-  if (plain) {
+  std::optional<std::set<std::uint64_t>> starts;
+  if (compression == "none") {
     if (size != data_len) throw Corrupt{"the uncompressed chunk at byte " + std::to_string(pos) + " has a wrong size"};
     starts = chunkRecords(r, data_len, pos);
+  } else if (compression == "lz4") {
+    starts = lz4ChunkRecords(r, data_len, size, pos);
   } else {
     r.skip(data_len);
   }
@@ -159,7 +185,7 @@ void checkChunk(Reader& r, const Fields& chunk, std::uint32_t data_len, std::uin
     for (std::uint32_t i = 0; i < count; ++i) {
       r.skip(8);  // the message's time
       const std::uint32_t offset = r.u32(what.c_str());
-      if (plain ? !starts.count(offset) : offset >= size)
+      if (starts ? !starts->count(offset) : offset >= size)
         throw Corrupt{what + " points at byte " + std::to_string(offset) + " of the chunk at byte " +
                       std::to_string(pos) + ", where no message record starts"};
     }

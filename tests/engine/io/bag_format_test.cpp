@@ -83,3 +83,34 @@ TEST(BagFormat, EveryCompressionOfAValidBagPassesTheCheck) {
         << path;
   }
 }
+
+TEST(BagFormat, AnIndexEntryPointingInsideARecordOfAnLz4ChunkIsRefused) {
+  // What adit_fuzz_bag found in a 240 s run: an index offset (stored uncompressed, after the
+  // chunk) moved into the middle of a record of an LZ4 chunk; rosbag parsed a header from there
+  // and read past its chunk buffer.
+  test::TempDir dir;
+  const std::string path = dir.file("lz4.bag");
+  {
+    io::LogWriter w(path, io::BagCompression::LZ4);
+    for (int i = 0; i < 3; ++i) {
+      core::JointStateSample j;
+      j.names = {"articulation"};
+      j.positions = {0.1 * i};
+      w.write("/joint_states", core::Stamp::fromSeconds(100 + i), j);
+    }
+    w.close();
+  }
+  std::string bytes = core::readFile(path);
+  const std::string ver("ver=\x01\0\0\0", 8);  // the last field of the index data record's header
+  const auto at = bytes.find(ver);
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t entry = at + ver.size() + 4;  // after the data length: time (8), offset (4)
+  std::uint32_t offset = 0;
+  std::memcpy(&offset, bytes.data() + entry + 8, 4);
+  offset += 3;
+  std::memcpy(bytes.data() + entry + 8, &offset, 4);
+  test::writeText(path, bytes);
+  const std::string e = test::errorOf([&] { io::LogReader log(path); });
+  EXPECT_NE(e.find(path + ": truncated or corrupt bag (the index data record at byte "), std::string::npos) << e;
+  EXPECT_NE(e.find("where no message record starts)"), std::string::npos) << e;
+}

@@ -29,6 +29,9 @@ include(AditDependencies)
 
 if(ADIT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC's flow warnings see through the sanitizers' instrumentation into libstdc++ (std::regex,
+  # std::function) and warn of what cannot happen; the sanitizers check it at run time instead.
+  add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -10,3 +10,5 @@ export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d)}
 chmod 700 "$XDG_RUNTIME_DIR"
 xvfb-run -a -s "-screen 0 1280x800x24" \
   ctest --test-dir "$build" --output-on-failure --parallel "$(nproc)" --timeout 1200
+# The readers' unit tests again under AddressSanitizer, UBSan and LeakSanitizer (build-asan/).
+bash "$root/packaging/sanitize.sh"

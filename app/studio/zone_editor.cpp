@@ -383,8 +383,10 @@ bool ZoneEditor::eventFilter(QObject* watched, QEvent* e) {
         redraw();
         return true;  // a click: chosen, not moved
       }
-      if (dragVertex_ >= 0) return moveVertex(dragKey_.section(':', 1), dragVertex_, w), true;
-      change(after, tr("move %1").arg(dragKey_.section(':', 1)));
+      if (dragVertex_ >= 0)
+        moveVertex(dragKey_.section(':', 1), dragVertex_, w);  // snapped where it is let go
+      else
+        change(after, tr("move %1").arg(dragKey_.section(':', 1)));
       return true;
     }
     default: return QObject::eventFilter(watched, e);

@@ -12,4 +12,5 @@ adit_gtest(adit_io_ros_tests io
     engine/io/bag_sample_test.cpp
     engine/io/ros_wire_test.cpp
     engine/io/bag_format_test.cpp
-    engine/io/ros_decode_test.cpp)
+    engine/io/ros_decode_test.cpp
+    engine/io/bag_limits_test.cpp)

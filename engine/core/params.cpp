@@ -61,7 +61,7 @@ struct YamlReader::Impl {
     l.used.insert(key);
     // Iterate instead of operator[]: operator[] on a non-const node would insert.
     for (const auto& kv : l.node)
-      if (kv.first.as<std::string>() == key) return kv.second;
+      if (kv.first.IsScalar() && kv.first.Scalar() == key) return kv.second;  // reportUnknown refuses other keys
     return std::nullopt;
   }
 
@@ -102,7 +102,11 @@ struct YamlReader::Impl {
   void reportUnknown(const Level& l) const {
     if (!l.checkUnknown) return;
     for (const auto& kv : l.node) {
-      const std::string k = kv.first.as<std::string>();
+      if (!kv.first.IsScalar())  // "? [a, b]: ..." or "~: ...": YAML allows it, no field is named so
+        throw Error(source, lineOf(kv.first),
+                    std::string("a key that is not a name (a list, a mapping or null)") +
+                        (l.path.empty() ? "" : " in '" + l.path + "'"));
+      const std::string k = kv.first.Scalar();
       if (!l.used.count(k)) {
         const std::string full = l.path.empty() ? k : l.path + "." + k;
         throw Error(source, lineOf(kv.first), "unknown key '" + full + "'");

@@ -33,7 +33,7 @@ int lineOfKey(const std::string& yaml, const std::string& path) {
     YAML::Node next;
     bool found = false;
     for (const auto& kv : node)
-      if (kv.first.as<std::string>() == key) {
+      if (kv.first.IsScalar() && kv.first.Scalar() == key) {  // a list or null key names no field
         line = kv.first.Mark().line + 1;
         next = kv.second;
         found = true;

@@ -99,8 +99,10 @@ std::vector<std::string> artifactFiles(const std::string& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) {
     std::vector<std::string> files;
+    // A cache Adit writes next to a file it read (the correction's MAP.adit-index) is derived
+    // from that file: not content, or a folder read once would change by being read.
     for (const auto& e : fs::recursive_directory_iterator(path, ec))
-      if (e.is_regular_file(ec)) files.push_back(e.path().string());
+      if (e.is_regular_file(ec) && e.path().extension() != ".adit-index") files.push_back(e.path().string());
     std::sort(files.begin(), files.end());
     return files;
   }

@@ -35,7 +35,8 @@ ArtifactKind artifactKindOf(const std::string& path);
 std::vector<Artifact> listArtifacts(const std::string& folder);
 
 /// The files an artifact's content is: a grid map's YAML and the image it names (when it
-/// exists), a folder's regular files (recursively, sorted), or the file itself.
+/// exists), a folder's regular files (recursively, sorted; without the *.adit-index caches
+/// Adit writes next to what it read), or the file itself.
 std::vector<std::string> artifactFiles(const std::string& path);
 
 }  // namespace adit::project

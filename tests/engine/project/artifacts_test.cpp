@@ -55,3 +55,15 @@ TEST(Artifacts, ListingLeavesOutMapImagesLocksAndTemporaries) {
   EXPECT_EQ(names, (std::vector<std::string>{"a.bag", "b.yaml", "lonely.png"}));
   EXPECT_TRUE(project::listArtifacts(dir.file("missing")).empty());
 }
+
+TEST(Artifacts, AFoldersContentLeavesOutTheIndexCachesAditWritesNextToWhatItRead) {
+  test::TempDir dir;
+  fs::create_directories(dir.file("sample"));
+  test::writeText(dir.file("sample/world_survey.pcd"), "cloud");
+  test::writeText(dir.file("sample/log.bag"), "bag");
+  const auto before = project::artifactFiles(dir.file("sample"));
+  // The correction step reading the survey writes its index beside it: the folder is unchanged.
+  test::writeText(dir.file("sample/world_survey.pcd.adit-index"), "index");
+  EXPECT_EQ(project::artifactFiles(dir.file("sample")), before);
+  EXPECT_EQ(before.size(), 2u);
+}

@@ -253,6 +253,12 @@ void MergePage::refresh() {
     }
   }
   update_->setCurrentText(keep);
+  if (!p) {  // nothing of a closed project stays on screen
+    clearResult();
+    overlay_->clear();
+    numbers_->clear();
+    map_id_.clear(), base_version_.clear();
+  }
   listHistory();
   accept_->setEnabled(false);
   reject_->setEnabled(false);

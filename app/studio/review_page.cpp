@@ -233,10 +233,20 @@ void ReviewPage::refresh() {
   const project::Project* p = host_->currentProject();
   versions_->setProject(p);
   if (!p || versions_->mapId().isEmpty()) {
+    // Nothing of a closed project stays on screen.
     shown_.reset();
+    qDeleteAll(outlines_);
+    outlines_.clear();
     map_->clear();
     band_->clear();
+    if (bandPoints_) bandPoints_->setPoints({});
+    bandPanel_->hide();
+    {
+      QSignalBlocker block(tools_);
+      tools_->clear();
+    }
     findings_->clear();
+    evidence_->clear();
     state_->setText(p ? tr("The project has no grid map yet: make one with the Grid step.")
                       : tr("Open a project to review its maps."));
     setDecisionEnabled();

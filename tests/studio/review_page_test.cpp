@@ -2,12 +2,14 @@
 // map zooms to it), fix the blocking hole with the fill brush (undo / redo), note the speckle,
 // apply the edits (a new version), review the new version and sign it off. Everything persists
 // in the project; sign-off is refused while a blocking finding is open.
+#include <QGraphicsScene>
 #include <QGraphicsView>
 #include <QUndoStack>
 #include <QtTest>
 #include <memory>
 
 #include "app/studio/main_window.hpp"
+#include "app/studio/merge_page.hpp"
 #include "app/studio/project_tree.hpp"
 #include "app/studio/review_page.hpp"
 #include "engine/io/grid_map_file.hpp"
@@ -172,6 +174,14 @@ class ReviewPageTest : public QObject {
     QApplication::processEvents();
     QCOMPARE(w.reviewPage()->mapId(), QString("room"));
     QVERIFY(w.reviewPage()->mapView()->hasMap());
+    // Closing the project leaves nothing of it in the workflow tabs.
+    QVERIFY(w.reviewPage()->findFindings());
+    QVERIFY(w.waitForJobs(60000));
+    QVERIFY(w.closeProject());
+    QVERIFY(!w.reviewPage()->mapView()->hasMap());
+    QVERIFY(w.reviewPage()->mapId().isEmpty());
+    QVERIFY(w.reviewPage()->mapView()->view()->scene()->items().isEmpty());
+    QVERIFY(!w.mergePage()->findChild<adit::widgets::GridMapView*>("mergeOverlay")->hasMap());
   }
 
   void theThreeDWallBandIsShownBesideTheGridOfAMapMadeFromASlamRun() {

@@ -230,8 +230,7 @@ void GridMapView::updateDetail() {
 void GridMapView::setOverlay(const core::GridMap& map, const QString& name, const QColor& colour) {
   delete overlay_;
   overlay_ = scene_->addPixmap(QPixmap::fromImage(overlayImage(map, colour)));
-  overlayMap_ = std::make_unique<core::GridMap>(map);
-  overlayPlacement_ = QTransform();
+  overlayImageToWorld_ = imageToWorld(map);
   overlay_->setTransform(imageToWorld(map));
   overlay_->setTransformationMode(Qt::FastTransformation);
   overlay_->setZValue(2);
@@ -242,7 +241,6 @@ void GridMapView::setOverlay(const core::GridMap& map, const QString& name, cons
 void GridMapView::clearOverlay() {
   delete overlay_;
   overlay_ = nullptr;
-  overlayMap_.reset();
   layerList_->removeLayer("overlay");
 }
 
@@ -397,8 +395,7 @@ void GridMapView::zoomToRect(const QRectF& world) {
 }
 
 void GridMapView::setOverlayPlacement(const QTransform& view_T_overlay) {
-  overlayPlacement_ = view_T_overlay;
-  if (overlay_ && overlayMap_) overlay_->setTransform(imageToWorld(*overlayMap_) * overlayPlacement_);
+  if (overlay_) overlay_->setTransform(overlayImageToWorld_ * view_T_overlay);
 }
 
 double GridMapView::pixelsPerCell() const {

@@ -126,8 +126,7 @@ class GridMapView : public QWidget {
   int occupancyLevel_ = 0;  ///< the shown image has 2^level x 2^level cells per pixel
   QGraphicsPixmapItem* probability_ = nullptr;
   QGraphicsPixmapItem* overlay_ = nullptr;
-  std::unique_ptr<core::GridMap> overlayMap_;
-  QTransform overlayPlacement_;
+  QTransform overlayImageToWorld_;                      // the other version's pixels to its own world [m]
   QHash<QString, QList<QGraphicsItem*>> trajectories_;  // by layer id
   int trajectoryCount_ = 0;
   QList<QGraphicsItem*> zones_;

@@ -133,16 +133,13 @@ bool MainWindow::showWorkflowPage(const QString& page, const QString& ref, QStri
     zones_->mapView()->fitToWindow();
     return true;
   }
-  if (page == "bundle") {
-    if (!bundle_->showVersion(mapId, v)) {
-      *error = tr("%1@%2 cannot be shown").arg(mapId, v);
-      return false;
-    }
-    showView(View::Bundle);
-    return true;
+  // bundle (validate() allows no other page)
+  if (!bundle_->showVersion(mapId, v)) {
+    *error = tr("%1@%2 cannot be shown").arg(mapId, v);
+    return false;
   }
-  *error = tr("--page %1 is not available yet").arg(page);
-  return false;
+  showView(View::Bundle);
+  return true;
 }
 
 }  // namespace adit::studio

@@ -391,6 +391,7 @@ widgets::Job* MergePage::runMerge(const QString& acceptReason) {
 void MergePage::clearResult() {
   qDeleteAll(regions_);
   regions_.clear();
+  regionCount_ = 0;
   run_.clear();
   refused_ = false;
   found_shift_ = {};
@@ -466,6 +467,7 @@ bool MergePage::showMergeRun(const QString& runId) {
         regions_ << label;
       }
     }
+  regionCount_ = regions;
   const auto pct = [](double v) { return std::isfinite(v) ? QString("%1 %").arg(100 * v, 0, 'f', 0) : QString("–"); };
   QString text = refused_
                      ? tr("<b>Not merged</b> (run %1): %2<br>").arg(runId, q(d.value("reason", "")).toHtmlEscaped())
@@ -505,7 +507,7 @@ bool MergePage::showMergeRun(const QString& runId) {
   return true;
 }
 
-int MergePage::changedRegionsShown() const { return regions_.size() / 4; }
+int MergePage::changedRegionsShown() const { return regionCount_; }
 QString MergePage::numbersText() const { return numbers_->text(); }
 
 bool MergePage::accept() {

@@ -99,7 +99,8 @@ class MergePage : public QWidget {
   QStackedWidget* views_;
   widgets::GridMapView *overlay_, *a_, *b_, *c_;
   QTreeWidget* history_;
-  QList<QGraphicsItem*> regions_;
+  QList<QGraphicsItem*> regions_;  // outlines and labels, on the overlay and on C
+  int regionCount_ = 0;
   QString map_id_, base_version_, run_;
   bool refused_ = false;
   QPointF found_shift_;

@@ -12,6 +12,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(ADIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ADIT_SANITIZE_THREAD "Build with ThreadSanitizer (tests/concurrency; not with ADIT_SANITIZE)" OFF)
 option(ADIT_BUILD_TESTS "Build the GoogleTest suites and end-to-end tests" ON)
 option(ADIT_BUILD_BENCH "Build the Google Benchmark programs in tests/bench" ON)
 option(ADIT_BUILD_GUI "Build adit-studio (Qt 5 + VTK 9) and its widgets" ON)
@@ -33,6 +34,17 @@ if(ADIT_SANITIZE)
   # std::function) and warn of what cannot happen; the sanitizers check it at run time instead.
   add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(ADIT_SANITIZE_THREAD)
+  if(ADIT_SANITIZE)
+    message(FATAL_ERROR "ADIT_SANITIZE_THREAD and ADIT_SANITIZE exclude each other (use two build folders)")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+  # GCC 12 warns that TSan does not model std::atomic_thread_fence (Eigen, PCL headers use it).
+  add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-tsan>)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # Fuzzing: every library is built with libFuzzer's coverage and ASan + UBSan (a UB report

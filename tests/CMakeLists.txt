@@ -33,6 +33,7 @@ adit_gtest(adit_simulator_tests sim DEPS adit_simulator adit_io_ros adit_io_file
 target_compile_definitions(adit_simulator_tests PRIVATE ADIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 adit_gtest(adit_cli_tests app DEPS adit_cli SOURCES app/progress_printer_test.cpp app/bench_table_test.cpp)
 add_subdirectory(e2e)
+add_subdirectory(concurrency)
 if(ADIT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -10,6 +10,7 @@
 #include "engine/core/error.hpp"
 #include "engine/io/bag_errors.hpp"
 #include "engine/io/bag_format.hpp"
+#include "engine/io/bag_handle.hpp"
 #include "engine/io/bag_topic_info.hpp"
 #include "engine/io/ros_decode.hpp"
 #include "engine/io/ros_time.hpp"
@@ -18,16 +19,14 @@ namespace adit::io {
 namespace {
 
 /// Checks the file layout first (clear reasons), then lets rosbag read the index.
-std::unique_ptr<rosbag::Bag> openBag(const std::string& path, detail::BagLayout* layout = nullptr) {
+detail::BagHandle openBag(const std::string& path, detail::BagLayout* layout = nullptr) {
   const detail::BagLayout checked = detail::checkBagLayout(path);
   if (layout) *layout = checked;
-  auto bag = std::make_unique<rosbag::Bag>();
   try {
-    bag->open(path, rosbag::bagmode::Read);
+    return detail::openBagLocked(path, rosbag::bagmode::Read);
   } catch (...) {
     detail::rethrowAsError(path, "");
   }
-  return bag;
 }
 
 ros::Time clampedRosTime(core::Stamp s) {
@@ -46,8 +45,8 @@ std::string join(const std::vector<std::string>& items) {
 
 struct LogStream::Impl {
   std::string path;
-  std::unique_ptr<rosbag::Bag> bag;
-  std::unique_ptr<rosbag::View> view;
+  detail::BagHandle bag;
+  std::unique_ptr<rosbag::View> view;  // after the bag: destroyed before it
   rosbag::View::iterator it;
   bool started = false;
   std::size_t total = 0;

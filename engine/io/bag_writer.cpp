@@ -7,6 +7,7 @@
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
+#include "engine/io/bag_handle.hpp"
 #include "engine/io/ros_messages.hpp"
 #include "engine/io/ros_pointcloud2.hpp"
 #include "engine/io/ros_time.hpp"
@@ -37,7 +38,7 @@ const char* toString(BagCompression c) {
 
 struct LogWriter::Impl {
   std::string tmp;
-  rosbag::Bag bag;
+  detail::BagHandle bag;
   bool open = false;
 };
 
@@ -47,8 +48,8 @@ LogWriter::LogWriter(const std::string& path, BagCompression compression)
   if (!parent.empty() && !fs::is_directory(parent)) throw core::Error(path, "", "the folder does not exist");
   impl_->tmp = core::tempPathFor(path);
   try {
-    impl_->bag.open(impl_->tmp, rosbag::bagmode::Write);
-    impl_->bag.setCompression(rosCompression(compression));
+    impl_->bag = detail::openBagLocked(impl_->tmp, rosbag::bagmode::Write);
+    impl_->bag->setCompression(rosCompression(compression));
     impl_->open = true;
   } catch (const std::exception& e) {
     std::error_code ec;
@@ -60,7 +61,7 @@ LogWriter::LogWriter(const std::string& path, BagCompression compression)
 LogWriter::~LogWriter() {
   if (!impl_->open) return;
   try {
-    impl_->bag.close();
+    detail::closeBagLocked(*impl_->bag);
   } catch (...) {  // destructors do not throw; the file goes anyway
   }
   std::error_code ec;
@@ -88,26 +89,26 @@ void writeMessage(rosbag::Bag& bag, bool open, const std::string& path, const st
 }  // namespace
 
 void LogWriter::write(const std::string& topic, core::Stamp t, const core::LidarScan& scan, CloudFieldLayout layout) {
-  writeMessage<sensor_msgs::PointCloud2>(impl_->bag, impl_->open, path_, topic, t,
+  writeMessage<sensor_msgs::PointCloud2>(*impl_->bag, impl_->open, path_, topic, t,
                                          [&] { return detail::toRos(scan, layout); });
 }
 void LogWriter::write(const std::string& topic, core::Stamp t, const core::ImuSample& m) {
-  writeMessage<sensor_msgs::Imu>(impl_->bag, impl_->open, path_, topic, t, [&] { return detail::toRos(m); });
+  writeMessage<sensor_msgs::Imu>(*impl_->bag, impl_->open, path_, topic, t, [&] { return detail::toRos(m); });
 }
 void LogWriter::write(const std::string& topic, core::Stamp t, const core::LaserScan2D& m) {
-  writeMessage<sensor_msgs::LaserScan>(impl_->bag, impl_->open, path_, topic, t, [&] { return detail::toRos(m); });
+  writeMessage<sensor_msgs::LaserScan>(*impl_->bag, impl_->open, path_, topic, t, [&] { return detail::toRos(m); });
 }
 void LogWriter::write(const std::string& topic, core::Stamp t, const core::OdometrySample& m) {
-  writeMessage<nav_msgs::Odometry>(impl_->bag, impl_->open, path_, topic, t, [&] { return detail::toRos(m); });
+  writeMessage<nav_msgs::Odometry>(*impl_->bag, impl_->open, path_, topic, t, [&] { return detail::toRos(m); });
 }
 void LogWriter::write(const std::string& topic, core::Stamp t, const std::vector<core::TransformStamped>& tfs) {
-  writeMessage<tf2_msgs::TFMessage>(impl_->bag, impl_->open, path_, topic, t, [&] { return detail::toRos(tfs); });
+  writeMessage<tf2_msgs::TFMessage>(*impl_->bag, impl_->open, path_, topic, t, [&] { return detail::toRos(tfs); });
 }
 void LogWriter::write(const std::string& topic, core::Stamp t, const core::JointStateSample& m) {
-  writeMessage<sensor_msgs::JointState>(impl_->bag, impl_->open, path_, topic, t, [&] { return detail::toRos(m); });
+  writeMessage<sensor_msgs::JointState>(*impl_->bag, impl_->open, path_, topic, t, [&] { return detail::toRos(m); });
 }
 void LogWriter::write(const std::string& topic, core::Stamp t, const core::ModeSample& m) {
-  writeMessage<std_msgs::String>(impl_->bag, impl_->open, path_, topic, t, [&] { return detail::toRos(m); });
+  writeMessage<std_msgs::String>(*impl_->bag, impl_->open, path_, topic, t, [&] { return detail::toRos(m); });
 }
 
 void LogWriter::close() {
@@ -115,7 +116,7 @@ void LogWriter::close() {
   impl_->open = false;
   std::error_code ec;
   try {
-    impl_->bag.close();
+    detail::closeBagLocked(*impl_->bag);
   } catch (const std::exception& e) {
     fs::remove(impl_->tmp, ec);
     throw core::Error(path_, "", std::string("cannot finish the bag: ") + e.what());

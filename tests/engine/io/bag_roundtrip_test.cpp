@@ -2,9 +2,12 @@
 // every compression; stream order, topic summaries and the atomic writer.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <thread>
+#include <vector>
 
 #include "engine/core/error.hpp"
 #include "engine/io/bag_reader.hpp"
@@ -472,4 +475,32 @@ TEST(LogWriter, OusterTimeOffsetThatDoesNotFitIsAnError) {
     EXPECT_EQ(e.reason(), "point time offset 5.000000 s does not fit Ouster's t field (uint32 ns)");
   }
   EXPECT_NO_THROW(w.write("/points", at(0.1), scan, CloudFieldLayout::Velodyne));
+}
+
+// Studio jobs read and write bags on several threads at once. rosbag's plugin loading is
+// not thread-safe (engine/io/bag_handle.hpp): without the engine's lock this crashed in
+// class_loader. Also run under ThreadSanitizer through tests/concurrency's studio jobs.
+TEST(BagRoundTrip, BagsWrittenAndReadOnSeveralThreadsAtOnceComeBackWhole) {
+  test::TempDir dir;
+  std::atomic<int> wrong{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([&, t] {
+      for (int i = 0; i < 25; ++i) {
+        const std::string path = dir.file("t" + std::to_string(t) + "_" + std::to_string(i) + ".bag");
+        {
+          LogWriter w(path);
+          for (int k = 0; k < 5; ++k) w.write("/odom", at(k), makeOdom(at(k)));
+          w.close();
+        }
+        LogReader r(path);
+        std::size_t n = 0;
+        LogStream s = r.stream({"/odom"});
+        while (s.next()) ++n;
+        if (n != 5) ++wrong;
+      }
+    });
+  }
+  for (auto& th : threads) th.join();
+  EXPECT_EQ(wrong.load(), 0);
 }

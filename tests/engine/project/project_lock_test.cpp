@@ -4,9 +4,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <csignal>
 #include <filesystem>
+#include <thread>
+#include <vector>
 
+#include "engine/core/atomic_file.hpp"
+#include "engine/core/error.hpp"
 #include "engine/project/project.hpp"
 #include "tests/support/error_text.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -50,6 +55,56 @@ TEST(ProjectLock, ASecondProcessGetsTheHoldersPidAndTheLockGoesWithTheHolder) {
   EXPECT_EQ(Project::open(dir.file("zone")).name(), "zone");
   close(ready[0]);
   close(ready[1]);
+}
+
+// Threads of one process take turns writing a project (as two studio windows or the studio
+// and a pipeline might): exactly one holds it at a time, the others are told it is locked,
+// and readers in other threads only ever read a whole project.json. Also run under
+// ThreadSanitizer (tests/concurrency).
+TEST(ProjectLock, ThreadsRacingForAProjectHoldItOneAtATimeAndReadersSeeWholeFiles) {
+  test::TempDir dir;
+  Project::create(dir.file("zone"), "zone");
+  const std::string log = dir.file("drive.bag");
+  core::writeFileAtomic(log, "not read, only hashed");
+  std::atomic<int> holders{0}, most{0}, writes{0}, refused{0}, bad{0};
+  std::atomic<bool> stop{false};
+  auto writer = [&] {
+    for (int i = 0; i < 40; ++i) {
+      try {
+        Project p = Project::open(dir.file("zone"));
+        const int now = ++holders;
+        for (int m = most.load(); now > m && !most.compare_exchange_weak(m, now);) {
+        }
+        if (!p.removeLog(log)) p.addLog(log);  // a change for save() to write
+        p.save();
+        ++writes;
+        --holders;
+      } catch (const core::Error& e) {
+        if (std::string(e.what()).find("is locked by PID") == std::string::npos) ++bad;
+        ++refused;
+      }
+    }
+  };
+  auto reader = [&] {
+    while (!stop.load()) {
+      try {
+        (void)Project::open(dir.file("zone"), Project::Access::ReadOnly).name();
+      } catch (const core::Error&) {
+        ++bad;
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  threads.emplace_back(reader);
+  for (int t = 0; t < 3; ++t) threads.emplace_back(writer);
+  for (std::size_t t = 1; t < threads.size(); ++t) threads[t].join();
+  stop.store(true);
+  threads[0].join();
+  EXPECT_EQ(most.load(), 1);
+  EXPECT_EQ(bad.load(), 0);
+  EXPECT_EQ(writes.load() + refused.load(), 120);
+  EXPECT_GT(writes.load(), 0);
+  EXPECT_EQ(Project::open(dir.file("zone")).name(), "zone");
 }
 
 // A read-only project folder: ProjectFaults.AReadOnlyProjectFolderIsSaidAsSuchEvenToRoot.

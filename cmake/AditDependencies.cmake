@@ -17,6 +17,7 @@ pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 # ament machinery, so we locate the libraries and headers directly (docs/building.md).
 find_library(ROSBAG_STORAGE_LIB rosbag_storage REQUIRED)
 find_library(ROSLZ4_LIB roslz4 REQUIRED)
+find_package(BZip2 REQUIRED)  # the bag layout check opens BZ2 chunks as rosbag will
 find_library(CONSOLE_BRIDGE_LIB console_bridge REQUIRED)
 find_library(ROSTIME_LIB rostime REQUIRED)
 find_library(CPP_COMMON_LIB cpp_common REQUIRED)

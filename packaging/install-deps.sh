@@ -12,7 +12,7 @@ packages=(
   libtbb-dev libembree-dev libceres-dev libsodium-dev libarchive-dev libcli11-dev
   libfmt-dev libmstch-dev libboost-dev
   # ROS1 bag storage and message headers
-  librosbag-storage-dev libroslz4-dev libstd-msgs-dev libsensor-msgs-dev
+  librosbag-storage-dev libroslz4-dev libbz2-dev libstd-msgs-dev libsensor-msgs-dev
   libnav-msgs-dev libgeometry-msgs-dev libtf2-msgs-dev
   # workstation
   qtbase5-dev libqt5opengl5-dev libvtk9-qt-dev libvtk9-dev libqcustomplot-dev libqt5svg5

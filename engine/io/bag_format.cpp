@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include <bzlib.h>
 #include <roslz4/lz4s.h>
 
 #include "engine/core/error.hpp"
@@ -158,8 +159,30 @@ std::optional<std::set<std::uint64_t>> lz4ChunkRecords(Reader& r, std::uint32_t 
   return chunkRecords(chunk, size, pos);
 }
 
-// A chunk's contents (uncompressed, or LZ4 that decompresses; BZ2 chunks are not opened, for
-// the cost) and the index data records after it: every message offset lies at a record of the
+// A BZ2 chunk's records, after decompressing it as rosbag will. BZ2 can expand far more than
+// LZ4, so the size a chunk claims is bounded by a stated limit instead (rosbag writes chunks of
+// 768 KiB by default; a chunk of more than 1 GiB is not one rosbag wrote). Nothing when it does
+// not decompress: rosbag refuses it then, naming the message that needs it.
+constexpr std::uint32_t kMaxBz2Chunk = 1u << 30;
+std::optional<std::set<std::uint64_t>> bz2ChunkRecords(Reader& r, std::uint32_t data_len, std::uint32_t size,
+                                                       std::uint64_t pos) {
+  const std::string where = "the BZ2 chunk at byte " + std::to_string(pos);
+  if (size > kMaxBz2Chunk)
+    throw Corrupt{where + " claims " + std::to_string(size) + " bytes uncompressed, more than the " +
+                  std::to_string(kMaxBz2Chunk) + " a chunk may hold"};
+  std::string packed(data_len, '\0');
+  r.read(packed.data(), data_len, where.c_str());
+  std::string unpacked(size, '\0');
+  unsigned int out = size;
+  if (BZ2_bzBuffToBuffDecompress(unpacked.data(), &out, packed.data(), data_len, 0, 0) != BZ_OK || out != size)
+    return std::nullopt;
+  std::istringstream in(unpacked);
+  Reader chunk(in, size);
+  return chunkRecords(chunk, size, pos);
+}
+
+// A chunk's contents (uncompressed, or LZ4 or BZ2 that decompresses) and the index data
+// records after it: every message offset lies at a record of the
 // chunk (inside its size otherwise). rosbag follows these offsets into its chunk buffer
 // without checking them.
 void checkChunk(Reader& r, const Fields& chunk, std::uint32_t data_len, std::uint64_t pos, std::uint64_t index_pos) {
@@ -171,6 +194,8 @@ void checkChunk(Reader& r, const Fields& chunk, std::uint32_t data_len, std::uin
     starts = chunkRecords(r, data_len, pos);
   } else if (compression == "lz4") {
     starts = lz4ChunkRecords(r, data_len, size, pos);
+  } else if (compression == "bz2") {
+    starts = bz2ChunkRecords(r, data_len, size, pos);
   } else {
     r.skip(data_len);
   }

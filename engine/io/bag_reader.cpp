@@ -5,6 +5,7 @@
 #include <rosbag/view.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 
 #include "engine/core/error.hpp"
@@ -18,10 +19,22 @@
 namespace adit::io {
 namespace {
 
-/// Checks the file layout first (clear reasons), then lets rosbag read the index.
-detail::BagHandle openBag(const std::string& path, detail::BagLayout* layout = nullptr) {
-  const detail::BagLayout checked = detail::checkBagLayout(path);
-  if (layout) *layout = checked;
+namespace fs = std::filesystem;
+
+std::int64_t fileTime(const std::string& path) {
+  std::error_code ec;
+  const auto t = fs::last_write_time(path, ec);
+  return ec ? -1 : static_cast<std::int64_t>(t.time_since_epoch().count());
+}
+
+/// Checks the file layout first (clear reasons; skipped when `checked` says this file was
+/// checked already), then lets rosbag read the index. The check walks every chunk, and
+/// decompresses the LZ4 and BZ2 ones, so it costs about as much as reading the bag.
+detail::BagHandle openBag(const std::string& path, detail::BagLayout* layout = nullptr, bool checked = false) {
+  if (!checked) {
+    const detail::BagLayout l = detail::checkBagLayout(path);
+    if (layout) *layout = l;
+  }
   try {
     return detail::openBagLocked(path, rosbag::bagmode::Read);
   } catch (...) {
@@ -95,6 +108,7 @@ std::optional<Record> LogStream::next() {
 
 LogReader::LogReader(const std::string& path) : path_(path) {
   detail::BagLayout layout;
+  file_time_ = fileTime(path);
   const auto bag = openBag(path, &layout);
   file_size_ = layout.file_size;
   compression_ = join(layout.compressions);
@@ -170,7 +184,9 @@ LogStream LogReader::stream(const std::vector<std::string>& topics, core::Stamp 
     }
   }
   for (const auto& info : impl->infos) impl->topics[info.name] = &info;  // infos no longer grows
-  impl->bag = openBag(path_);
+  std::error_code ec;
+  const bool unchanged = file_time_ != -1 && fileTime(path_) == file_time_ && fs::file_size(path_, ec) == file_size_;
+  impl->bag = openBag(path_, nullptr, unchanged);
   try {
     const ros::Time t0 = clampedRosTime(start), t1 = clampedRosTime(end);
     impl->view = std::make_unique<rosbag::View>(*impl->bag, rosbag::TopicQuery(names), t0, t1);

@@ -91,7 +91,8 @@ class LogReader {
   core::TransformTree staticTransforms() const;
 
   /// Streams records of the given topics in bag-time order. Throws core::Error naming the
-  /// topic if a topic is absent or its type is not one Adit decodes.
+  /// topic if a topic is absent or its type is not one Adit decodes. The file's layout is
+  /// checked again only if it changed (size or modification time) since the reader opened it.
   LogStream stream(const std::vector<std::string>& topics) const;
   /// The same, limited to receive times in [start, end] (both inclusive). Record::index
   /// still counts from the start of the bag.
@@ -103,6 +104,7 @@ class LogReader {
   core::Stamp start_, end_;
   std::size_t message_count_ = 0;
   std::uint64_t file_size_ = 0;
+  std::int64_t file_time_ = 0;  ///< modification time when the layout was checked (file clock ticks)
   std::string compression_;
 };
 

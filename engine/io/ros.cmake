@@ -10,4 +10,4 @@ adit_library(adit_io_ros
           ${CMAKE_CURRENT_LIST_DIR}/ros_decode.cpp ${CMAKE_CURRENT_LIST_DIR}/ros_wire.cpp
           ${CMAKE_CURRENT_LIST_DIR}/ros_messages.cpp ${CMAKE_CURRENT_LIST_DIR}/ros_pointcloud2.cpp
   DEPS adit_core
-  PRIVATE_DEPS adit_ros1)
+  PRIVATE_DEPS adit_ros1 BZip2::BZip2)

@@ -1,9 +1,11 @@
 // File-format throughput: PointCloud2 encode/decode through a real bag (OS2-32 scans of
-// 32 x 1024 points, Ouster layout, LZ4 chunks) and map_server map reading at the size of
-// the room-and-pillar zone (2400 x 1800 cells).
+// 32 x 1024 points, Ouster layout, LZ4 chunks), opening such a bag of each compression (the
+// layout check decompresses every LZ4 and BZ2 chunk), and map_server map reading at the size
+// of the room-and-pillar zone (2400 x 1800 cells).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "engine/io/bag_reader.hpp"
 #include "engine/io/bag_writer.hpp"
@@ -36,17 +38,17 @@ core::LidarScan os2Scan(int k) {
   return s;
 }
 
-const std::string& cloudBag() {
+// 50 scans (about 36 MB before compression).
+std::string cloudBag(io::BagCompression c = io::BagCompression::LZ4) {
   static test::TempDir dir;
-  static const std::string path = [] {
-    const std::string p = dir.file("clouds.bag");
-    io::LogWriter w(p, io::BagCompression::LZ4);
+  const std::string p = dir.file("clouds" + std::to_string(static_cast<int>(c)) + ".bag");
+  if (!std::filesystem::exists(p)) {
+    io::LogWriter w(p, c);
     for (int k = 0; k < 50; ++k)
       w.write("/points", core::Stamp::fromSeconds(1000.1 + 0.1 * k), os2Scan(k), io::CloudFieldLayout::Ouster);
     w.close();
-    return p;
-  }();
-  return path;
+  }
+  return p;
 }
 
 void BM_BagWriteOs2Scans(benchmark::State& state) {
@@ -65,7 +67,7 @@ void BM_BagWriteOs2Scans(benchmark::State& state) {
 BENCHMARK(BM_BagWriteOs2Scans)->Unit(benchmark::kMillisecond);
 
 void BM_BagReadOs2Scans(benchmark::State& state) {
-  const std::string& path = cloudBag();
+  const std::string path = cloudBag();
   std::size_t points = 0;
   for (auto _ : state) {
     const io::LogReader log(path);
@@ -77,6 +79,15 @@ void BM_BagReadOs2Scans(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations() * 50), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_BagReadOs2Scans)->Unit(benchmark::kMillisecond);
+
+// LogReader's constructor: the layout check and rosbag's index. Arg: 0 none, 1 LZ4, 2 BZ2.
+void BM_BagOpen50Os2Scans(benchmark::State& state) {
+  const io::BagCompression c[3] = {io::BagCompression::None, io::BagCompression::LZ4, io::BagCompression::BZ2};
+  const std::string path = cloudBag(c[state.range(0)]);
+  for (auto _ : state) benchmark::DoNotOptimize(io::LogReader(path).topics().size());
+  state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(std::filesystem::file_size(path)));
+}
+BENCHMARK(BM_BagOpen50Os2Scans)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 void BM_GridMapRead2400x1800(benchmark::State& state) {
   test::TempDir dir;

@@ -2,7 +2,9 @@
 // inputs are what the fuzz target adit_fuzz_bag found (tests/fuzz).
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstring>
+#include <filesystem>
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/io/bag_reader.hpp"
@@ -113,4 +115,96 @@ TEST(BagFormat, AnIndexEntryPointingInsideARecordOfAnLz4ChunkIsRefused) {
   const std::string e = test::errorOf([&] { io::LogReader log(path); });
   EXPECT_NE(e.find(path + ": truncated or corrupt bag (the index data record at byte "), std::string::npos) << e;
   EXPECT_NE(e.find("where no message record starts)"), std::string::npos) << e;
+}
+
+// The same damage in a BZ2 chunk: the layout check decompresses BZ2 chunks too (docs/fuzzing.md's
+// former known gap).
+TEST(BagFormat, AnIndexEntryPointingInsideARecordOfABz2ChunkIsRefused) {
+  test::TempDir dir;
+  const std::string path = dir.file("bz2.bag");
+  {
+    io::LogWriter w(path, io::BagCompression::BZ2);
+    for (int i = 0; i < 3; ++i) {
+      core::JointStateSample j;
+      j.names = {"articulation"};
+      j.positions = {0.1 * i};
+      w.write("/joint_states", core::Stamp::fromSeconds(100 + i), j);
+    }
+    w.close();
+  }
+  std::string bytes = core::readFile(path);
+  const std::string ver("ver=\x01\0\0\0", 8);
+  const auto at = bytes.find(ver);
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t entry = at + ver.size() + 4;
+  std::uint32_t offset = 0;
+  std::memcpy(&offset, bytes.data() + entry + 8, 4);
+  offset += 3;
+  std::memcpy(bytes.data() + entry + 8, &offset, 4);
+  test::writeText(path, bytes);
+  const std::string e = test::errorOf([&] { io::LogReader log(path); });
+  EXPECT_NE(e.find(path + ": truncated or corrupt bag (the index data record at byte "), std::string::npos) << e;
+  EXPECT_NE(e.find("where no message record starts)"), std::string::npos) << e;
+}
+
+TEST(BagFormat, ABz2ChunkClaimingMoreThanAGibibyteIsRefusedBeforeItIsAllocated) {
+  test::TempDir dir;
+  const std::string path = dir.file("bz2.bag");
+  {
+    io::LogWriter w(path, io::BagCompression::BZ2);
+    core::JointStateSample j;
+    j.names = {"articulation"};
+    j.positions = {0.1};
+    w.write("/joint_states", core::Stamp::fromSeconds(100), j);
+    w.close();
+  }
+  std::string bytes = core::readFile(path);
+  // The chunk header's "size" field: name "size=" then 4 bytes, after "compression=bz2".
+  const std::string compression("compression=bz2", 15);
+  const auto c = bytes.find(compression);
+  ASSERT_NE(c, std::string::npos);
+  const auto sizeField = bytes.find("size=", c);
+  ASSERT_NE(sizeField, std::string::npos);
+  const std::uint32_t huge = 0xF0000000u;
+  std::memcpy(bytes.data() + sizeField + 5, &huge, 4);
+  test::writeText(path, bytes);
+  const std::string e = test::errorOf([&] { io::LogReader log(path); });
+  EXPECT_NE(e.find(path + ": truncated or corrupt bag (the BZ2 chunk at byte "), std::string::npos) << e;
+  EXPECT_NE(e.find("claims 4026531840 bytes uncompressed, more than the 1073741824 a chunk may hold"),
+            std::string::npos)
+      << e;
+}
+
+// A reader checks the layout once; a stream of the same, unchanged file does not check it
+// again (the check costs about a read of the bag), but a file replaced since is checked anew.
+TEST(BagFormat, ABagReplacedByADamagedOneAfterItWasOpenedIsCheckedAgainWhenStreamed) {
+  test::TempDir dir;
+  const std::string path = dir.file("lz4.bag");
+  {
+    io::LogWriter w(path, io::BagCompression::LZ4);
+    for (int i = 0; i < 3; ++i) {
+      core::JointStateSample j;
+      j.names = {"articulation"};
+      j.positions = {0.1 * i};
+      w.write("/joint_states", core::Stamp::fromSeconds(100 + i), j);
+    }
+    w.close();
+  }
+  const io::LogReader log(path);
+  std::size_t n = 0;
+  for (io::LogStream s = log.stream({"/joint_states"}); s.next();) ++n;
+  EXPECT_EQ(n, 3u);
+  std::string bytes = core::readFile(path);
+  const std::string ver("ver=\x01\0\0\0", 8);
+  const auto at = bytes.find(ver);
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t entry = at + ver.size() + 4;
+  std::uint32_t offset = 0;
+  std::memcpy(&offset, bytes.data() + entry + 8, 4);
+  offset += 3;
+  std::memcpy(bytes.data() + entry + 8, &offset, 4);
+  test::writeText(path, bytes);  // the same size
+  std::filesystem::last_write_time(path, std::filesystem::last_write_time(path) + std::chrono::seconds(1));
+  const std::string e = test::errorOf([&] { log.stream({"/joint_states"}); });
+  EXPECT_NE(e.find(path + ": truncated or corrupt bag (the index data record at byte "), std::string::npos) << e;
 }

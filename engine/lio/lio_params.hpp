@@ -50,9 +50,17 @@ struct OdometryParams {
   double initial_accel_bias_sigma = 0.003;  ///< [m/s^2] accelerometer bias uncertainty at the start
   double initial_gravity_sigma = 0.003;     ///< [m/s^2] per axis of the levelled gravity vector at the start
   double init_time = 1.0;                   ///< [s] static period averaged for gravity and gyro bias
-  std::string lidar_topic;                  ///< empty: the log's first PointCloud2 topic
-  std::string imu_topic;                    ///< empty: the log's first Imu topic
-  std::string base_frame;                   ///< empty: the root of the LiDAR's /tf_static tree
+  // The start window counts as static when the IMU's spread and mean stay within these
+  // (standing on a running machine: vibration of a few 0.01 m/s^2 and 0.01 rad/s).
+  double static_accel_spread = 0.25;           ///< [m/s^2] RMS of the acceleration about its mean
+  double static_gyro_spread = 0.05;            ///< [rad/s] RMS of the rate about its mean
+  double static_gravity_tolerance = 0.15;      ///< [m/s^2] of the mean acceleration's norm from 9.81
+  double moving_start_velocity_sigma = 1.0;    ///< [m/s] velocity uncertainty of a moving start
+  double moving_start_gyro_bias_sigma = 0.01;  ///< [rad/s] gyro bias uncertainty of a moving start
+  double moving_start_gravity_sigma = 0.03;    ///< [m/s^2] per axis of gravity at a moving start
+  std::string lidar_topic;                     ///< empty: the log's first PointCloud2 topic
+  std::string imu_topic;                       ///< empty: the log's first Imu topic
+  std::string base_frame;                      ///< empty: the root of the LiDAR's /tf_static tree
   std::vector<double>
       extrinsic;  ///< empty: from /tf_static; else x y z roll pitch yaw [m, deg] of the LiDAR in the IMU frame
 
@@ -93,6 +101,17 @@ struct OdometryParams {
             {"m/s^2", "accelerometer bias uncertainty at the start", 1e-6, 10});
     v.field("initial_gravity_sigma", initial_gravity_sigma, {"m/s^2", "gravity uncertainty at the start", 1e-6, 10});
     v.field("init_time", init_time, {"s", "static time for IMU initialisation", 0.1, 30});
+    v.field("static_accel_spread", static_accel_spread,
+            {"m/s^2", "largest acceleration spread of a static start", 0.001, 10});
+    v.field("static_gyro_spread", static_gyro_spread, {"rad/s", "largest rate spread of a static start", 1e-4, 10});
+    v.field("static_gravity_tolerance", static_gravity_tolerance,
+            {"m/s^2", "largest deviation of a static start's mean acceleration from 9.81", 0.001, 10});
+    v.field("moving_start_velocity_sigma", moving_start_velocity_sigma,
+            {"m/s", "velocity uncertainty of a moving start", 1e-3, 100});
+    v.field("moving_start_gyro_bias_sigma", moving_start_gyro_bias_sigma,
+            {"rad/s", "gyro bias uncertainty of a moving start", 1e-6, 1});
+    v.field("moving_start_gravity_sigma", moving_start_gravity_sigma,
+            {"m/s^2", "gravity uncertainty of a moving start", 1e-6, 10});
     v.field("lidar_topic", lidar_topic, {"", "PointCloud2 topic (empty: find by type)"});
     v.field("imu_topic", imu_topic, {"", "Imu topic (empty: find by type)"});
     v.field("base_frame", base_frame, {"", "frame of the output trajectory (empty: root of the LiDAR's tf tree)"});

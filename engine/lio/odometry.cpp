@@ -18,6 +18,8 @@ core::Pose3 poseOf(const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
 }
 
 // Rotation that turns the measured specific force (gravity "up" at rest) into +z.
+constexpr double kNominalGravity = 9.81;  ///< [m/s^2] standard gravity, rounded as the simulator's
+
 Eigen::Matrix3d levelling(const Eigen::Vector3d& meanAcc) {
   return Eigen::Quaterniond::FromTwoVectors(meanAcc.normalized(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
 }
@@ -66,7 +68,7 @@ bool Odometry::initialise(core::Stamp scanEnd) {
     return true;
   }
   if (imu_.empty() || (scanEnd - imu_.front().stamp).seconds() < params_.init_time) return false;
-  // The first init_time seconds are taken as static: gravity direction and gyro bias.
+  // The first init_time seconds: gravity direction and gyro bias when the vehicle stood still.
   Eigen::Vector3d acc = Eigen::Vector3d::Zero(), gyro = Eigen::Vector3d::Zero();
   std::size_t n = 0;
   const core::Stamp until = imu_.front().stamp + core::Duration::fromSeconds(params_.init_time);
@@ -78,26 +80,46 @@ bool Odometry::initialise(core::Stamp scanEnd) {
   }
   acc /= static_cast<double>(n);
   gyro /= static_cast<double>(n);
+  double accSpread = 0, gyroSpread = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    accSpread += (imu_[i].linear_acceleration - acc).squaredNorm();
+    gyroSpread += (imu_[i].angular_velocity - gyro).squaredNorm();
+  }
+  accSpread = std::sqrt(accSpread / static_cast<double>(n));
+  gyroSpread = std::sqrt(gyroSpread / static_cast<double>(n));
+  // A vehicle that moves from the first sample (a drone already hovering or climbing, a log
+  // cut mid-drive) has no static window: the mean acceleration then holds the motion's, the
+  // mean rate the motion's rotation, and the velocity is not zero. Averaging it as if static
+  // put a climb's 0.4 m/s into a velocity held at zero within 1 cm/s and a gravity 3 % too
+  // strong within 0.003 m/s^2, and the filter diverged (issue 21). Moving: gravity takes its
+  // nominal magnitude, the gyro bias starts at zero, and velocity, gyro bias and gravity start
+  // loose for the LiDAR to settle.
+  const bool still = accSpread < params_.static_accel_spread && gyroSpread < params_.static_gyro_spread &&
+                     std::abs(acc.norm() - kNominalGravity) < params_.static_gravity_tolerance;
+  static_start_ = still;
   state_ = LioState{};
   state_.stamp = until;
   state_.R = levelling(acc);
-  state_.bg = gyro;
-  state_.g = Eigen::Vector3d(0, 0, -acc.norm());
+  state_.bg = still ? gyro : Eigen::Vector3d::Zero();
+  state_.g = Eigen::Vector3d(0, 0, -(still ? acc.norm() : kNominalGravity));
   state_.P.setZero();
   // The first scan builds the map in this attitude: the map defines the frame, so a small
   // attitude uncertainty keeps early scans from tilting the frame by noise fitting.
   const double attitude = core::deg2rad(params_.initial_attitude_sigma_deg);
   state_.P.block<3, 3>(0, 0).diagonal().setConstant(attitude * attitude);
   state_.P.block<3, 3>(3, 3).diagonal().setConstant(1e-6);
-  state_.P.block<3, 3>(6, 6).diagonal().setConstant(1e-4);
-  state_.P.block<3, 3>(9, 9).diagonal().setConstant(1e-6);
+  state_.P.block<3, 3>(6, 6).diagonal().setConstant(
+      still ? 1e-4 : params_.moving_start_velocity_sigma * params_.moving_start_velocity_sigma);
+  state_.P.block<3, 3>(9, 9).diagonal().setConstant(
+      still ? 1e-6 : params_.moving_start_gyro_bias_sigma * params_.moving_start_gyro_bias_sigma);
   state_.P.block<3, 3>(12, 12).diagonal().setConstant(params_.initial_accel_bias_sigma *
                                                       params_.initial_accel_bias_sigma);
-  state_.P.block<3, 3>(15, 15).diagonal().setConstant(params_.initial_gravity_sigma * params_.initial_gravity_sigma);
-  // Propagate over the rest of the static period up to this scan.
+  const double gravitySigma = still ? params_.initial_gravity_sigma : params_.moving_start_gravity_sigma;
+  state_.P.block<3, 3>(15, 15).diagonal().setConstant(gravitySigma * gravitySigma);
+  // Propagate over the rest of the start window up to this scan (standing: it did not move).
   std::vector<MotionSample> unused;
   propagate(state_, imu_, scanEnd, params_, scanEnd, unused);
-  state_.v.setZero();
+  if (still) state_.v.setZero();
   state_.p.setZero();
   initialised_ = true;
   return true;

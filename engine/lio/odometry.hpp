@@ -52,6 +52,8 @@ class Odometry {
   std::optional<ScanResult> addScan(const core::LidarScan& scan);
 
   bool initialised() const { return initialised_; }
+  /// Whether the start window was found still (false: initialised in motion).
+  bool staticStart() const { return static_start_; }
   const LioState& state() const { return state_; }
   const VoxelMap& map() const { return map_; }
   const SkipCounts& skipped() const { return skipped_; }
@@ -71,6 +73,7 @@ class Odometry {
   std::vector<core::ImuSample> imu_;
   LioState state_;
   bool initialised_ = false;
+  bool static_start_ = true;
   bool have_map_ = false;
   VoxelMap map_;
   PlaneMap planes_;  ///< used when params.planes == "voxel"

@@ -47,10 +47,17 @@ class Reader {
 
   const YAML::Node& root() const { return root_; }
 
+  /// A mapping's key as a name; a list, a mapping or null as a key ('? [a, b]' makes one) is
+  /// refused naming its line (yaml-cpp's conversion would escape as an internal error).
+  std::string key(const YAML::Node& k, const std::string& where) const {
+    if (!k.IsScalar()) fail(k, "a key in '" + (where.empty() ? std::string("the recipe") : where) + "' is not a name");
+    return k.as<std::string>();
+  }
+
   /// The mapping's keys must be among `allowed`.
   void onlyKeys(const YAML::Node& map, const std::string& where, std::initializer_list<const char*> allowed) const {
     for (const auto& kv : map) {
-      const std::string k = kv.first.as<std::string>();
+      const std::string k = key(kv.first, where);
       if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return k == a; })) {
         std::string list;
         for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
@@ -156,7 +163,7 @@ void readStepTask(const Reader& r, const Recipe& recipe, const YAML::Node& n, Re
   if (const YAML::Node in = n["inputs"]) {
     if (!in.IsMap()) r.fail(in, "'" + where + "inputs' must be a mapping of input name to value");
     for (const auto& kv : in) {
-      const std::string name = kv.first.as<std::string>();
+      const std::string name = r.key(kv.first, where + "inputs");
       if (!step->input(name)) {
         std::string known;
         for (const project::StepInput& i : step->inputs) known += (known.empty() ? "" : ", ") + i.name;
@@ -188,7 +195,7 @@ void readStepTask(const Reader& r, const Recipe& recipe, const YAML::Node& n, Re
     params->loadYaml(core::readFile(t.params_file), t.params_file);
   }
   for (const auto& kv : n) {
-    if (kv.first.as<std::string>() != "params") continue;
+    if (r.key(kv.first, where) != "params") continue;
     if (!kv.second.IsMap()) r.fail(kv.second, "'" + where + "params' must be a mapping of parameter keys");
     t.params_line = kv.second.Mark().line + 1;
     t.params_yaml = r.sourceOf(kv.first, kv.second);
@@ -286,7 +293,7 @@ Recipe loadRecipe(const std::string& path) {
   recipe.description = r.text(root, "description", "", false);
   if (const YAML::Node logs = root["logs"]) {
     if (!logs.IsMap()) r.fail(logs, "'logs' must be a mapping of log name to {scenario|bag|folder: PATH}");
-    for (const auto& kv : logs) recipe.logs.push_back(readLog(r, kv.first.as<std::string>(), kv.second));
+    for (const auto& kv : logs) recipe.logs.push_back(readLog(r, r.key(kv.first, "logs"), kv.second));
   }
   const YAML::Node tasks = root["tasks"];
   if (!tasks || !tasks.IsSequence() || tasks.size() == 0) r.fail(root, "'tasks' must be a non-empty list");

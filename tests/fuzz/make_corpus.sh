@@ -34,6 +34,7 @@ done
 seed map_pgm "$src"/tests/data/maps/*.pgm "$src"/tests/data/maps/images/*.pgm
 seed map_png "$src"/tests/data/maps/images/*.png
 seed scenario "$src"/tests/data/scenarios/*.yaml "$src"/sample_logs/*.yaml
+seed recipe "$src"/sample_logs/recipes/*.yaml
 seed zones "$src"/sample_logs/zones/*.json
 seed params "$src"/resources/params/*.yaml
 

@@ -86,6 +86,19 @@ TEST(Recipe, MistakesAreNamedWithTheirLine) {
             std::string::npos);
 }
 
+// A list or a mapping as a key ('? [a, b]') escaped yaml-cpp's conversion as an internal
+// error (exit 3) from `adit pipeline`.
+TEST(Recipe, AKeyThatIsNotANameIsRefusedWithItsLine) {
+  EXPECT_NE(errorOf("name: x\nlogs:\n  ? [a, b]\n  : {scenario: y.yaml}\ntasks: []\n")
+                .find("line 3: a key in 'logs' is not a name"),
+            std::string::npos);
+  EXPECT_NE(errorOf("name: x\n? {a: 1}\n: 2\ntasks: []\n").find("line 2: a key in 'the recipe' is not a name"),
+            std::string::npos);
+  EXPECT_NE(errorOf("name: x\ntasks:\n  - id: a\n    step: mapcheck\n    inputs:\n      ? [map]\n      : room.yaml\n")
+                .find("line 6: a key in 'tasks.a.inputs' is not a name"),
+            std::string::npos);
+}
+
 TEST(Recipe, AParameterTypoNamesTheRecipesLine) {
   const std::string e = errorOf(
       "name: x\ntasks:\n  - id: a\n    step: mapcheck\n    inputs: {map: room.yaml, truth: truth.yaml}\n"

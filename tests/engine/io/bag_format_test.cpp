@@ -14,6 +14,37 @@
 
 using namespace adit;
 
+namespace {
+
+// A bag of `n` joint states, one chunk in `compression`.
+void writeJointBag(const std::string& path, io::BagCompression compression, int n = 3) {
+  io::LogWriter w(path, compression);
+  for (int i = 0; i < n; ++i) {
+    core::JointStateSample j;
+    j.names = {"articulation"};
+    j.positions = {0.1 * i};
+    w.write("/joint_states", core::Stamp::fromSeconds(100 + i), j);
+  }
+  w.close();
+}
+
+// Moves the first message offset of the first index data record (stored uncompressed, after
+// its chunk) `by` bytes into the chunk, keeping the file's size.
+void moveFirstIndexOffset(const std::string& path, std::uint32_t by) {
+  std::string bytes = core::readFile(path);
+  const std::string ver("ver=\x01\0\0\0", 8);  // the last field of the index data record's header
+  const auto at = bytes.find(ver);
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t entry = at + ver.size() + 4;  // after the data length: time (8), offset (4)
+  std::uint32_t offset = 0;
+  std::memcpy(&offset, bytes.data() + entry + 8, 4);
+  offset += by;
+  std::memcpy(bytes.data() + entry + 8, &offset, 4);
+  test::writeText(path, bytes);
+}
+
+}  // namespace
+
 TEST(BagFormat, AVersion12BagWhoseFirstHeaderLengthExceedsTheFileIsRefusedNamingTheFile) {
   // The 1.2 magic line followed by the 2.0 one: rosbag read "#ROS" as a header length and
   // asked for 1.4 GB before noticing the file is 40 bytes long.
@@ -92,26 +123,8 @@ TEST(BagFormat, AnIndexEntryPointingInsideARecordOfAnLz4ChunkIsRefused) {
   // and read past its chunk buffer.
   test::TempDir dir;
   const std::string path = dir.file("lz4.bag");
-  {
-    io::LogWriter w(path, io::BagCompression::LZ4);
-    for (int i = 0; i < 3; ++i) {
-      core::JointStateSample j;
-      j.names = {"articulation"};
-      j.positions = {0.1 * i};
-      w.write("/joint_states", core::Stamp::fromSeconds(100 + i), j);
-    }
-    w.close();
-  }
-  std::string bytes = core::readFile(path);
-  const std::string ver("ver=\x01\0\0\0", 8);  // the last field of the index data record's header
-  const auto at = bytes.find(ver);
-  ASSERT_NE(at, std::string::npos);
-  const std::size_t entry = at + ver.size() + 4;  // after the data length: time (8), offset (4)
-  std::uint32_t offset = 0;
-  std::memcpy(&offset, bytes.data() + entry + 8, 4);
-  offset += 3;
-  std::memcpy(bytes.data() + entry + 8, &offset, 4);
-  test::writeText(path, bytes);
+  writeJointBag(path, io::BagCompression::LZ4);
+  moveFirstIndexOffset(path, 3);
   const std::string e = test::errorOf([&] { io::LogReader log(path); });
   EXPECT_NE(e.find(path + ": truncated or corrupt bag (the index data record at byte "), std::string::npos) << e;
   EXPECT_NE(e.find("where no message record starts)"), std::string::npos) << e;
@@ -122,26 +135,8 @@ TEST(BagFormat, AnIndexEntryPointingInsideARecordOfAnLz4ChunkIsRefused) {
 TEST(BagFormat, AnIndexEntryPointingInsideARecordOfABz2ChunkIsRefused) {
   test::TempDir dir;
   const std::string path = dir.file("bz2.bag");
-  {
-    io::LogWriter w(path, io::BagCompression::BZ2);
-    for (int i = 0; i < 3; ++i) {
-      core::JointStateSample j;
-      j.names = {"articulation"};
-      j.positions = {0.1 * i};
-      w.write("/joint_states", core::Stamp::fromSeconds(100 + i), j);
-    }
-    w.close();
-  }
-  std::string bytes = core::readFile(path);
-  const std::string ver("ver=\x01\0\0\0", 8);
-  const auto at = bytes.find(ver);
-  ASSERT_NE(at, std::string::npos);
-  const std::size_t entry = at + ver.size() + 4;
-  std::uint32_t offset = 0;
-  std::memcpy(&offset, bytes.data() + entry + 8, 4);
-  offset += 3;
-  std::memcpy(bytes.data() + entry + 8, &offset, 4);
-  test::writeText(path, bytes);
+  writeJointBag(path, io::BagCompression::BZ2);
+  moveFirstIndexOffset(path, 3);
   const std::string e = test::errorOf([&] { io::LogReader log(path); });
   EXPECT_NE(e.find(path + ": truncated or corrupt bag (the index data record at byte "), std::string::npos) << e;
   EXPECT_NE(e.find("where no message record starts)"), std::string::npos) << e;
@@ -150,14 +145,7 @@ TEST(BagFormat, AnIndexEntryPointingInsideARecordOfABz2ChunkIsRefused) {
 TEST(BagFormat, ABz2ChunkClaimingMoreThanAGibibyteIsRefusedBeforeItIsAllocated) {
   test::TempDir dir;
   const std::string path = dir.file("bz2.bag");
-  {
-    io::LogWriter w(path, io::BagCompression::BZ2);
-    core::JointStateSample j;
-    j.names = {"articulation"};
-    j.positions = {0.1};
-    w.write("/joint_states", core::Stamp::fromSeconds(100), j);
-    w.close();
-  }
+  writeJointBag(path, io::BagCompression::BZ2, 1);
   std::string bytes = core::readFile(path);
   // The chunk header's "size" field: name "size=" then 4 bytes, after "compression=bz2".
   const std::string compression("compression=bz2", 15);
@@ -180,30 +168,12 @@ TEST(BagFormat, ABz2ChunkClaimingMoreThanAGibibyteIsRefusedBeforeItIsAllocated) 
 TEST(BagFormat, ABagReplacedByADamagedOneAfterItWasOpenedIsCheckedAgainWhenStreamed) {
   test::TempDir dir;
   const std::string path = dir.file("lz4.bag");
-  {
-    io::LogWriter w(path, io::BagCompression::LZ4);
-    for (int i = 0; i < 3; ++i) {
-      core::JointStateSample j;
-      j.names = {"articulation"};
-      j.positions = {0.1 * i};
-      w.write("/joint_states", core::Stamp::fromSeconds(100 + i), j);
-    }
-    w.close();
-  }
+  writeJointBag(path, io::BagCompression::LZ4);
   const io::LogReader log(path);
   std::size_t n = 0;
   for (io::LogStream s = log.stream({"/joint_states"}); s.next();) ++n;
   EXPECT_EQ(n, 3u);
-  std::string bytes = core::readFile(path);
-  const std::string ver("ver=\x01\0\0\0", 8);
-  const auto at = bytes.find(ver);
-  ASSERT_NE(at, std::string::npos);
-  const std::size_t entry = at + ver.size() + 4;
-  std::uint32_t offset = 0;
-  std::memcpy(&offset, bytes.data() + entry + 8, 4);
-  offset += 3;
-  std::memcpy(bytes.data() + entry + 8, &offset, 4);
-  test::writeText(path, bytes);  // the same size
+  moveFirstIndexOffset(path, 3);  // the same size
   std::filesystem::last_write_time(path, std::filesystem::last_write_time(path) + std::chrono::seconds(1));
   const std::string e = test::errorOf([&] { log.stream({"/joint_states"}); });
   EXPECT_NE(e.find(path + ": truncated or corrupt bag (the index data record at byte "), std::string::npos) << e;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <string>
 
 #include "engine/io/trajectory_file.hpp"
 #include "engine/lio/slam.hpp"
@@ -14,7 +15,9 @@ using namespace adit;
 
 namespace {
 
-const char* kTakeoff = R"(name: lio_takeoff
+// A flight from M200 of a roadway plain for 50 m either side.
+std::string flightFromM200(const std::string& name, double distance, const std::string& more = "") {
+  return "name: " + name + R"(
 seed: 43
 world:
   type: coal_roadway
@@ -25,25 +28,9 @@ vehicle:
   type: drone
   flight:
     takeoff_at: 200
-    distance: 15
-)";
-
-// The same roadway, the log starting with the drone already climbing: no still second to
-// average gravity and the gyro bias from.
-const char* kClimbing = R"(name: lio_climbing
-seed: 43
-world:
-  type: coal_roadway
-  coal_roadway:
-    length: 260
-    crosscuts: [150]
-vehicle:
-  type: drone
-  flight:
-    takeoff_at: 200
-    distance: 40
-    static_start: 0
-)";
+    distance: )" +
+         std::to_string(distance) + "\n" + more;
+}
 
 // Largest position error of the odometry against the truth, both taken from their first pose.
 double worstFromFirstPose(const lio::SlamResult& s, const core::Trajectory& truth, double* climb = nullptr) {
@@ -64,7 +51,7 @@ double worstFromFirstPose(const lio::SlamResult& s, const core::Trajectory& trut
 TEST(Slam, TakeOffInAPlainRoadwayStartsNoDriftAlongIt) {
   test::TempDir dir;
   core::Progress p;
-  sim::simulate(sim::parseScenario(kTakeoff, "lio_takeoff.yaml"), dir.file("sim"), p);
+  sim::simulate(sim::parseScenario(flightFromM200("lio_takeoff", 15), "lio_takeoff.yaml"), dir.file("sim"), p);
   const core::Trajectory truth = io::readTum(dir.file("sim/truth_base_link.tum"));
   lio::SlamParams params;
   params.loop_closure.enabled = false;
@@ -84,7 +71,10 @@ TEST(Slam, TakeOffInAPlainRoadwayStartsNoDriftAlongIt) {
 TEST(Slam, AFlightAlreadyClimbingWhenTheLogStartsIsFollowedWithoutDiverging) {
   test::TempDir dir;
   core::Progress p;
-  sim::simulate(sim::parseScenario(kClimbing, "lio_climbing.yaml"), dir.file("sim"), p);
+  // The log starts with the drone already climbing: no still second to average gravity and
+  // the gyro bias from.
+  sim::simulate(sim::parseScenario(flightFromM200("lio_climbing", 40, "    static_start: 0\n"), "lio_climbing.yaml"),
+                dir.file("sim"), p);
   const core::Trajectory truth = io::readTum(dir.file("sim/truth_base_link.tum"));
   lio::SlamParams params;
   params.loop_closure.enabled = false;

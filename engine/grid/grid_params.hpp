@@ -45,7 +45,7 @@ struct MappingParams {
   int beam_stride = 1;              ///< use every n-th beam
   double occupied_thresh = 0.65;    ///< written map: p above -> occupied
   double free_thresh = 0.25;        ///< written map: p below -> free
-  bool tilt_projection = false;     ///< project beams through the full 3D pose (roll, pitch) instead of flattening
+  bool tilt_projection = false;     ///< method flattened only: project through the full pose anyway (older files)
   bool near_field_thinning = true;  ///< near the sensor, where beams are denser than cells, clear with fewer beams
 
   template <class V>
@@ -60,7 +60,8 @@ struct MappingParams {
     v.field("beam_stride", beam_stride, {"", "use every n-th beam", 1, 100});
     v.field("occupied_thresh", occupied_thresh, {"", "written map: occupied above", 0.5, 1});
     v.field("free_thresh", free_thresh, {"", "written map: free below", 0, 0.5});
-    v.field("tilt_projection", tilt_projection, {"", "use roll and pitch to project beams (not the paper's)"});
+    v.field("tilt_projection", tilt_projection,
+            {"", "method flattened: project beams through roll and pitch too (= method projected)"});
     v.field("near_field_thinning", near_field_thinning, {"", "clear near the sensor with fewer beams (faster)"});
   }
 };
@@ -108,7 +109,13 @@ struct MatchingParams {
 };
 
 struct GridParams {
-  std::string method = "flattened";  ///< flattened | slice | scan-matching
+  /// flattened | projected | slice | scan-matching. flattened (the default, the LHD paper's):
+  /// the trajectory flattened to x, y, yaw, so each wall is drawn where the vehicle's flat 2D
+  /// scans see it, which is what AMCL matches them against. projected: each beam goes through
+  /// the trajectory's full 3D pose, so a pitched vehicle's beams land where they hit: the truer
+  /// map (12-minute drive: p95 wall distance 0.070 m against 0.150 m, no doubled walls), but
+  /// AMCL localizes worse on it (issue 21's note).
+  std::string method = "flattened";
   PoseChainParams chain;
   MappingParams mapping;
   SliceParams slice;
@@ -116,7 +123,7 @@ struct GridParams {
 
   template <class V>
   void visit(V& v) {
-    v.field("method", method, {"", "how the grid is made", -1e300, 1e300, "flattened|slice|scan-matching"});
+    v.field("method", method, {"", "how the grid is made", -1e300, 1e300, "flattened|projected|slice|scan-matching"});
     visitGroup(v, "chain", chain, "poses of the 2D LiDARs from the trajectory");
     visitGroup(v, "mapping", mapping, "occupancy mapping with known poses");
     visitGroup(v, "slice", slice, "baseline: horizontal slice of the 3D map");

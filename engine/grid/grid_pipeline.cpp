@@ -56,8 +56,8 @@ std::vector<Eigen::Vector2d> pathOf(const core::Trajectory& t) {
 
 GridResult runGrid(const GridInput& in, core::Progress& progress) {
   const GridParams& p = in.params;
-  if (p.method != "flattened" && p.method != "slice" && p.method != "scan-matching")
-    throw core::Error("", "method '" + p.method + "'", "unknown (flattened, slice or scan-matching)");
+  if (p.method != "projected" && p.method != "flattened" && p.method != "slice" && p.method != "scan-matching")
+    throw core::Error("", "method '" + p.method + "'", "unknown (projected, flattened, slice or scan-matching)");
   const io::LogReader log(in.log);
   GridResult result;
   GridSummary& sum = result.summary;
@@ -118,7 +118,7 @@ GridResult runGrid(const GridInput& in, core::Progress& progress) {
       ++sum.scans_total;
       const auto t0 = std::chrono::steady_clock::now();
       rays.clear();
-      if (p.mapping.tilt_projection) {
+      if (p.method == "projected" || p.mapping.tilt_projection) {
         const auto a = chain.laserPose3(scan.frame_id, scan.stamp), b = chain.laserPose3(scan.frame_id, scanEnd(scan));
         if (!a || !b) {
           ++sum.scans_uncovered;

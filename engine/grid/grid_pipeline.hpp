@@ -1,6 +1,8 @@
 #pragma once
-// The grid step: a 2D occupancy grid from a log's 2D LiDARs, by one of three methods:
-//   flattened      the paper's: the given 3D trajectory flattened (yaw kept) as odometry
+// The grid step: a 2D occupancy grid from a log's 2D LiDARs, by one of four methods:
+//   flattened      the default, the LHD paper's: the given 3D trajectory flattened (yaw kept)
+//   projected      each beam through the trajectory's full pose (roll and pitch too), so a
+//                  vehicle pitched on a slope marks the wall where its beam hit
 //   slice          baseline: a horizontal slice of the 3D map at the 2D LiDARs' height
 //   scan-matching  baseline: 2D correlative scan-to-map matching from wheel odometry
 // With align_to (a trajectory of the same frame, or a simulator run folder holding

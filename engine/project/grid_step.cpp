@@ -8,7 +8,8 @@ Step makeGridStep() {
   Step s;
   s.name = "grid";
   s.title = "Grid map";
-  s.description = "2D occupancy grid map from a log's 2D LiDARs and a trajectory (flattened, or a baseline)";
+  s.description =
+      "2D occupancy grid map from a log's 2D LiDARs and a trajectory (flattened or projected, or a baseline)";
   s.inputs = {{"log",
                {ArtifactKind::Log},
                true,
@@ -36,8 +37,9 @@ Step makeGridStep() {
       {"--method",
        "method",
        "",
-       "flattened (the paper's), slice or scan-matching (baselines)",
-       {"flattened", "slice", "scan-matching"},
+       "flattened (the paper's, default), projected (beams through the full 3D pose: truer walls), slice or "
+       "scan-matching (baselines)",
+       {"flattened", "projected", "slice", "scan-matching"},
        {}},
       {"--resolution", "mapping.resolution", "", "Cell size [m] (default 0.05)", {}, {}},
       {"--partial", "chain.min_coverage", "0", "Map the part of the log the trajectory covers, however small", {}, {}}};

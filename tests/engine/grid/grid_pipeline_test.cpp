@@ -97,6 +97,28 @@ TEST(GridPipeline, TheTrueTrajectoryOnAFlatFloorGivesWallsWithinACell) {
   EXPECT_GT(m.omega, 0.99);
 }
 
+// rp_loop_60s drives over the room-and-pillar zone's sloping floor: flattened, the pitched 2D
+// LiDARs' far returns land off the walls; projected through the full pose they land on them
+// (today: mean 0.046 / p95 0.200 m flattened, 0.025 / 0.100 m projected).
+TEST(GridPipeline, OnASlopingFloorTheProjectedMethodDrawsTheWallsNearerTheTruthThanTheFlattened) {
+  const std::string loop = test::sampleLog("rp_loop_60s");
+  const core::GridMap truth = io::readGridMap(loop + "/truth_map.yaml").map;
+  core::Progress progress;
+  grid::MapMetrics m[2];
+  const char* methods[2] = {"flattened", "projected"};
+  for (int i = 0; i < 2; ++i) {
+    grid::GridParams p;
+    p.method = methods[i];
+    const grid::GridResult r = grid::runGrid({loop + "/log.bag", loop + "/truth_front_body.tum", "", p}, progress);
+    EXPECT_EQ(r.summary.method, methods[i]);
+    m[i] = grid::compareMaps(r.map, truth, {});
+  }
+  EXPECT_LT(m[1].wall_mean, m[0].wall_mean);
+  EXPECT_LT(m[1].wall_p95, m[0].wall_p95);
+  EXPECT_LE(m[1].wall_p95, 0.1 + 1e-6);
+  EXPECT_TRUE(m[1].double_walls.empty());
+}
+
 TEST(GridPipeline, ScanMatchingFromWheelOdometryAlignedToTheTruthMapsTheFlatLoop) {
   test::TempDir tmp;
   core::Progress progress;

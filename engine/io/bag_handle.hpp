@@ -4,8 +4,8 @@
 // destroyed; class_loader's loading and unloading are not safe from two threads at once
 // (two studio jobs reading or writing bags together died in class_loader with "Could not
 // unload library ... lib_pointer argument is null", found under ThreadSanitizer by
-// tests/concurrency). Every Bag of the engine is therefore made and opened (newBag,
-// openBagLocked), closed (closeBagLocked) and destroyed (BagHandle's deleter) under the
+// tests/concurrency). Every Bag of the engine is therefore made and opened
+// (openBagLocked), closed (closeBagLocked) and destroyed (BagHandle's deleter) under the
 // lock. Reading and writing messages stay parallel.
 
 #include <memory>

@@ -151,6 +151,7 @@ SlamResult runSlam(const SlamInput& in, core::Progress& progress) {
   result.skipped = run.odometry().skipped();
   result.local_map_cells = run.odometry().map().size();
   result.peak_rss_mb = peakRssMb();
+  result.static_start = run.odometry().staticStart();
   return result;
 }
 
@@ -208,15 +209,17 @@ void writeSlamOutputs(const SlamResult& r, const std::string& outDir) {
       {"points", r.map.size()}, {"voxel_m", r.input.params.map_output_voxel}, {"local_map_cells", r.local_map_cells}};
   j["length_m"] = r.odometry.length();
   j["peak_rss_mb"] = r.peak_rss_mb;
+  j["start"] = r.static_start ? "still" : "moving";
   core::writeFileAtomic(outDir + "/slam.json", j.dump(2) + "\n");
 }
 
 std::string slamSummaryText(const SlamResult& r) {
   return fmt::format(
       "slam: {} scans ({} skipped), {:.1f} m, {} keyframes, {} loops, {} degenerate scans, median {:.2f} ms / p95 "
-      "{:.2f} ms per scan, peak memory {:.0f} MB\n",
+      "{:.2f} ms per scan, peak memory {:.0f} MB{}\n",
       r.scans.size(), r.skippedScans(), r.odometry.length(), r.keyframes, r.loops.size(), r.degenerateScans(),
-      r.medianMs(), r.p95Ms(), r.peak_rss_mb);
+      r.medianMs(), r.p95Ms(), r.peak_rss_mb,
+      r.static_start ? "" : "; the log starts in motion: no still second for gravity and the gyro bias");
 }
 
 }  // namespace adit::lio

@@ -54,6 +54,7 @@ struct SlamResult {
   LoopSearchReport loop_search;
   PoseGraphReport graph;
   double peak_rss_mb = 0;
+  bool static_start = true;  ///< false: the log started with the vehicle moving (no still window)
 
   std::size_t skippedScans() const { return skipped.before_init + skipped.time_backwards + skipped.too_few_points; }
   std::size_t degenerateScans() const;

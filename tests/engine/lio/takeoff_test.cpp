@@ -61,6 +61,7 @@ TEST(Slam, TakeOffInAPlainRoadwayStartsNoDriftAlongIt) {
   // its own heading, the truth's is the roadway's.
   double climb = 0;
   const double worst = worstFromFirstPose(s, truth, &climb);
+  EXPECT_TRUE(s.static_start);
   EXPECT_GT(climb, 1.5);   // the flight climbs
   EXPECT_LT(worst, 0.06);  // 15 m of flight after the climb
 }
@@ -80,5 +81,7 @@ TEST(Slam, AFlightAlreadyClimbingWhenTheLogStartsIsFollowedWithoutDiverging) {
   params.loop_closure.enabled = false;
   const lio::SlamResult s = lio::runSlam({dir.file("sim/log.bag"), params}, p);
   ASSERT_GT(s.odometry.size(), 200u);
+  EXPECT_FALSE(s.static_start);
+  EXPECT_NE(lio::slamSummaryText(s).find("the log starts in motion"), std::string::npos);
   EXPECT_LT(worstFromFirstPose(s, truth), 0.5);  // 40 m of flight (0.35 m today; 623 m before)
 }

@@ -2,9 +2,11 @@
 # The headline figures of the earlier issues on the paper-scale logs, by hand (not CI: the logs
 # are 4.6 to 11 GB each). Each part simulates its logs into WORK (cached by `adit simulate
 # --cache`), runs the steps as a user would and prints the table the issue notes quote.
-#   roadway   the 1000 m flight taken off at M0, M200, M400 and M600: prior-map correction
-#             (start by search) with the paper's Table 1 (odometry only and corrected, per
-#             marker), and the LIO alone against the truth (APE after SE(3) alignment) (~40 min)
+#   roadway   the 1000 m flight taken off at M0, M200, M400 and M600 (ROADWAY_TAKEOFFS="0 200"
+#             for fewer): prior-map correction from the take-off marker, as the paper flies, with
+#             its Table 1 (odometry only and corrected, per marker), and the LIO alone against
+#             the truth (APE after SE(3) alignment) (~60 min). START=search starts by searching
+#             the map instead (it refuses the starts that are ambiguous along the roadway).
 #   mapping   the 12-minute mapping drive: SLAM APE, 3D map accuracy, the grid map of the
 #             default method (flattened), of projected and of resources/params/grid_survey.yaml
 #             (SLAM trajectory, and the true trajectory) against the true map: mean and p95 wall
@@ -27,14 +29,16 @@ sim() { "$adit" simulate "$1" --cache "$work/cache" 2>"$work/simulate.err" | tai
 json() { python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$@"; }
 
 roadway() {
-  echo "## 1000 m flight: prior-map correction (start by search) and the LIO alone"
-  for m in 0 200 400 600; do
+  echo "## 1000 m flight: prior-map correction (start: ${START:-marker}) and the LIO alone"
+  for m in ${ROADWAY_TAKEOFFS:-0 200 400 600}; do
     local f="$work/roadway_1000m_M$m.yaml"
     sed "s/^name: .*/name: roadway_1000m_M$m/; s/takeoff_at: 0/takeoff_at: $m/" \
       "$root/sample_logs/roadway_1000m.yaml" >"$f"
     local run out="$work/roadway-M$m"
     run=$(sim "$f")
-    "$adit" correct "$run/log.bag" --map "$run/world_survey.pcd" --truth "$run" --out "$out-correct" \
+    local start=(--initial-marker "M$m" --markers "$run/manifest.json")
+    [ "${START:-marker}" = search ] && start=()
+    "$adit" correct "$run/log.bag" --map "$run/world_survey.pcd" "${start[@]}" --truth "$run" --out "$out-correct" \
       >"$out-correct.log" 2>&1 || { echo "M$m: correct failed: $(tail -1 "$out-correct.log")"; continue; }
     "$adit" slam "$run/log.bag" --no-loops --out "$out-slam" >"$out-slam.log" 2>&1
     "$adit" eval --ref "$run" --est "$out-slam/odometry.tum" --markers "$run/manifest.json" --out "$out-eval" \

@@ -140,51 +140,60 @@ std::set<std::uint64_t> chunkRecords(Reader& r, std::uint64_t len, std::uint64_t
   return starts;
 }
 
-// An LZ4 chunk's records, after decompressing it as rosbag will (LZ4 expands at most 255
-// times, which bounds the size the chunk claims before anything is allocated for it). Nothing
-// when it does not decompress: rosbag refuses it then, naming the message that needs it.
-std::optional<std::set<std::uint64_t>> lz4ChunkRecords(Reader& r, std::uint32_t data_len, std::uint32_t size,
-                                                       std::uint64_t pos) {
-  const std::string where = "the LZ4 chunk at byte " + std::to_string(pos);
-  if (size > 255ull * data_len + 65536)
-    throw Corrupt{where + " claims " + std::to_string(size) + " bytes from " + std::to_string(data_len)};
+// A compressed chunk's records, after decompressing it as rosbag will. `decompress` fills
+// `out` (sized to what the chunk claims) and says whether it gave exactly that many bytes.
+// Nothing when it does not decompress: rosbag refuses it then, naming the message that needs it.
+using Decompress = bool (*)(std::string& in, std::string& out);
+std::optional<std::set<std::uint64_t>> packedChunkRecords(Reader& r, std::uint32_t data_len, std::uint32_t size,
+                                                          std::uint64_t pos, const std::string& where,
+                                                          Decompress decompress) {
   std::string packed(data_len, '\0');
   r.read(packed.data(), data_len, where.c_str());
   std::string unpacked(size, '\0');
-  unsigned int out = size;
-  if (roslz4_buffToBuffDecompress(packed.data(), data_len, unpacked.data(), &out) != ROSLZ4_OK || out != size)
-    return std::nullopt;
+  if (!decompress(packed, unpacked)) return std::nullopt;
   std::istringstream in(unpacked);
   Reader chunk(in, size);
   return chunkRecords(chunk, size, pos);
 }
 
-// A BZ2 chunk's records, after decompressing it as rosbag will. BZ2 can expand far more than
-// LZ4, so the size a chunk claims is bounded by a stated limit instead (rosbag writes chunks of
-// 768 KiB by default; a chunk of more than 1 GiB is not one rosbag wrote). Nothing when it does
-// not decompress: rosbag refuses it then, naming the message that needs it.
+// Both libraries take non-const input buffers; the sizes fit (a chunk's are 32-bit fields).
+bool lz4Decompress(std::string& in, std::string& out) {
+  unsigned int n = static_cast<unsigned int>(out.size());
+  return roslz4_buffToBuffDecompress(in.data(), static_cast<unsigned int>(in.size()), out.data(), &n) == ROSLZ4_OK &&
+         n == out.size();
+}
+
+bool bz2Decompress(std::string& in, std::string& out) {
+  unsigned int n = static_cast<unsigned int>(out.size());
+  return BZ2_bzBuffToBuffDecompress(out.data(), &n, in.data(), static_cast<unsigned int>(in.size()), 0, 0) == BZ_OK &&
+         n == out.size();
+}
+
+// The size a compressed chunk claims is bounded before anything is allocated for it: LZ4
+// expands at most 255 times; BZ2 far more, so a stated limit instead (rosbag writes chunks of
+// 768 KiB by default; a chunk of more than 1 GiB is not one rosbag wrote).
 constexpr std::uint32_t kMaxBz2Chunk = 1u << 30;
+
+std::optional<std::set<std::uint64_t>> lz4ChunkRecords(Reader& r, std::uint32_t data_len, std::uint32_t size,
+                                                       std::uint64_t pos) {
+  const std::string where = "the LZ4 chunk at byte " + std::to_string(pos);
+  if (size > 255ull * data_len + 65536)
+    throw Corrupt{where + " claims " + std::to_string(size) + " bytes from " + std::to_string(data_len)};
+  return packedChunkRecords(r, data_len, size, pos, where, lz4Decompress);
+}
+
 std::optional<std::set<std::uint64_t>> bz2ChunkRecords(Reader& r, std::uint32_t data_len, std::uint32_t size,
                                                        std::uint64_t pos) {
   const std::string where = "the BZ2 chunk at byte " + std::to_string(pos);
   if (size > kMaxBz2Chunk)
     throw Corrupt{where + " claims " + std::to_string(size) + " bytes uncompressed, more than the " +
                   std::to_string(kMaxBz2Chunk) + " a chunk may hold"};
-  std::string packed(data_len, '\0');
-  r.read(packed.data(), data_len, where.c_str());
-  std::string unpacked(size, '\0');
-  unsigned int out = size;
-  if (BZ2_bzBuffToBuffDecompress(unpacked.data(), &out, packed.data(), data_len, 0, 0) != BZ_OK || out != size)
-    return std::nullopt;
-  std::istringstream in(unpacked);
-  Reader chunk(in, size);
-  return chunkRecords(chunk, size, pos);
+  return packedChunkRecords(r, data_len, size, pos, where, bz2Decompress);
 }
 
 // A chunk's contents (uncompressed, or LZ4 or BZ2 that decompresses) and the index data
-// records after it: every message offset lies at a record of the
-// chunk (inside its size otherwise). rosbag follows these offsets into its chunk buffer
-// without checking them.
+// records after it: every message offset lies at a record of the chunk (inside its size
+// otherwise). rosbag follows these offsets into its chunk buffer without checking them.
 void checkChunk(Reader& r, const Fields& chunk, std::uint32_t data_len, std::uint64_t pos, std::uint64_t index_pos) {
   const std::string compression = chunk.at("compression");
   const std::uint32_t size = field<std::uint32_t>(chunk, "size", "a chunk");

@@ -1,12 +1,11 @@
 #pragma once
 // Internal to engine/io. A check of the ROS1 bag file layout, done before rosbag opens the
 // file: the magic line, the file header, the index at the end, the chunk headers it points
-// to, the records inside uncompressed and LZ4 chunks and the index entries into them (v2.0),
-// or every record (v1.2). rosbag trusts the lengths and offsets it reads, so a damaged one
+// to, the records inside every chunk (LZ4 and BZ2 ones decompressed) and the index entries
+// into them (v2.0), or every record (v1.2). rosbag trusts the lengths and offsets it reads, so a damaged one
 // makes it read past its buffers; this check bounds them first. It also gives clear "not a
 // bag" / "truncated" reasons (rosbag's own are cryptic) and the chunk compressions, which
-// rosbag's API does not expose. BZ2 chunks are not decompressed (their entries are only
-// checked against the chunk's size).
+// rosbag's API does not expose.
 
 #include <cstdint>
 #include <string>

@@ -20,6 +20,9 @@ packages=(
   desktop-file-utils appstream dpkg-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev python3-rosbag
+  # real logs: MRPT's Malaga rawlogs, read with libmrpt-obs; icp-slam and pf-localization to
+  # compare with (tests/realdata, tests/bench/mrpt_localization.sh)
+  libmrpt-obs-dev mrpt-common mrpt-apps
   xvfb xauth libgl1-mesa-dri mesa-utils
 )
 

@@ -34,6 +34,7 @@ target_compile_definitions(adit_simulator_tests PRIVATE ADIT_SOURCE_DIR="${PROJE
 adit_gtest(adit_cli_tests app DEPS adit_cli SOURCES app/progress_printer_test.cpp app/bench_table_test.cpp)
 add_subdirectory(e2e)
 add_subdirectory(concurrency)
+add_subdirectory(realdata)
 if(ADIT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

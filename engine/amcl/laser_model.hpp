@@ -27,6 +27,12 @@ double weighBeamModel(const LikelihoodField& field, const BeamSet& beams, const 
 struct Agreement {
   double share = 0;    ///< of the returns that end within near_wall of an occupied cell
   double off_map = 0;  ///< share of returns that end off the map or in unknown cells
+
+  /// The agreeing share of the returns that end on known cells (0 when more than half end off
+  /// the map). A return into unknown space neither confirms nor refutes a pose: a map surveyed
+  /// with a 12 m mapping range, seen by a laser that reaches 30 m, leaves a third of the
+  /// returns there at the right pose.
+  double onKnownCells() const { return off_map > 0.5 ? 0.0 : share / (1.0 - off_map); }
 };
 /// At one pose of the body; max readings are left out.
 Agreement scanAgreement(const LikelihoodField& field, const BeamSet& beams, const core::Pose2& pose, double nearWall);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "engine/amcl/laser_model.hpp"
 #include "engine/core/error.hpp"
 #include "tests/engine/amcl/test_world.hpp"
 #include "tests/support/error_text.hpp"
@@ -144,6 +145,34 @@ TEST(Localizer, TellsAChangedMapApartFromBeingLost) {
   const auto& ev = loc.events();
   EXPECT_TRUE(std::any_of(ev.begin(), ev.end(), [](const auto& e) { return e.kind == "map_disagreement"; }));
   EXPECT_FALSE(std::any_of(ev.begin(), ev.end(), [](const auto& e) { return e.kind == "delocalized"; }));
+}
+
+// A map surveyed only near the start (cells more than 6 m away unknown, as a short mapping
+// range leaves them) seen by a laser that reaches 30 m: at the right pose 43 % of the returns end
+// in unknown cells. They must not count against the pose, or the global start finds no clear
+// match and spreads its particles over the whole map (on the real Malaga log of issue 21 it
+// then settled only after up to 22 s of driving).
+TEST(Localizer, AGlobalStartOnAMapSurveyedOnlyNearbyFindsThePoseAtTheFirstScan) {
+  const core::GridMap world = test::pillarMap();
+  const core::Pose2 start(18.5, 4.5, 0.3);
+  core::GridMap map = world;
+  for (int y = 0; y < map.height; ++y)
+    for (int x = 0; x < map.width; ++x) {
+      const double cx = map.origin.x + (x + 0.5) * map.resolution, cy = map.origin.y + (y + 0.5) * map.resolution;
+      if (std::hypot(cx - start.x, cy - start.y) > 6.0) map.at(x, y) = core::GridMap::kUnknown;
+    }
+  const AmclParams p = testParams();
+  const LikelihoodField worldField(world, p.laser);
+  Localizer loc(map, p);
+  const BeamSet b = scanBeams(worldField, start, 0, p);
+  const Agreement atTruth = scanAgreement(loc.field(), b, start, p.monitor.verify_wall);
+  ASSERT_GT(atTruth.off_map, 0.25) << "the test needs returns beyond the surveyed part";
+  const auto st = loc.step(core::Stamp{}, core::Pose2(), b, false);
+  EXPECT_LT(errorOf(st, start), 0.3);
+  const auto& ev = loc.events();
+  ASSERT_FALSE(ev.empty());
+  EXPECT_EQ(ev.front().kind, "global_localization");
+  EXPECT_EQ(ev.front().reason.find("no clear match"), std::string::npos) << ev.front().reason;
 }
 
 TEST(Localizer, RefusesAnInitialPoseOutsideFreeSpace) {

@@ -1,15 +1,15 @@
 #!/usr/bin/env bash
 # LIO on flights our sample logs do not cover (issue 21), by hand (~10 min): seeds x take-off
 # (standing 2 s on the floor, or already climbing when the log starts) x LiDAR mount (straight,
-# yawed 90 deg) x place (M0, and M200 with cross-cuts only at 50 and 400 m); a consumer IMU
-# (biases 0.002 rad/s and 0.05 m/s^2 per axis, white noise 0.005 rad/s and 0.05 m/s^2 per
-# sample at 200 Hz), 16 rings, 2 deg wobble. `adit slam --no-loops`, then against the truth
+# yawed 90 deg) x place (M0, and M200 with cross-cuts only at 50 and 400 m); the flights of
+# flight_scenario.sh (consumer IMU, 16 rings, 2 deg wobble). `adit slam --no-loops`, then against the truth
 # from the first pose (nothing fitted): the end error as a share of the distance flown, the
 # largest error, and the APE after SE(3) alignment. Prints one table.
 # usage: lio_start.sh BUILD_DIR WORK_DIR [SEEDS] [DISTANCE_M]
 set -euo pipefail
 build=$(cd "$1" && pwd) work=$2 seeds=${3:-3} distance=${4:-200}
 adit="$build/app/adit"
+source "$(dirname "${BASH_SOURCE[0]}")/flight_scenario.sh"
 mkdir -p "$work"
 work=$(cd "$work" && pwd)
 
@@ -22,34 +22,9 @@ for seed in $(seq 1 "$seeds"); do
         name="lio_${seed}_${start}_${yaw}_${at}"
         static=2
         [ "$start" = climbing ] && static=0
-        world="  type: coal_roadway"
-        [ "$at" = 200 ] && world="$world
-  coal_roadway:
-    crosscuts: [50, 400]"
-        cat >"$work/$name.yaml" <<EOF
-name: $name
-seed: $seed
-world:
-$world
-vehicle:
-  type: drone
-  flight:
-    takeoff_at: $at
-    distance: $distance
-    wobble_deg: 2
-    static_start: $static
-sensors:
-  lidar:
-    rings: 16
-    vfov_min_deg: -15
-    vfov_max_deg: 15
-    mount: [0.05, 0, 0.12, 0, 0, $yaw]
-  imu:
-    gyro_noise_density: 0.000354
-    accel_noise_density: 0.00354
-    gyro_bias: [0.002, 0.002, 0.002]
-    accel_bias: [0.05, 0.05, 0.05]
-EOF
+        world=""
+        [ "$at" = 200 ] && world="    crosscuts: [50, 400]"
+        flight_scenario "$work/$name.yaml" "$name" "$seed" "$at" "$distance" "$static" "$yaw" "$world"
         rm -rf "${work:?}/$name" "$work/$name"-*
         "$adit" simulate "$work/$name.yaml" --out "$work/$name" >"$work/$name.sim.log" 2>&1
         "$adit" slam "$work/$name/log.bag" --no-loops --out "$work/$name-slam" >"$work/$name.slam.log" 2>&1 || true

@@ -10,8 +10,8 @@
 #   4. Tracking from the start pose, then SEEDS global starts (no start pose: Adit's global
 #      relocalizer; MRPT's particles spread uniformly over the free cells, any heading,
 #      MRPT_PARTICLES of them), each localizer on the log.
-# Prints a table per mode: accuracy after settling, when it settles (error under 0.3 m and
-# 10 deg from then on), and the time per filter update.
+# Prints a table per mode: accuracy after settling, when it settles (error under 0.5 m and
+# 10 deg from then on: the 0.5 m of amcl_recovery.sh), and the time per filter update.
 # usage: mrpt_localization.sh BUILD_DIR WORK_DIR [SEEDS] [MRPT_PARTICLES]
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
@@ -20,7 +20,7 @@ adit="$build/app/adit" importer="$build/tests/realdata/adit_rawlog_to_bag"
 configs=/usr/share/mrpt/config_files
 [[ -x /usr/bin/pf-localization ]] || { echo "mrpt_localization.sh: pf-localization is missing (packaging/install-deps.sh installs MRPT)" >&2; exit 2; }
 mkdir -p "$work" && work=$(cd "$work" && pwd)
-measure() { /usr/bin/python3 "$root/tests/bench/track_error.py" "$work/icp.tum" "$1"; }
+measure() { /usr/bin/python3 "$root/tests/bench/track_error.py" "$work/icp.tum" "$1" --settle-m 0.5; }
 
 # 1-3. The log as a bag, the icp-slam path, one map for both.
 bash "$root/tests/realdata/prepare_sena.sh" "$build" "$work"
@@ -69,7 +69,8 @@ run_adit() {  # DIR ARGS...
   "$adit" localize "$work/sena.bag" --map "$work/grid/map.yaml" --out "$dir" "$@" >"$dir.log" 2>&1
 }
 row() {  # NAME DIR UPDATE_MS UPDATES
-  /usr/bin/python3 - "$1" "$(measure "$2/poses.tum")" "$3" "$4" <<'PY'
+  measure "$2/poses.tum" >"$2.measure.json"
+  /usr/bin/python3 - "$1" "$(cat "$2.measure.json")" "$3" "$4" <<'PY'
 import json, sys
 name, m, ms, n = sys.argv[1], json.loads(sys.argv[2]), sys.argv[3], sys.argv[4]
 f = lambda v, fmt: "never" if v is None else format(v, fmt)
@@ -88,7 +89,8 @@ rm -f "$work/check.bag"
 header="| run | RMSE after settling [m] | max [m] | heading RMSE [deg] | settles at [s] | after [s] driving | after [m] driven | final error [m] | median update [ms] | updates |
 |---|---|---|---|---|---|---|---|---|---|"
 
-echo; echo "Tracking from the start pose (the icp-slam path starts at 0,0,0):"; echo "$header"
+echo; echo "Tracking from the start pose (the icp-slam path starts at 0,0,0; MRPT: 2000 particles within 0.25 m and 5 deg):"
+echo "$header"
 run_adit "$work/adit-track" --initial-pose 0,0,0 --seed 1
 read -r ms n < <(adit_ms "$work/adit-track"); row "Adit" "$work/adit-track" "$ms" "$n"
 run_mrpt "$work/mrpt-track" 1 -0.25 0.25 -0.25 0.25 -5 5 2000
@@ -117,3 +119,14 @@ for seed in $(seq 1 "$seeds"); do
   row "MRPT run $seed" "$work/mrpt-global-$seed" "$(median "$work/mrpt-global-$seed/update_ms.txt")" \
     "$(wc -l <"$work/mrpt-global-$seed/update_ms.txt")"
 done
+settled() {  # PREFIX: how many of the global starts settled within 2 s of driving
+  /usr/bin/python3 - "$work" "$1" "$seeds" <<'PY'
+import json, sys
+work, prefix, n = sys.argv[1], sys.argv[2], int(sys.argv[3])
+ms = [json.load(open(f"{work}/{prefix}-{k}.measure.json")) for k in range(1, n + 1)]
+ok = sum(1 for m in ms if m["settle_driving_s"] is not None and m["settle_driving_s"] <= 2.0)
+print(f"{ok} of {n} settled within 2 s of driving")
+PY
+}
+echo
+echo "Global starts: Adit $(settled adit-global), MRPT $(settled mrpt-global)."

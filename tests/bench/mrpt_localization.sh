@@ -20,14 +20,16 @@ adit="$build/app/adit" importer="$build/tests/realdata/adit_rawlog_to_bag"
 configs=/usr/share/mrpt/config_files
 [[ -x /usr/bin/pf-localization ]] || { echo "mrpt_localization.sh: pf-localization is missing (packaging/install-deps.sh installs MRPT)" >&2; exit 2; }
 mkdir -p "$work" && work=$(cd "$work" && pwd)
-measure() { /usr/bin/python3 "$root/tests/bench/track_error.py" "$work/icp.tum" "$1" --settle-m 0.5; }
+# The log, the map and the reference path of the part being measured.
+log_rawlog=$work/sena.rawlog log_bag=$work/sena.bag map_yaml=$work/grid/map.yaml reference=$work/icp.tum
+measure() { /usr/bin/python3 "$root/tests/bench/track_error.py" "$reference" "$1" --settle-m 0.5; }
 
 # 1-3. The log as a bag, the icp-slam path, one map for both.
 bash "$root/tests/realdata/prepare_sena.sh" "$build" "$work"
 
 # pf-localization's own configuration, with the map, the log and the start given here.
 pf_ini() {  # OUT MODE(0 free cells | 1 box) X0 X1 Y0 Y1 YAW0 YAW1 PARTICLES
-  sed -e "s#^map_file=.*#map_file=$work/grid/map.gridmap.gz#" -e "s#^rawlog_file=.*#rawlog_file=$work/sena.rawlog#" \
+  sed -e "s#^map_file=.*#map_file=${map_yaml%.yaml}.gridmap.gz#" -e "s#^rawlog_file=.*#rawlog_file=$log_rawlog#" \
     -e "s#^logOutput_dir=.*#logOutput_dir=$(dirname "$1")/pf#" -e 's/^SHOW_PROGRESS_3D_REAL_TIME *=.*/SHOW_PROGRESS_3D_REAL_TIME=false/' \
     -e "s/^init_PDF_mode=.*/init_PDF_mode=$2/" -e "s/^init_PDF_min_x=.*/init_PDF_min_x=$3/" -e "s/^init_PDF_max_x=.*/init_PDF_max_x=$4/" \
     -e "s/^init_PDF_min_y=.*/init_PDF_min_y=$5/" -e "s/^init_PDF_max_y=.*/init_PDF_max_y=$6/" \
@@ -60,13 +62,13 @@ run_mrpt() {  # DIR MODE X0 X1 Y0 Y1 YAW0 YAW1 PARTICLES
   pf_ini "$dir/pf.ini" "$@"
   /usr/bin/time -f %e -o "$dir/wall_s" pf-localization "$dir/pf.ini" >"$dir/pf.log" 2>&1
   pf_path "$dir/pf.log" "$dir/steps.txt" "$dir/update_ms.txt"
-  "$importer" "$work/sena.rawlog" "$dir/scratch.bag" --path "$dir/steps.txt" "$dir/poses.tum" >/dev/null
+  "$importer" "$log_rawlog" "$dir/scratch.bag" --path "$dir/steps.txt" "$dir/poses.tum" >/dev/null
   rm -f "$dir/scratch.bag"
 }
 run_adit() {  # DIR ARGS...
   local dir=$1; shift
   rm -rf "$dir"
-  "$adit" localize "$work/sena.bag" --map "$work/grid/map.yaml" --out "$dir" "$@" >"$dir.log" 2>&1
+  "$adit" localize "$log_bag" --map "$map_yaml" --out "$dir" "$@" >"$dir.log" 2>&1
 }
 row() {  # NAME DIR UPDATE_MS UPDATES
   measure "$2/poses.tum" >"$2.measure.json"
@@ -96,7 +98,8 @@ read -r ms n < <(adit_ms "$work/adit-track"); row "Adit" "$work/adit-track" "$ms
 run_mrpt "$work/mrpt-track" 1 -0.25 0.25 -0.25 0.25 -5 5 2000
 row "MRPT pf-localization" "$work/mrpt-track" "$(median "$work/mrpt-track/update_ms.txt")" "$(wc -l <"$work/mrpt-track/update_ms.txt")"
 
-read -r x0 x1 y0 y1 < <(/usr/bin/python3 - "$work/grid/map.yaml" <<'PY'
+map_box() {  # the map's extent: x0 x1 y0 y1
+  /usr/bin/python3 - "$map_yaml" <<'PY'
 import re, sys
 y = open(sys.argv[1]).read()
 res = float(re.search(r"resolution:\s*([-0-9.e]+)", y).group(1))
@@ -108,7 +111,8 @@ with open(os.path.join(os.path.dirname(sys.argv[1]), img), "rb") as f:
 w, h = int(head[1]), int(head[2])
 print(ox, ox + w * res, oy, oy + h * res)
 PY
-)
+}
+read -r x0 x1 y0 y1 < <(map_box)
 echo; echo "Global start, $seeds seeds (MRPT: $particles particles over the free cells, any heading):"; echo "$header"
 for seed in $(seq 1 "$seeds"); do
   run_adit "$work/adit-global-$seed" --seed "$seed"
@@ -130,3 +134,34 @@ PY
 }
 echo
 echo "Global starts: Adit $(settled adit-global), MRPT $(settled mrpt-global)."
+
+# 5. A log on a map made in another run: localization_demo.rawlog (9 s, 37 scans) on the map of
+# localization_demo.simplemap (a mapping run of the same building the day before), as MRPT's
+# pf-localization demo pairs them. No reference path: MRPT's estimate from its demo's own start
+# box (x -10..10, y -15..-5, any heading, 40000 particles) is the yardstick for Adit's global
+# starts, and MRPT's global starts count as found when they end within 0.5 m of it.
+echo
+echo "A log on a map of another run (localization_demo.rawlog on localization_demo.simplemap):"
+datasets=/usr/share/mrpt/datasets
+cp "$datasets/localization_demo.rawlog" "$work/demo.rawlog"
+"$importer" "$datasets/localization_demo.simplemap.gz" "$work/demo_map.bag" --poses "$work/demo_map.tum" >/dev/null
+rm -rf "$work/demo_grid"
+"$adit" grid "$work/demo_map.bag" --trajectory "$work/demo_map.tum" --out "$work/demo_grid" >"$work/demo_grid.log" 2>&1
+ros-map-yaml2mrpt -q -w -i "$work/demo_grid/map.yaml" -d "$work/demo_grid" >/dev/null
+"$importer" "$work/demo.rawlog" "$work/demo.bag" >/dev/null
+log_rawlog=$work/demo.rawlog log_bag=$work/demo.bag map_yaml=$work/demo_grid/map.yaml
+run_mrpt "$work/demo-mrpt-box" 0 -10 10 -15 -5 -180 180 40000
+reference=$work/demo-mrpt-box/poses.tum
+echo "$header" | sed 's/| run |/| run (against MRPT from its demo box) |/'
+for seed in $(seq 1 "$seeds"); do
+  run_adit "$work/demo-adit-global-$seed" --seed "$seed"
+  read -r ms n < <(adit_ms "$work/demo-adit-global-$seed"); row "Adit seed $seed" "$work/demo-adit-global-$seed" "$ms" "$n"
+done
+read -r x0 x1 y0 y1 < <(map_box)
+for seed in $(seq 1 "$seeds"); do
+  run_mrpt "$work/demo-mrpt-global-$seed" 0 "$x0" "$x1" "$y0" "$y1" -180 180 "$particles"
+  row "MRPT run $seed" "$work/demo-mrpt-global-$seed" "$(median "$work/demo-mrpt-global-$seed/update_ms.txt")" \
+    "$(wc -l <"$work/demo-mrpt-global-$seed/update_ms.txt")"
+done
+echo
+echo "Global starts: Adit $(settled demo-adit-global), MRPT $(settled demo-mrpt-global)."

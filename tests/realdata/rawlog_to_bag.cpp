@@ -3,6 +3,7 @@
 // `adit grid` read, so that Adit runs on real data next to MRPT's own tools.
 //
 //   adit_rawlog_to_bag IN.rawlog OUT.bag [--path STEPS.txt OUT.tum]...
+//   adit_rawlog_to_bag IN.simplemap[.gz] OUT.bag --poses OUT.tum
 //
 // The bag holds
 //   /scan       sensor_msgs/LaserScan, frame "laser", one per CObservation2DRangeScan
@@ -17,8 +18,12 @@
 // TUM file stamped with that step's scan time, so that the paths compare with Adit's.
 // Both rawlog formats are read: action / sensory-frame pairs (a step per pair) and
 // observation lists (a step per laser scan, odometry from CObservationOdometry).
+// A simplemap (the keyframes a mapping run kept: a pose and a sensory frame each, e.g. MRPT's
+// localization_demo.simplemap) becomes a bag of its scans, with /odom at the keyframe poses,
+// and --poses writes those poses as TUM: `adit grid BAG --trajectory POSES` maps it.
 
 #include <mrpt/io/CFileGZInputStream.h>
+#include <mrpt/maps/CSimpleMap.h>
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CActionRobotMovement2D.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
@@ -199,6 +204,33 @@ struct Converter {
     bag.close();
   }
 
+  // The keyframes of a simplemap; their poses (the mean of each pose PDF) go to `poses`.
+  void runSimplemap(adit::core::Trajectory& poses) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(rawlogPath, ec)) throw Error(rawlogPath, "", "is not a file");
+    mrpt::maps::CSimpleMap map;
+    try {
+      if (!map.loadFromFile(rawlogPath)) throw Error(rawlogPath, "", "is not a readable MRPT simplemap");
+    } catch (const Error&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw Error(rawlogPath, "", "is cut short or is not an MRPT simplemap (" + firstLine(e.what()) + ")");
+    }
+    for (std::size_t i = 0; i < map.size(); ++i) {
+      const auto [pdf, sf] = map.get(i);
+      if (!pdf || !sf) throw Error(rawlogPath, "keyframe " + std::to_string(i), "has no pose or no sensory frame");
+      const mrpt::poses::CPose3D mean = pdf->getMeanVal();
+      odom = mrpt::poses::CPose2D(mean.x(), mean.y(), mean.yaw());
+      const auto scan = sf->getObservationByClass<mrpt::obs::CObservation2DRangeScan>();
+      if (!scan) throw Error(rawlogPath, "keyframe " + std::to_string(i), "holds no 2D laser scan");
+      const Stamp t = writeScan(*scan, i);
+      stepStamps.push_back(t);
+      poses.push_back({t, toPose3(mean)});
+    }
+    if (scans == 0) throw Error(rawlogPath, "", "holds no keyframe");
+    bag.close();
+  }
+
   static std::string firstLine(const std::string& what) {
     // MRPT's messages are "==== MRPT exception ====\nMessage: ...\n": keep the message.
     std::istringstream in(what);
@@ -235,23 +267,40 @@ void convertPath(const std::string& in, const std::string& out, const std::vecto
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 3) {
-    std::fprintf(stderr, "usage: %s IN.rawlog OUT.bag [--path STEPS.txt OUT.tum]...\n", argv[0]);
+  const auto usage = [&] {
+    std::fprintf(stderr,
+                 "usage: %s IN.rawlog OUT.bag [--path STEPS.txt OUT.tum]...\n"
+                 "       %s IN.simplemap[.gz] OUT.bag --poses OUT.tum\n",
+                 argv[0], argv[0]);
     return 2;
-  }
+  };
+  if (argc < 3) return usage();
   try {
+    const std::string in = argv[1];
+    const bool simplemap = in.find(".simplemap") != std::string::npos;
     std::vector<std::pair<std::string, std::string>> paths;
+    std::string posesOut;
     for (int i = 3; i < argc; ++i) {
-      if (std::string(argv[i]) != "--path" || i + 2 >= argc) {
-        std::fprintf(stderr, "unexpected argument %s\n", argv[i]);
-        return 2;
+      const std::string a = argv[i];
+      if (a == "--path" && !simplemap && i + 2 < argc) {
+        paths.emplace_back(argv[i + 1], argv[i + 2]);
+        i += 2;
+      } else if (a == "--poses" && simplemap && i + 1 < argc) {
+        posesOut = argv[++i];
+      } else {
+        return usage();
       }
-      paths.emplace_back(argv[i + 1], argv[i + 2]);
-      i += 2;
     }
-    Converter c(argv[1], argv[2]);
-    c.run();
-    for (const auto& [in, out] : paths) convertPath(in, out, c.stepStamps);
+    Converter c(in, argv[2]);
+    if (simplemap) {
+      if (posesOut.empty()) return usage();
+      adit::core::Trajectory poses;
+      c.runSimplemap(poses);
+      adit::io::writeTum(posesOut, poses);
+    } else {
+      c.run();
+      for (const auto& [steps, out] : paths) convertPath(steps, out, c.stepStamps);
+    }
     std::printf("%s: %zu scans, %.1f s -> %s\n", argv[1], c.scans,
                 (c.stepStamps.back().ns - c.stepStamps.front().ns) * 1e-9, argv[2]);
   } catch (const std::exception& e) {

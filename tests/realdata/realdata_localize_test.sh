@@ -3,8 +3,9 @@
 # localized on the map `adit grid` built along MRPT icp-slam's path, measured against that path
 # (track_error.py). Tracking from the start pose and three global starts must hold every pose
 # within 0.3 m / 10 deg of the path from the first scan on (2 s of driving at most for a global
-# start) with an RMSE under 0.10 m. A rawlog cut short, and one that is not there, are refused
-# naming the file (and the entry).
+# start) with an RMSE under 0.10 m. Then a log on a map of another run (MRPT's simplemap),
+# globally. A rawlog cut short, and one that is not there, are refused naming the file (and the
+# entry).
 set -euo pipefail
 root=$1 build=$2 out=$3
 rm -rf "$out"
@@ -28,6 +29,29 @@ for seed in (1, 2, 3):
     g = measure(f"global-{seed}")
     assert g["settle_driving_s"] is not None and g["settle_driving_s"] <= 2.0 and g["rmse_m"] < 0.10, g
 PY
+# A log on a map of another run: localization_demo.rawlog on the map of localization_demo.simplemap
+# (a mapping run of the day before). Every seed's global start ends on the same pose, and there
+# the scans agree with the map.
+datasets=/usr/share/mrpt/datasets
+"$importer" "$datasets/localization_demo.simplemap.gz" "$out/demo_map.bag" --poses "$out/demo_map.tum"
+"$adit" grid "$out/demo_map.bag" --trajectory "$out/demo_map.tum" --out "$out/demo_grid" >/dev/null
+"$importer" "$datasets/localization_demo.rawlog" "$out/demo.bag"
+for seed in 1 2 3; do
+  "$adit" localize "$out/demo.bag" --map "$out/demo_grid/map.yaml" --seed "$seed" --out "$out/demo-$seed" >/dev/null
+done
+/usr/bin/python3 - "$out" <<'PY'
+import csv, math, sys
+out = sys.argv[1]
+ends = []
+for seed in (1, 2, 3):
+    rows = list(csv.DictReader(open(f"{out}/demo-{seed}/covariance.csv")))
+    ends.append((float(rows[-1]["x"]), float(rows[-1]["y"])))
+    worst = min(float(r["agreement"]) for r in rows[len(rows) // 2:])
+    print(f"seed {seed}: ends at ({ends[-1][0]:.2f}, {ends[-1][1]:.2f}), agreement over the second half >= {worst:.3f}")
+    assert worst > 0.8, worst
+spread = max(math.dist(a, b) for a in ends for b in ends)
+assert spread < 0.1, ends
+PY
 # Bad input: cut short after 200 kB of its 500 kB, and missing.
 gzip -dc "$out/sena.rawlog" >"$out/whole.rawlog"
 head -c 200000 "$out/whole.rawlog" >"$out/cut.rawlog"
@@ -36,4 +60,4 @@ grep -q "cut.rawlog: entry [0-9]*: is cut short or is not an MRPT rawlog record"
 [[ ! -e $out/cut.bag ]] || { echo "a refused rawlog left a bag behind" >&2; exit 1; }
 if "$importer" "$out/none.rawlog" "$out/none.bag" 2>"$out/none.err"; then echo "a missing rawlog was converted" >&2; exit 1; fi
 grep -q "none.rawlog: is not a file" "$out/none.err" || { cat "$out/none.err" >&2; exit 1; }
-echo "realdata: tracking and global starts on the Malaga log within 0.3 m of icp-slam's path; bad rawlogs refused"
+echo "realdata: tracking and global starts on the Malaga log within 0.3 m of icp-slam's path, a global start on another run's map; bad rawlogs refused"

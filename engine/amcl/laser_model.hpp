@@ -27,15 +27,16 @@ double weighBeamModel(const LikelihoodField& field, const BeamSet& beams, const 
 struct Agreement {
   double share = 0;    ///< of the returns that end within near_wall of an occupied cell
   double off_map = 0;  ///< share of returns that end off the map or in unknown cells
-
-  /// The agreeing share of the returns that end on known cells (0 when more than half end off
-  /// the map). A return into unknown space neither confirms nor refutes a pose: a map surveyed
-  /// with a 12 m mapping range, seen by a laser that reaches 30 m, leaves a third of the
-  /// returns there at the right pose.
-  double onKnownCells() const { return off_map > 0.5 ? 0.0 : share / (1.0 - off_map); }
 };
 /// At one pose of the body; max readings are left out.
 Agreement scanAgreement(const LikelihoodField& field, const BeamSet& beams, const core::Pose2& pose, double nearWall);
+
+/// The agreeing share (as Agreement::share) of the returns the map can judge at `pose`: a return
+/// that reaches unknown space without crossing a mapped wall neither confirms nor refutes the
+/// pose (a map surveyed with a 12 m mapping range, seen by a laser that reaches 45 m, leaves 30 %
+/// of the returns there at the right pose), while one that ends in unknown rock behind a wall
+/// still counts against it. 0 when more than half of the returns cannot be judged.
+double judgedAgreement(const LikelihoodField& field, const BeamSet& beams, const core::Pose2& pose, double nearWall);
 
 /// Share of the returns that pass through a mapped wall (measured range longer than the ray
 /// cast in the map by more than `margin`), at one pose. Things the map lacks (a parked

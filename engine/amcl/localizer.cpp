@@ -267,13 +267,13 @@ bool Localizer::tryRelocalize(core::Stamp t, const BeamSet& beams, const std::st
   const double strict = p_.monitor.verify_wall;
   double best = 0;
   std::vector<std::pair<double, core::Pose2>> scored;
-  // Judged on the returns that end on known cells (Agreement::onKnownCells).
+  // Judged on the returns the map can judge (judgedAgreement).
   for (const Candidate& c : cands) {
-    const double share = scanAgreement(field_, beams, c.pose, strict).onKnownCells();
+    const double share = judgedAgreement(field_, beams, c.pose, strict);
     scored.emplace_back(share, c.pose);
     best = std::max(best, share);
   }
-  const double now = global ? 0.0 : scanAgreement(field_, beams, estimate_.pose, strict).onKnownCells();
+  const double now = global ? 0.0 : judgedAgreement(field_, beams, estimate_.pose, strict);
   // Inside the verify window the estimate is itself a guess: a candidate need only be a little better.
   const bool verifying = seeded_at_ && (t - *seeded_at_).seconds() < p_.monitor.verify_window;
   const double margin = verifying ? 0.4 * p_.monitor.better_by : p_.monitor.better_by;

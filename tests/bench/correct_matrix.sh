@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Prior-map correction on flights our sample logs do not cover (issue 21, item 2), by hand
-# (~2 min a row): seeds x roadway section (rectangular with roof-bolt rows, arched with U-steel
+# (~1 min a row): seeds x roadway section (rectangular with roof-bolt rows, arched with U-steel
 # sets every metre) x LiDAR mount (straight, yawed 90 deg) x take-off (M0, M200); 200 m flights
-# of flight_scenario.sh (consumer IMU, 16 rings, 2 deg wobble, standing 2 s); the prior map samples the
-# surfaces every 0.10 m (100 points/m^2) with 1 cm noise. `adit correct` from the take-off
-# marker, then the live pose (what the vehicle flies on) against the truth, nothing fitted: RMSE
-# and largest error, and the accepted corrections that move the pose sideways by more than
-# 5 cm, with how many of them reverse the previous such jump (a jittering pose).
+# of flight_scenario.sh (consumer IMU, 16 rings, 2 deg wobble, standing 2 s); the prior map
+# samples the surfaces every 0.10 m (100 points/m^2) with 1 cm noise. `adit correct` from the
+# take-off marker, then the live pose (what the vehicle flies on) against the truth, nothing
+# fitted: RMSE and largest error, and the accepted corrections that move the pose sideways by
+# more than 5 cm, with how many of them reverse the previous such jump (a jittering pose).
 # usage: correct_matrix.sh BUILD_DIR WORK_DIR [SEEDS] [DISTANCE_M]
 set -euo pipefail
 build=$(cd "$1" && pwd) work=$2 seeds=${3:-2} distance=${4:-200}

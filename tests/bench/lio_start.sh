@@ -2,9 +2,9 @@
 # LIO on flights our sample logs do not cover (issue 21), by hand (~10 min): seeds x take-off
 # (standing 2 s on the floor, or already climbing when the log starts) x LiDAR mount (straight,
 # yawed 90 deg) x place (M0, and M200 with cross-cuts only at 50 and 400 m); the flights of
-# flight_scenario.sh (consumer IMU, 16 rings, 2 deg wobble). `adit slam --no-loops`, then against the truth
-# from the first pose (nothing fitted): the end error as a share of the distance flown, the
-# largest error, and the APE after SE(3) alignment. Prints one table.
+# flight_scenario.sh (consumer IMU, 16 rings, 2 deg wobble). `adit slam --no-loops`, then
+# against the truth from the first pose (nothing fitted): the end error as a share of the
+# distance flown, the largest error, and the APE after SE(3) alignment. Prints one table.
 # usage: lio_start.sh BUILD_DIR WORK_DIR [SEEDS] [DISTANCE_M]
 set -euo pipefail
 build=$(cd "$1" && pwd) work=$2 seeds=${3:-3} distance=${4:-200}

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Adit's localization next to MRPT's pf-localization on a real log (issue 21), by hand, not
-# a CI test (~5 min). Both run on the same log and the same map, and both are measured with
+# a CI test (~8 min). Both run on the same log and the same map, and both are measured with
 # one yardstick (track_error.py) against MRPT's icp-slam path of that log:
 #   1. MRPT icp-slam maps the Malaga SENA log that Debian's mrpt-common ships (a real SICK
 #      laser and wheel odometry, 224 scans in 59 s); its path is the reference.

@@ -30,6 +30,7 @@
 #include <mrpt/obs/CObservationOdometry.h>
 #include <mrpt/obs/CSensoryFrame.h>
 #include <mrpt/poses/CPose2D.h>
+#include <mrpt/poses/CPose3D.h>
 #include <mrpt/serialization/CArchive.h>
 
 #include <Eigen/Geometry>
@@ -101,7 +102,8 @@ struct Converter {
   bool sawOdometryReading = false;  // observation format: the first reading is the origin
   mrpt::poses::CPose2D odomOrigin;
   bool tfWritten = false;
-  Stamp lastStamp{-1};
+  mrpt::poses::CPose3D laserPose;       // the first scan's sensorPose, the one /tf_static holds
+  Stamp firstStamp{-1}, lastStamp{-1};  // of the scans
   // The scan time of each step as MRPT's apps count them: a sensory frame that follows an
   // action (a frame before the first action is in the bag but is no step), or a laser scan.
   std::vector<Stamp> stepStamps;
@@ -116,8 +118,22 @@ struct Converter {
     Stamp s = Stamp::fromSeconds(mrpt::Clock::toDouble(o.timestamp));
     if (lastStamp.ns >= 0 && s.ns <= lastStamp.ns)
       throw Error(rawlogPath, "entry " + std::to_string(entry), "the laser scan's time does not increase");
+    if (firstStamp.ns < 0) firstStamp = s;
     lastStamp = s;
     return s;
+  }
+
+  static bool moved(const mrpt::poses::CPose3D& a, const mrpt::poses::CPose3D& b) {
+    const auto angle = [](double v) { return std::remainder(v, 2 * M_PI); };  // a laser facing back: +-pi
+    const double d[] = {a.x() - b.x(),
+                        a.y() - b.y(),
+                        a.z() - b.z(),
+                        angle(a.yaw() - b.yaw()),
+                        angle(a.pitch() - b.pitch()),
+                        angle(a.roll() - b.roll())};
+    for (double v : d)
+      if (std::abs(v) > 1e-3) return true;
+    return false;
   }
 
   Stamp writeScan(const mrpt::obs::CObservation2DRangeScan& o, std::size_t entry) {
@@ -130,6 +146,12 @@ struct Converter {
       tf.transform = toPose3(o.sensorPose);
       bag.write("/tf_static", t, std::vector<adit::core::TransformStamped>{tf});
       tfWritten = true;
+      laserPose = o.sensorPose;
+    } else if (moved(o.sensorPose, laserPose)) {
+      // One laser frame in the bag: a second laser (or a moved one) would be placed wrongly.
+      throw Error(rawlogPath, "entry " + std::to_string(entry),
+                  "the laser scan's sensor pose differs from the first scan's: logs of several lasers are not "
+                  "supported");
     }
     adit::core::OdometrySample m;
     m.stamp = t;
@@ -301,8 +323,7 @@ int main(int argc, char** argv) {
       c.run();
       for (const auto& [steps, out] : paths) convertPath(steps, out, c.stepStamps);
     }
-    std::printf("%s: %zu scans, %.1f s -> %s\n", argv[1], c.scans,
-                (c.stepStamps.back().ns - c.stepStamps.front().ns) * 1e-9, argv[2]);
+    std::printf("%s: %zu scans, %.1f s -> %s\n", argv[1], c.scans, (c.lastStamp.ns - c.firstStamp.ns) * 1e-9, argv[2]);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;

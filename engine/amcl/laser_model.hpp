@@ -33,7 +33,7 @@ Agreement scanAgreement(const LikelihoodField& field, const BeamSet& beams, cons
 
 /// The agreeing share (as Agreement::share) of the returns the map can judge at `pose`: a return
 /// that reaches unknown space without crossing a mapped wall neither confirms nor refutes the
-/// pose (a map surveyed with a 12 m mapping range, seen by a laser that reaches 45 m, leaves 30 %
+/// pose (a map surveyed with a 12 m mapping range, seen by a laser that reaches 56 m, leaves 30 %
 /// of the returns there at the right pose), while one that ends in unknown rock behind a wall
 /// still counts against it. 0 when more than half of the returns cannot be judged.
 double judgedAgreement(const LikelihoodField& field, const BeamSet& beams, const core::Pose2& pose, double nearWall);

@@ -205,9 +205,11 @@ void Localizer::monitor(core::Stamp t, const BeamSet& beams) {
                "the same frame?");
   }
   // Shortly after a global seed the estimate is a guess among look-alike places: it must agree
-  // better than a tracked pose has to.
+  // better than a tracked pose has to. Judged as the relocalizer judges candidates: returns into
+  // space the map never surveyed are no disagreement (judgedAgreement).
   const bool verifying = seeded_at_ && (t - *seeded_at_).seconds() < p_.monitor.verify_window;
-  const bool disagree = a.share < (verifying ? p_.monitor.verify_agreement : p_.monitor.min_agreement);
+  const double judged = judgedAgreement(field_, beams, estimate_.pose, p_.monitor.near_wall);
+  const bool disagree = judged < (verifying ? p_.monitor.verify_agreement : p_.monitor.min_agreement);
   const bool uncertain =
       estimate_.stdXy() > p_.monitor.max_std_xy || estimate_.stdYaw() > p_.monitor.max_std_yaw_deg * core::kRadPerDeg;
   if (!disagree && !uncertain) {
@@ -230,7 +232,7 @@ void Localizer::monitor(core::Stamp t, const BeamSet& beams) {
   if (p_.relocalizer.enabled && suspect_lost_ &&
       (!last_search_ || (t - *last_search_).seconds() >= (verifying ? 0.5 : 1.0) * p_.monitor.relocalize_every)) {
     last_search_ = t;
-    const std::string why = disagree ? "only " + fmt(100 * a.share, 0) + " % of the beams end on walls and " +
+    const std::string why = disagree ? "only " + fmt(100 * judged, 0) + " % of the beams end on walls and " +
                                            fmt(100 * through, 0) + " % pass through mapped walls"
                                      : "covariance too large (std " + fmt(estimate_.stdXy()) + " m, " +
                                            fmt(estimate_.stdYaw() / core::kRadPerDeg, 1) + " deg)";
@@ -241,7 +243,7 @@ void Localizer::monitor(core::Stamp t, const BeamSet& beams) {
     state_ = "map_disagreement";
     if (!map_event_sent_)
       emit(t, "map_disagreement",
-           "only " + fmt(100 * a.share, 0) + " % of the beams end on walls and " + fmt(100 * through, 0) +
+           "only " + fmt(100 * judged, 0) + " % of the beams end on walls and " + fmt(100 * through, 0) +
                " % pass through mapped walls (no other place explains the scan clearly better): the map may have "
                "changed here, or something stands in front of the walls");
     map_event_sent_ = true;

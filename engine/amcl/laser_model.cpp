@@ -87,42 +87,27 @@ double weighBeamModel(const LikelihoodField& field, const BeamSet& beams, const 
 
 Agreement scanAgreement(const LikelihoodField& field, const BeamSet& beams, const core::Pose2& pose, double nearWall) {
   Agreement a;
-  std::size_t n = 0, near = 0, off = 0;
+  std::size_t n = 0, near = 0, off = 0, unjudged = 0;
   for (std::size_t i = 0; i < beams.size(); ++i) {
     if (beams.max_reading[i]) continue;
     const Eigen::Vector2d e = pose * beams.ends[i];
     ++n;
-    if (field.state(e.x(), e.y()) == CellState::Unknown && field.distance(e.x(), e.y()) > nearWall) ++off;
-    if (field.distance(e.x(), e.y()) <= nearWall) ++near;
+    if (field.distance(e.x(), e.y()) <= nearWall) {
+      ++near;
+    } else if (field.state(e.x(), e.y()) == CellState::Unknown) {
+      ++off;
+      // Into the unknown through a mapped wall: still evidence against the pose.
+      const Eigen::Vector2d o = pose * beams.origins[i];
+      const double z = beams.ranges[i];
+      if (!(field.castRay(o.x(), o.y(), beams.angles[i] + pose.yaw, z) < z - nearWall)) ++unjudged;
+    }
   }
   if (n == 0) return a;
   a.share = static_cast<double>(near) / static_cast<double>(n);
   a.off_map = static_cast<double>(off) / static_cast<double>(n);
+  const std::size_t judged = n - unjudged;
+  a.judged = judged == 0 || unjudged > judged ? 0.0 : static_cast<double>(near) / static_cast<double>(judged);
   return a;
-}
-
-double judgedAgreement(const LikelihoodField& field, const BeamSet& beams, const core::Pose2& pose, double nearWall) {
-  std::size_t judged = 0, near = 0, unjudged = 0;
-  for (std::size_t i = 0; i < beams.size(); ++i) {
-    if (beams.max_reading[i]) continue;
-    const Eigen::Vector2d e = pose * beams.ends[i];
-    const double d = field.distance(e.x(), e.y());
-    if (d <= nearWall) {
-      ++near, ++judged;
-    } else if (field.state(e.x(), e.y()) == CellState::Unknown) {
-      const Eigen::Vector2d o = pose * beams.origins[i];
-      const double z = beams.ranges[i];
-      // Through a mapped wall into the unknown: evidence against the pose.
-      if (field.castRay(o.x(), o.y(), beams.angles[i] + pose.yaw, z) < z - nearWall)
-        ++judged;
-      else
-        ++unjudged;
-    } else {
-      ++judged;
-    }
-  }
-  if (judged == 0 || unjudged > judged) return 0.0;
-  return static_cast<double>(near) / static_cast<double>(judged);
 }
 
 double throughWallShare(const LikelihoodField& field, const BeamSet& beams, const core::Pose2& pose, double margin) {

@@ -27,16 +27,15 @@ double weighBeamModel(const LikelihoodField& field, const BeamSet& beams, const 
 struct Agreement {
   double share = 0;    ///< of the returns that end within near_wall of an occupied cell
   double off_map = 0;  ///< share of returns that end off the map or in unknown cells
+  /// The agreeing share of the returns the map can judge: a return that reaches unknown space
+  /// without crossing a mapped wall neither confirms nor refutes the pose (a map surveyed with a
+  /// 12 m mapping range, seen by a laser that reaches 56 m, leaves 30 % of the returns there at
+  /// the right pose), while one that ends in unknown rock behind a wall still counts against
+  /// it. 0 when more than half of the returns cannot be judged.
+  double judged = 0;
 };
 /// At one pose of the body; max readings are left out.
 Agreement scanAgreement(const LikelihoodField& field, const BeamSet& beams, const core::Pose2& pose, double nearWall);
-
-/// The agreeing share (as Agreement::share) of the returns the map can judge at `pose`: a return
-/// that reaches unknown space without crossing a mapped wall neither confirms nor refutes the
-/// pose (a map surveyed with a 12 m mapping range, seen by a laser that reaches 56 m, leaves 30 %
-/// of the returns there at the right pose), while one that ends in unknown rock behind a wall
-/// still counts against it. 0 when more than half of the returns cannot be judged.
-double judgedAgreement(const LikelihoodField& field, const BeamSet& beams, const core::Pose2& pose, double nearWall);
 
 /// Share of the returns that pass through a mapped wall (measured range longer than the ray
 /// cast in the map by more than `margin`), at one pose. Things the map lacks (a parked

@@ -206,9 +206,9 @@ void Localizer::monitor(core::Stamp t, const BeamSet& beams) {
   }
   // Shortly after a global seed the estimate is a guess among look-alike places: it must agree
   // better than a tracked pose has to. Judged as the relocalizer judges candidates: returns into
-  // space the map never surveyed are no disagreement (judgedAgreement).
+  // space the map never surveyed are no disagreement (Agreement::judged).
   const bool verifying = seeded_at_ && (t - *seeded_at_).seconds() < p_.monitor.verify_window;
-  const double judged = judgedAgreement(field_, beams, estimate_.pose, p_.monitor.near_wall);
+  const double judged = a.judged;
   const bool disagree = judged < (verifying ? p_.monitor.verify_agreement : p_.monitor.min_agreement);
   const bool uncertain =
       estimate_.stdXy() > p_.monitor.max_std_xy || estimate_.stdYaw() > p_.monitor.max_std_yaw_deg * core::kRadPerDeg;
@@ -269,13 +269,13 @@ bool Localizer::tryRelocalize(core::Stamp t, const BeamSet& beams, const std::st
   const double strict = p_.monitor.verify_wall;
   double best = 0;
   std::vector<std::pair<double, core::Pose2>> scored;
-  // Judged on the returns the map can judge (judgedAgreement).
+  // Judged on the returns the map can judge (Agreement::judged).
   for (const Candidate& c : cands) {
-    const double share = judgedAgreement(field_, beams, c.pose, strict);
+    const double share = scanAgreement(field_, beams, c.pose, strict).judged;
     scored.emplace_back(share, c.pose);
     best = std::max(best, share);
   }
-  const double now = global ? 0.0 : judgedAgreement(field_, beams, estimate_.pose, strict);
+  const double now = global ? 0.0 : scanAgreement(field_, beams, estimate_.pose, strict).judged;
   // Inside the verify window the estimate is itself a guess: a candidate need only be a little better.
   const bool verifying = seeded_at_ && (t - *seeded_at_).seconds() < p_.monitor.verify_window;
   const double margin = verifying ? 0.4 * p_.monitor.better_by : p_.monitor.better_by;

@@ -2,8 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
-
 #include "engine/amcl/amcl_params.hpp"
 #include "engine/amcl/beam_set.hpp"
 #include "engine/amcl/particle_set.hpp"
@@ -75,28 +73,22 @@ TEST(ThroughWallShare, IsZeroAtTheTruthAndLargeAtAWrongPose) {
 // Unknown space only excuses a return the map has not surveyed: a wrong pose sends returns
 // through walls into the unknown rock behind them, and those still count against it (leaving
 // them out seeded a kidnapped vehicle on three look-alikes instead of one).
-TEST(JudgedAgreement, LeavesOutReturnsIntoUnsurveyedSpaceButNotThroughWallsIntoRock) {
+TEST(ScanAgreement, LeavesOutReturnsIntoUnsurveyedSpaceButNotThroughWallsIntoRock) {
   const core::GridMap world = test::pillarMap();
   const LikelihoodField worldField(world, LaserParams{});
   const core::Pose2 truth(16, 15, 0.4);
   const BeamSet b = beamsAt(worldField, truth, false);
   // Surveyed only within 10 m of the truth: 40 % of the returns end in unknown cells.
-  core::GridMap surveyed = world;
-  for (int y = 0; y < surveyed.height; ++y)
-    for (int x = 0; x < surveyed.width; ++x)
-      if (std::hypot(surveyed.origin.x + (x + 0.5) * surveyed.resolution - truth.x,
-                     surveyed.origin.y + (y + 0.5) * surveyed.resolution - truth.y) > 10.0)
-        surveyed.at(x, y) = core::GridMap::kUnknown;
-  const LikelihoodField near(surveyed, LaserParams{});
+  const LikelihoodField near(test::surveyedWithin(world, {truth.x, truth.y}, 10.0), LaserParams{});
   ASSERT_GT(scanAgreement(near, b, truth, 0.1).off_map, 0.3);
   EXPECT_LT(scanAgreement(near, b, truth, 0.1).share, 0.7);
-  EXPECT_GT(judgedAgreement(near, b, truth, 0.1), 0.95);
+  EXPECT_GT(scanAgreement(near, b, truth, 0.1).judged, 0.95);
   // On the whole map, a pose 3 m south of the truth: its off-map returns cross walls into the
   // rock (of pillars, or behind the zone's edge), so every one of them is judged.
   const core::Pose2 wrong(truth.x, truth.y - 3.0, truth.yaw);
   ASSERT_GT(scanAgreement(worldField, b, wrong, 0.1).off_map, 0.15);
-  EXPECT_NEAR(judgedAgreement(worldField, b, wrong, 0.1), scanAgreement(worldField, b, wrong, 0.1).share, 0.02);
-  EXPECT_LT(judgedAgreement(worldField, b, wrong, 0.1), 0.6);
+  EXPECT_NEAR(scanAgreement(worldField, b, wrong, 0.1).judged, scanAgreement(worldField, b, wrong, 0.1).share, 0.02);
+  EXPECT_LT(scanAgreement(worldField, b, wrong, 0.1).judged, 0.6);
 }
 
 }  // namespace adit::amcl

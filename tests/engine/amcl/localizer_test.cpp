@@ -155,12 +155,7 @@ TEST(Localizer, TellsAChangedMapApartFromBeingLost) {
 TEST(Localizer, AGlobalStartOnAMapSurveyedOnlyNearbyFindsThePoseAtTheFirstScan) {
   const core::GridMap world = test::pillarMap();
   const core::Pose2 start(18.5, 4.5, 0.3);
-  core::GridMap map = world;
-  for (int y = 0; y < map.height; ++y)
-    for (int x = 0; x < map.width; ++x) {
-      const double cx = map.origin.x + (x + 0.5) * map.resolution, cy = map.origin.y + (y + 0.5) * map.resolution;
-      if (std::hypot(cx - start.x, cy - start.y) > 6.0) map.at(x, y) = core::GridMap::kUnknown;
-    }
+  const core::GridMap map = test::surveyedWithin(world, {start.x, start.y}, 6.0);
   const AmclParams p = testParams();
   const LikelihoodField worldField(world, p.laser);
   Localizer loc(map, p);

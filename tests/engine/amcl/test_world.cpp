@@ -6,6 +6,16 @@
 
 namespace adit::amcl::test {
 
+core::GridMap surveyedWithin(const core::GridMap& map, const Eigen::Vector2d& centre, double radius) {
+  core::GridMap out = map;
+  for (int y = 0; y < out.height; ++y)
+    for (int x = 0; x < out.width; ++x) {
+      const Eigen::Vector2d c(out.origin.x + (x + 0.5) * out.resolution, out.origin.y + (y + 0.5) * out.resolution);
+      if ((c - centre).norm() > radius) out.at(x, y) = core::GridMap::kUnknown;
+    }
+  return out;
+}
+
 core::GridMap pillarMap(double res) {
   const int w = static_cast<int>(40 / res), h = static_cast<int>(30 / res);
   core::GridMap m(w, h, res, core::Pose2(0, 0, 0), 0);

@@ -14,6 +14,10 @@ namespace adit::amcl::test {
 /// (-1) behind them, free (0) elsewhere.
 core::GridMap pillarMap(double resolution = 0.05);
 
+/// `map` as a survey that saw only within `radius` of `centre` (a short mapping range): every
+/// cell farther away is unknown.
+core::GridMap surveyedWithin(const core::GridMap& map, const Eigen::Vector2d& centre, double radius);
+
 /// A 270-degree scan at 0.5-degree steps from `laser` (map frame), 30 m range, with
 /// Gaussian range noise; beams that hit nothing return +Inf.
 core::LaserScan2D renderScan(const LikelihoodField& field, const core::Pose2& laser, double noise, unsigned seed,

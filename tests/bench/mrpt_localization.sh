@@ -24,8 +24,8 @@ mkdir -p "$work" && work=$(cd "$work" && pwd)
 log_rawlog=$work/sena.rawlog log_bag=$work/sena.bag map_yaml=$work/grid/map.yaml reference=$work/icp.tum
 measure() { /usr/bin/python3 "$root/tests/bench/track_error.py" "$reference" "$1" --settle-m 0.5; }
 
-# 1-3. The log as a bag, the icp-slam path, one map for both.
-bash "$root/tests/realdata/prepare_sena.sh" "$build" "$work"
+# 1-3. The logs as bags, the icp-slam path, one map for both (and the demo pair of part 5).
+bash "$root/tests/realdata/prepare_malaga.sh" "$build" "$work" >"$work/prepare.log"
 
 # pf-localization's own configuration, with the map, the log and the start given here.
 pf_ini() {  # OUT MODE(0 free cells | 1 box) X0 X1 Y0 Y1 YAW0 YAW1 PARTICLES
@@ -85,9 +85,8 @@ adit_ms() {
     "$1/localize.json"
 }
 
-echo "Real log: the Malaga SENA log of mrpt-common ($("$importer" "$work/sena.rawlog" "$work/check.bag" | sed 's/.*: //; s/ ->.*//'))"
+echo "Real log: the Malaga SENA log of mrpt-common ($(grep 'sena.rawlog:' "$work/prepare.log" | sed 's/.*: //; s/ ->.*//'))"
 echo "Map: $(grep -o '[0-9]* x [0-9]* cells' "$work/grid.log") of 0.05 m, built by adit grid along the icp-slam path"
-rm -f "$work/check.bag"
 header="| run | RMSE after settling [m] | max [m] | heading RMSE [deg] | settles at [s] | after [s] driving | after [m] driven | final error [m] | median update [ms] | updates |
 |---|---|---|---|---|---|---|---|---|---|"
 
@@ -142,13 +141,6 @@ echo "Global starts: Adit $(settled adit-global), MRPT $(settled mrpt-global)."
 # starts, and MRPT's global starts count as found when they end within 0.5 m of it.
 echo
 echo "A log on a map of another run (localization_demo.rawlog on localization_demo.simplemap):"
-datasets=/usr/share/mrpt/datasets
-cp "$datasets/localization_demo.rawlog" "$work/demo.rawlog"
-"$importer" "$datasets/localization_demo.simplemap.gz" "$work/demo_map.bag" --poses "$work/demo_map.tum" >/dev/null
-rm -rf "$work/demo_grid"
-"$adit" grid "$work/demo_map.bag" --trajectory "$work/demo_map.tum" --out "$work/demo_grid" >"$work/demo_grid.log" 2>&1
-ros-map-yaml2mrpt -q -w -i "$work/demo_grid/map.yaml" -d "$work/demo_grid" >/dev/null
-"$importer" "$work/demo.rawlog" "$work/demo.bag" >/dev/null
 log_rawlog=$work/demo.rawlog log_bag=$work/demo.bag map_yaml=$work/demo_grid/map.yaml
 run_mrpt "$work/demo-mrpt-box" 0 -10 10 -15 -5 -180 180 40000
 reference=$work/demo-mrpt-box/poses.tum

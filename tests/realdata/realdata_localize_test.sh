@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Adit on a real log (issue 21): the Malaga SENA log of Debian's mrpt-common (prepare_sena.sh),
+# Adit on a real log (issue 21): the Malaga SENA log of Debian's mrpt-common (prepare_malaga.sh),
 # localized on the map `adit grid` built along MRPT icp-slam's path, measured against that path
 # (track_error.py). Tracking from the start pose and three global starts must hold every pose
 # within 0.3 m / 10 deg of the path from the first scan on (2 s of driving at most for a global
@@ -9,7 +9,7 @@
 set -euo pipefail
 root=$1 build=$2 out=$3
 rm -rf "$out"
-bash "$root/tests/realdata/prepare_sena.sh" "$build" "$out"
+bash "$root/tests/realdata/prepare_malaga.sh" "$build" "$out"
 adit="$build/app/adit" importer="$build/tests/realdata/adit_rawlog_to_bag"
 "$adit" localize "$out/sena.bag" --map "$out/grid/map.yaml" --initial-pose 0,0,0 --out "$out/track" >/dev/null
 for seed in 1 2 3; do
@@ -32,10 +32,6 @@ PY
 # A log on a map of another run: localization_demo.rawlog on the map of localization_demo.simplemap
 # (a mapping run of the day before). Every seed's global start ends on the same pose, and there
 # the scans agree with the map.
-datasets=/usr/share/mrpt/datasets
-"$importer" "$datasets/localization_demo.simplemap.gz" "$out/demo_map.bag" --poses "$out/demo_map.tum"
-"$adit" grid "$out/demo_map.bag" --trajectory "$out/demo_map.tum" --out "$out/demo_grid" >/dev/null
-"$importer" "$datasets/localization_demo.rawlog" "$out/demo.bag"
 for seed in 1 2 3; do
   "$adit" localize "$out/demo.bag" --map "$out/demo_grid/map.yaml" --seed "$seed" --out "$out/demo-$seed" >/dev/null
 done

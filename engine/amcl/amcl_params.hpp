@@ -129,6 +129,26 @@ struct LaserParams {
   }
 };
 
+/// The 2D beams through the body's roll and pitch from the IMU (engine/amcl/tilt_filter.hpp).
+/// auto: when the log has an IMU on the vehicle; none: every beam flat in the body's plane,
+/// as ROS AMCL and the LHD paper take them (the right choice on a map made flattened).
+struct TiltParams {
+  std::string mode = "auto";         ///< auto | imu | none
+  std::string imu_topic;             ///< sensor_msgs/Imu topic (empty: the log's only one)
+  double time_constant = 2.0;        ///< [s] how fast gravity corrects the gyro (1 / Mahony's kP)
+  double bias_time_constant = 40.0;  ///< [s] of the gyro bias estimate (kI = kP / this)
+  double accel_gate = 0.1;           ///< share of g by which the corrected specific force may differ from g
+
+  template <class V>
+  void visit(V& v) {
+    v.field("mode", mode, {"", "beams through the IMU's roll and pitch", -1e300, 1e300, "auto|imu|none"});
+    v.field("imu_topic", imu_topic, {"", "Imu topic (empty: find by type)"});
+    v.field("time_constant", time_constant, {"s", "accelerometer correction time constant", 0.05, 1000});
+    v.field("bias_time_constant", bias_time_constant, {"s", "gyro bias estimate time constant", 1, 1e6});
+    v.field("accel_gate", accel_gate, {"", "specific force farther from g than this share is not used", 0.01, 1});
+  }
+};
+
 struct LoadingParams {
   std::string mode_topic = "/vehicle_mode";  ///< std_msgs/String; absent topic: never loading
   std::string loading_mode = "loading";      ///< the mode's value while the bucket loads
@@ -242,6 +262,7 @@ struct AmclParams {
   FilterParams filter;
   MotionParams motion;
   LaserParams laser;
+  TiltParams tilt;
   LoadingParams loading;
   MonitorParams monitor;
   RelocalizerParams relocalizer;
@@ -254,6 +275,7 @@ struct AmclParams {
     visitGroup(v, "filter", filter, "particle filter");
     visitGroup(v, "motion", motion, "odometry motion model");
     visitGroup(v, "laser", laser, "laser measurement model");
+    visitGroup(v, "tilt", tilt, "beams through the vehicle's roll and pitch (IMU)");
     visitGroup(v, "loading", loading, "loading mode");
     visitGroup(v, "monitor", monitor, "delocalization detection");
     visitGroup(v, "relocalizer", relocalizer, "global relocalization");

@@ -7,6 +7,7 @@
 // body's pose at the beam's own time, from odometry, relative to the update time.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstddef>
 #include <vector>
 
@@ -39,5 +40,12 @@ struct BeamCounts {
 void addScanBeams(const core::LaserScan2D& scan, const core::Pose2& mount, const core::Pose2& first,
                   const core::Pose2& last, const LaserParams& p, bool withMaxReadings, BeamSet& out,
                   BeamCounts& counts);
+
+/// The same, each beam through the body's tilt: `tilt` is the body's roll and pitch (its
+/// rotation with the yaw taken out) and `mount3` the laser's full mount, so a beam's origin
+/// and end are where the tilted laser put them, projected onto the map plane.
+void addScanBeams(const core::LaserScan2D& scan, const core::Pose3& mount3, const Eigen::Matrix3d& tilt,
+                  const core::Pose2& first, const core::Pose2& last, const LaserParams& p, bool withMaxReadings,
+                  BeamSet& out, BeamCounts& counts);
 
 }  // namespace adit::amcl

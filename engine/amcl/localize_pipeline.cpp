@@ -9,6 +9,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "engine/amcl/beam_tilt.hpp"
 #include "engine/amcl/localize_report.hpp"
 #include "engine/amcl/localize_stats.hpp"
 #include "engine/amcl/localizer.hpp"
@@ -35,6 +36,24 @@ const char* const kTruthPurpose = "(ground truth of the odometry's body)";
 std::optional<core::Pose2> odometryAt(const core::Trajectory& odom, core::Stamp s) {
   const auto p = odom.at(s);
   return p ? std::optional<core::Pose2>(core::toPose2(*p)) : std::nullopt;
+}
+
+// Why a map's beams were flat, from the grid.json `adit grid` wrote beside it; "" when it
+// was not (or nothing says). A map drawn with flat beams is localized with flat beams: the map
+// and the beams must agree on where a tilted vehicle's laser sees a wall.
+std::string flatBeamsMap(const std::string& mapYaml) {
+  const fs::path info = fs::path(mapYaml).parent_path() / "grid.json";
+  std::error_code ec;
+  if (!fs::is_regular_file(info, ec)) return "";
+  try {
+    const nlohmann::json j = nlohmann::json::parse(core::readFile(info.string()));
+    const std::string method = j.value("method", "");
+    const std::string beams =
+        j.value("beam_placement", method == "flattened" || method == "scan-matching" ? "flat" : "");
+    return beams == "flat" ? "the map was made with flat beams (" + info.string() + ": method " + method + ")" : "";
+  } catch (const nlohmann::json::exception&) {
+    return "";  // not the grid step's file: nothing said
+  }
 }
 
 struct LatestScan {
@@ -66,6 +85,10 @@ LocalizeResult runLocalize(const LocalizeInput& in, core::Progress& progress) {
   sum.body_frame = odom.child_frame;
   sum.odometry_gaps = odom.gaps.size();
   std::map<std::string, core::Pose2> mounts = io::laserMounts(log, lasers, sum.body_frame);
+  std::string noTilt = p.tilt.mode == "auto" ? flatBeamsMap(in.map) : "";
+  const std::unique_ptr<BeamTilt> tilt =
+      noTilt.empty() ? BeamTilt::make(log, p.tilt, sum.body_frame, odom.trajectory, lasers, noTilt) : nullptr;
+  sum.tilt = tilt ? "imu " + tilt->imuTopic() + " (" + tilt->imuBody() + ")" : "none: " + noTilt;
   std::vector<std::string> topics = lasers;
   const bool hasMode = log.topic(p.loading.mode_topic) != nullptr;
   if (hasMode) topics.push_back(p.loading.mode_topic);
@@ -147,11 +170,18 @@ LocalizeResult runLocalize(const LocalizeInput& in, core::Progress& progress) {
       }
     }
     beams.clear();
-    if (loc.wantsBeams(odomT))
-      for (const auto& [topic, l] : latest)
-        if (l.valid && std::abs((l.end - t).seconds()) <= p.laser.sync_window)
-          addScanBeams(l.scan, mounts[topic], core::between(odomT, l.odom_first), core::between(odomT, l.odom_last),
-                       p.laser, beamModel, beams, counts);
+    if (loc.wantsBeams(odomT)) {
+      const std::optional<Eigen::Matrix3d> bodyTilt = tilt ? tilt->bodyTilt(t) : std::nullopt;
+      if (tilt && !bodyTilt) ++sum.scans_flat;
+      for (const auto& [topic, l] : latest) {
+        if (!l.valid || std::abs((l.end - t).seconds()) > p.laser.sync_window) continue;
+        const core::Pose2 first = core::between(odomT, l.odom_first), last = core::between(odomT, l.odom_last);
+        if (bodyTilt)
+          addScanBeams(l.scan, tilt->mount(topic), *bodyTilt, first, last, p.laser, beamModel, beams, counts);
+        else
+          addScanBeams(l.scan, mounts[topic], first, last, p.laser, beamModel, beams, counts);
+      }
+    }
     const auto c0 = std::chrono::steady_clock::now();
     const std::size_t eventsBefore = loc.events().size();
     const LocalizerStep st = loc.step(t, odomT, beams, gapPending);
@@ -242,6 +272,7 @@ std::string localizeSummaryText(const LocalizeResult& r) {
       "recovered); {:.1f} s for {:.1f} s of log\n",
       s.body_frame, s.scans, s.updates, s.update_ms_median, s.update_ms_p95, s.events, s.delocalizations, s.recoveries,
       s.replay_s, s.log_s);
+  out += "beams' tilt: " + s.tilt + "\n";
   if (s.position_rmse >= 0)
     out += fmt::format("accuracy: position RMSE {:.4f} m, heading RMSE {:.3f} deg, longest error > 0.5 m: {:.2f} s\n",
                        s.position_rmse, s.heading_rmse_deg, s.longest_error_episode);

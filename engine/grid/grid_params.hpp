@@ -109,13 +109,14 @@ struct MatchingParams {
 };
 
 struct GridParams {
-  /// flattened | projected | slice | scan-matching. flattened (the default, the LHD paper's):
-  /// the trajectory flattened to x, y, yaw, so each wall is drawn where the vehicle's flat 2D
-  /// scans see it, which is what AMCL matches them against. projected: each beam goes through
-  /// the trajectory's full 3D pose, so a pitched vehicle's beams land where they hit: the truer
-  /// map (12-minute drive: p95 wall distance 0.070 m against 0.150 m, no doubled walls), but
-  /// AMCL localizes worse on it (issue 21's note).
-  std::string method = "flattened";
+  /// projected | flattened | slice | scan-matching. projected (the default): each beam goes
+  /// through the trajectory's full 3D pose, so a pitched or rolled vehicle's beams land where
+  /// they hit (12-minute drive: p95 wall distance 0.070 m, no doubled walls); `adit localize`
+  /// places its beams the same way through the IMU's roll and pitch (tilt.mode). flattened
+  /// (the LHD paper's, kept for comparison): the trajectory flattened to x, y, yaw, so each
+  /// wall is drawn where the vehicle's flat 2D scans see it (p95 0.150 m, a doubled wall where
+  /// the vehicle passed tilted both ways); localize it with flat beams.
+  std::string method = "projected";
   PoseChainParams chain;
   MappingParams mapping;
   SliceParams slice;

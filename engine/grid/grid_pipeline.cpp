@@ -170,6 +170,10 @@ void writeGridOutputs(const GridResult& r, const GridInput& in, const std::strin
   io::writeTum(outDir + "/trajectory.tum", r.trajectory);
   nlohmann::json j = core::reportHeader("adit-grid", 1);
   j["method"] = sum.method;
+  // How the map placed a tilted vehicle's beams, so that `adit localize` places them the same
+  // way (its tilt.mode auto): "flat" in the body's plane, or "tilted" where the laser fired them.
+  j["beam_placement"] =
+      (p.method == "flattened" && !p.mapping.tilt_projection) || p.method == "scan-matching" ? "flat" : "tilted";
   j["log"] = in.log;
   j["trajectory"] = r.trajectory_name;
   j["frames"] = {{"trajectory", sum.base_frame}, {"joint", r.joint}};

@@ -1,8 +1,8 @@
 #pragma once
 // The grid step: a 2D occupancy grid from a log's 2D LiDARs, by one of four methods:
-//   flattened      the default, the LHD paper's: the given 3D trajectory flattened (yaw kept)
-//   projected      each beam through the trajectory's full pose (roll and pitch too), so a
-//                  vehicle pitched on a slope marks the wall where its beam hit
+//   projected      the default: each beam through the trajectory's full pose (roll and pitch
+//                  too), so a vehicle pitched on a slope marks the wall where its beam hit
+//   flattened      the LHD paper's: the given 3D trajectory flattened (yaw kept)
 //   slice          baseline: a horizontal slice of the 3D map at the 2D LiDARs' height
 //   scan-matching  baseline: 2D correlative scan-to-map matching from wheel odometry
 // With align_to (a trajectory of the same frame, or a simulator run folder holding
@@ -13,7 +13,8 @@
 //   map_prob.yaml / .png      the probability layer (scale mode)
 //   map.png                   rendering with the trajectory
 //   trajectory.tum            the trajectory the map was built from (aligned)
-//   grid.json                 summary: method, frames, coverage, beam counts, timing
+//   grid.json                 summary: method, beam_placement (flat | tilted: how localize
+//                             places its own), frames, coverage, beam counts, timing
 
 #include <limits>
 #include <string>

@@ -9,7 +9,7 @@ Step makeGridStep() {
   s.name = "grid";
   s.title = "Grid map";
   s.description =
-      "2D occupancy grid map from a log's 2D LiDARs and a trajectory (flattened or projected, or a baseline)";
+      "2D occupancy grid map from a log's 2D LiDARs and a trajectory (projected or flattened, or a baseline)";
   s.inputs = {{"log",
                {ArtifactKind::Log},
                true,
@@ -32,14 +32,15 @@ Step makeGridStep() {
   s.outputs = {{"map.yaml", ArtifactKind::GridMap, "trinary map_server map", "mapping", ""},
                {"map_prob.yaml", ArtifactKind::GridMap, "the probability layer (scale mode)", "", ""},
                {"trajectory.tum", ArtifactKind::Trajectory, "the trajectory the map was built from", "", ""},
-               {"grid.json", ArtifactKind::Other, "summary: method, frames, coverage, beams, timing", "", ""}};
+               {"grid.json", ArtifactKind::Other,
+                "summary: method, beam placement (flat or tilted), frames, coverage, beams, timing", "", ""}};
   s.options = {
       {"--method",
        "method",
        "",
-       "flattened (the paper's, default), projected (beams through the full 3D pose: truer walls), slice or "
-       "scan-matching (baselines)",
-       {"flattened", "projected", "slice", "scan-matching"},
+       "projected (default: beams through the full 3D pose), flattened (the paper's: the trajectory flattened), "
+       "slice or scan-matching (baselines)",
+       {"projected", "flattened", "slice", "scan-matching"},
        {}},
       {"--resolution", "mapping.resolution", "", "Cell size [m] (default 0.05)", {}, {}},
       {"--partial", "chain.min_coverage", "0", "Map the part of the log the trajectory covers, however small", {}, {}}};

@@ -3,8 +3,9 @@
 # yaw) and walls are marked only from returns within 8 m, where the tilted 2D LiDAR plane still
 # cuts the walls near its own height. On the 12-minute drive with its SLAM trajectory: mean
 # wall distance 1.8 cm, p95 5 cm, no doubled walls (tests/bench/headline_figures.sh mapping).
-# Vehicles localize better on the default (flattened) map, which shows the walls as their flat
-# 2D scans see them: use this one for surveys and map checks.
+# Vehicles localize about as well on it as on the default map (the 26 missions: see
+# docs/benchmarks.md), but the 8 m limit leaves less of a wide room mapped: use this one for
+# surveys and map checks.
 method: projected
 mapping:
   max_range: 8

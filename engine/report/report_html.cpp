@@ -214,6 +214,7 @@ void localizationParts(const json& r, json& s, const std::vector<Figure>& figure
     f.add("log / replay time [s]",
           fmt::format("{:.1f} / {:.1f}", n.at("log_s").get<double>(), n.at("replay_s").get<double>()));
     f.add("filter update median [ms]", n.at("update_ms_median"), 2);
+    if (n.contains("tilt")) f.add("beams' tilt", n["tilt"]);
     f.add("delocalized / recovered",
           fmt::format("{} / {}", n.at("delocalized").get<int>(), n.at("recovered").get<int>()), 0,
           n.at("delocalized").get<int>() > 0 ? "warn" : "");

@@ -107,6 +107,7 @@ json localizeOf(const json& j) {
               {"recovered", j.at("events").at("recovered")},
               {"histograms", j.at("histograms")},
               {"wall_clearance", j.at("wall_clearance")}};
+  if (j.contains("tilt") && j["tilt"].is_object()) out["tilt"] = j["tilt"].at("beams");  // older runs: none said
   if (j.contains("accuracy") && j["accuracy"].is_object()) {
     const json& a = j["accuracy"];
     out["accuracy"] = {{"poses", a.at("poses")},

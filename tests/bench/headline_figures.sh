@@ -8,11 +8,12 @@
 #             the truth (APE after SE(3) alignment) (~60 min). START=search starts by searching
 #             the map instead (it refuses the starts that are ambiguous along the roadway).
 #   mapping   the 12-minute mapping drive: SLAM APE, 3D map accuracy, the grid map of the
-#             default method (flattened), of projected and of resources/params/grid_survey.yaml
+#             default method (projected), of flattened and of resources/params/grid_survey.yaml
 #             (SLAM trajectory, and the true trajectory) against the true map: mean and p95 wall
 #             distance, double walls (~25 min)
 #   missions  the 26 missions localized on the mapping drive's three grids (needs `mapping`
-#             first) and on the true map: RMSE, p95, max, time in error episodes; then kidnap
+#             first) and on the true map: RMSE, p95, max, time in error episodes (beams through
+#             the IMU's tilt, as tilt.mode auto chooses: flat on the flattened map); then kidnap
 #             and global start over 10 seeds (tests/bench/amcl_recovery.sh) (~15 min)
 # usage: headline_figures.sh BUILD_DIR WORK_DIR [roadway|mapping|missions ...]
 set -euo pipefail
@@ -85,10 +86,10 @@ mapping() {
     local t="$out-slam/optimised.tum"
     [ "$traj" = truth ] && t="$run/truth_front_body.tum"
     local variant
-    for variant in default projected survey; do
+    for variant in default flattened survey; do
       local args=()
       case $variant in
-        projected) args=(--method projected) ;;
+        flattened) args=(--method flattened) ;;
         survey) args=(--params "$root/resources/params/grid_survey.yaml") ;;
       esac
       local g="$out-grid-$traj-$variant"
@@ -104,21 +105,25 @@ missions() {
     { echo "missions needs the mapping part first ($work/mapping-grid-slam-default)" >&2; exit 2; }
   local run out="$work/missions"
   run=$(sim "$root/sample_logs/rp_missions_26.yaml")
-  echo "| map | RMSE [m] | p95 [m] | max [m] | heading RMSE [deg] | longest error episode [s] |"
-  echo "|---|---|---|---|---|---|"
+  echo "| map | beams | RMSE [m] | p95 [m] | max [m] | heading RMSE [deg] | longest error episode [s] |"
+  echo "|---|---|---|---|---|---|---|"
   local m
-  for m in default projected survey truth; do
-    local mp="$work/mapping-grid-slam-$m/map.yaml"
-    [ "$m" = truth ] && mp="$run/truth_map.yaml"
-    "$adit" localize "$run/log.bag" --map "$mp" --initial-pose-from "$run" --truth "$run" --out "$out-$m" \
-      >"$out-$m.log" 2>&1
+  for m in default default-flat flattened survey truth truth-flat; do
+    local mp="$work/mapping-grid-slam-${m%-flat}/map.yaml" args=()
+    [ "${m%-flat}" = truth ] && mp="$run/truth_map.yaml"
+    [ "${m%-flat}" != "$m" ] && args=(--set tilt.mode=none)
+    "$adit" localize "$run/log.bag" --map "$mp" --initial-pose-from "$run" --truth "$run" "${args[@]}" \
+      --out "$out-$m" >"$out-$m.log" 2>&1
     python3 - "$m" "$out-$m/localize.json" <<'PY'
 import json, sys
-a = json.load(open(sys.argv[2]))["accuracy"]
-label = {"default": "the mapping drive's grid (SLAM trajectory, default: flattened)",
-         "projected": "the mapping drive's grid (SLAM trajectory, projected)",
-         "survey": "the mapping drive's grid (SLAM trajectory, grid_survey.yaml)", "truth": "the true map"}[sys.argv[1]]
-print(f"| {label} | {a['position_rmse_m']:.3f} | {a['position_p95_m']:.3f} | {a['position_max_m']:.3f} "
+j = json.load(open(sys.argv[2]))
+a = j["accuracy"]
+label = {"default": "the mapping drive's grid (SLAM trajectory, default: projected)",
+         "flattened": "the mapping drive's grid (SLAM trajectory, flattened)",
+         "survey": "the mapping drive's grid (SLAM trajectory, grid_survey.yaml)", "truth": "the true map"}
+label = label[sys.argv[1].replace("-flat", "")]
+beams = "flat" if j["tilt"]["beams"].startswith("none") else "IMU tilt"
+print(f"| {label} | {beams} | {a['position_rmse_m']:.3f} | {a['position_p95_m']:.3f} | {a['position_max_m']:.3f} "
       f"| {a['heading_rmse_deg']:.2f} | {a['longest_episode_s']:.1f} |")
 PY
   done

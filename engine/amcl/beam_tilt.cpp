@@ -30,7 +30,7 @@ BeamTilt::~BeamTilt() = default;
 
 std::unique_ptr<BeamTilt> BeamTilt::make(const io::LogReader& log, const TiltParams& p, const std::string& odomBody,
                                          const core::Trajectory& odometry, const std::vector<std::string>& lasers,
-                                         std::string& whyNot) {
+                                         std::string& whyNot, core::Progress& progress) {
   whyNot.clear();
   if (p.mode == "none") {
     whyNot = "tilt.mode none";
@@ -72,7 +72,10 @@ std::unique_ptr<BeamTilt> BeamTilt::make(const io::LogReader& log, const TiltPar
   std::optional<core::Stamp> next;
   Eigen::Vector3d motion = Eigen::Vector3d::Zero();  // the vehicle's own acceleration, renewed every sample period
   io::LogStream s = log.stream({topic});
+  progress.begin("reading the IMU for the beams' tilt", static_cast<std::int64_t>(s.total()), "samples");
   while (auto r = s.next()) {
+    progress.advance();
+    progress.throwIfCancelled();
     const auto& m = std::get<core::ImuSample>(r->message);
     const bool due = !next || m.stamp >= *next;
     if (due) {
@@ -87,7 +90,6 @@ std::unique_ptr<BeamTilt> BeamTilt::make(const io::LogReader& log, const TiltPar
       }
     }
     filter.add(m, motion);
-    ++bt->samples_;
     if (!due || !filter.started()) continue;
     core::Pose3 T = core::Pose3::Identity();
     T.linear() = filter.tilt();

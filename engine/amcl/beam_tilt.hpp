@@ -13,6 +13,7 @@
 
 #include "engine/amcl/amcl_params.hpp"
 #include "engine/core/pose.hpp"
+#include "engine/core/progress.hpp"
 #include "engine/core/trajectory.hpp"
 
 namespace adit::io {
@@ -32,12 +33,11 @@ class BeamTilt {
   /// acceleration, which the accelerometer must not take for gravity).
   static std::unique_ptr<BeamTilt> make(const io::LogReader& log, const TiltParams& p, const std::string& odomBody,
                                         const core::Trajectory& odometry, const std::vector<std::string>& lasers,
-                                        std::string& whyNot);
+                                        std::string& whyNot, core::Progress& progress);
   ~BeamTilt();
 
   const std::string& imuTopic() const { return imu_topic_; }
   const std::string& imuBody() const { return imu_body_; }
-  std::size_t imuSamples() const { return samples_; }
 
   /// The laser's full mount on the odometry body (body <- laser).
   const core::Pose3& mount(const std::string& topic) const { return mounts_.at(topic); }
@@ -47,7 +47,6 @@ class BeamTilt {
  private:
   BeamTilt() = default;
   std::string imu_topic_, imu_body_;
-  std::size_t samples_ = 0;
   std::map<std::string, core::Pose3> mounts_;
   std::string laser_frame_;          ///< a laser on the odometry body, to reach it through the chain
   core::Pose3 laser_mount_inverse_;  ///< laser <- odometry body

@@ -87,7 +87,7 @@ LocalizeResult runLocalize(const LocalizeInput& in, core::Progress& progress) {
   std::map<std::string, core::Pose2> mounts = io::laserMounts(log, lasers, sum.body_frame);
   std::string noTilt = p.tilt.mode == "auto" ? flatBeamsMap(in.map) : "";
   const std::unique_ptr<BeamTilt> tilt =
-      noTilt.empty() ? BeamTilt::make(log, p.tilt, sum.body_frame, odom.trajectory, lasers, noTilt) : nullptr;
+      noTilt.empty() ? BeamTilt::make(log, p.tilt, sum.body_frame, odom.trajectory, lasers, noTilt, progress) : nullptr;
   sum.tilt = tilt ? "imu " + tilt->imuTopic() + " (" + tilt->imuBody() + ")" : "none: " + noTilt;
   std::vector<std::string> topics = lasers;
   const bool hasMode = log.topic(p.loading.mode_topic) != nullptr;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -152,6 +153,8 @@ SlamResult runSlam(const SlamInput& in, core::Progress& progress) {
   result.local_map_cells = run.odometry().map().size();
   result.peak_rss_mb = peakRssMb();
   result.static_start = run.odometry().staticStart();
+  const LioState& last = run.odometry().state();
+  result.gravity = last.g, result.accel_bias = last.ba, result.gyro_bias = last.bg;
   return result;
 }
 
@@ -210,6 +213,12 @@ void writeSlamOutputs(const SlamResult& r, const std::string& outDir) {
   j["length_m"] = r.odometry.length();
   j["peak_rss_mb"] = r.peak_rss_mb;
   j["start"] = r.static_start ? "still" : "moving";
+  const auto vec = [](const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); };
+  j["imu_estimate"] = {
+      {"gravity_m_s2", vec(r.gravity)},
+      {"gravity_off_vertical_deg", core::rad2deg(std::acos(std::clamp(-r.gravity.normalized().z(), -1.0, 1.0)))},
+      {"accel_bias_m_s2", vec(r.accel_bias)},
+      {"gyro_bias_rad_s", vec(r.gyro_bias)}};
   core::writeFileAtomic(outDir + "/slam.json", j.dump(2) + "\n");
 }
 

@@ -55,6 +55,10 @@ struct SlamResult {
   PoseGraphReport graph;
   double peak_rss_mb = 0;
   bool static_start = true;  ///< false: the log started with the vehicle moving (no still window)
+  /// The filter's estimates at the last scan: gravity in the map frame [m/s^2] (not along -z
+  /// when the start attitude was tilted), the IMU's biases.
+  Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81), accel_bias = Eigen::Vector3d::Zero(),
+                  gyro_bias = Eigen::Vector3d::Zero();
 
   std::size_t skippedScans() const { return skipped.before_init + skipped.time_backwards + skipped.too_few_points; }
   std::size_t degenerateScans() const;

@@ -38,10 +38,13 @@ std::optional<core::Pose2> odometryAt(const core::Trajectory& odom, core::Stamp 
   return p ? std::optional<core::Pose2>(core::toPose2(*p)) : std::nullopt;
 }
 
-// Why a map's beams were flat, from the grid.json `adit grid` wrote beside it; "" when it
-// was not (or nothing says). A map drawn with flat beams is localized with flat beams: the map
-// and the beams must agree on where a tilted vehicle's laser sees a wall.
-std::string flatBeamsMap(const std::string& mapYaml) {
+// Why a map's beams were flat: its own YAML (adit_beam_placement, kept by copies, edits and
+// merges) or else the grid.json `adit grid` wrote beside it; "" when they were not, or nothing
+// says. A map drawn with flat beams is localized with flat beams: the map and the beams must
+// agree on where a tilted vehicle's laser sees a wall.
+std::string flatBeamsMap(const std::string& mapYaml, const core::GridMap& map) {
+  if (map.beam_placement == "flat") return "the map was made with flat beams (adit_beam_placement in " + mapYaml + ")";
+  if (!map.beam_placement.empty()) return "";
   const fs::path info = fs::path(mapYaml).parent_path() / "grid.json";
   std::error_code ec;
   if (!fs::is_regular_file(info, ec)) return "";
@@ -85,7 +88,7 @@ LocalizeResult runLocalize(const LocalizeInput& in, core::Progress& progress) {
   sum.body_frame = odom.child_frame;
   sum.odometry_gaps = odom.gaps.size();
   std::map<std::string, core::Pose2> mounts = io::laserMounts(log, lasers, sum.body_frame);
-  std::string noTilt = p.tilt.mode == "auto" ? flatBeamsMap(in.map) : "";
+  std::string noTilt = p.tilt.mode == "auto" ? flatBeamsMap(in.map, map.map) : "";
   const std::unique_ptr<BeamTilt> tilt =
       noTilt.empty() ? BeamTilt::make(log, p.tilt, sum.body_frame, odom.trajectory, lasers, noTilt, progress) : nullptr;
   sum.tilt = tilt ? "imu " + tilt->imuTopic() + " (" + tilt->imuBody() + ")" : "none: " + noTilt;

@@ -5,6 +5,7 @@
 // written as 0 by Adit).
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "engine/core/pose.hpp"
@@ -19,6 +20,11 @@ struct GridMap {
   double resolution = 0.05;        ///< [m / cell]
   Pose2 origin;                    ///< world pose of the lower-left corner of cell (0, 0)
   std::vector<std::int8_t> cells;  ///< row-major, row 0 at the bottom; width * height
+  /// How the map placed a tilted vehicle's 2D beams: "flat" (in the body's plane, the LHD
+  /// paper's flattened grid), "tilted" (where the tilted laser fired them), or "" (not said:
+  /// another tool's map). `adit localize` places its own beams the same way. Kept by copies,
+  /// edits and merges; the YAML's key adit_beam_placement.
+  std::string beam_placement;
 
   GridMap() = default;
   GridMap(int w, int h, double res, Pose2 org, std::int8_t fill = kUnknown)

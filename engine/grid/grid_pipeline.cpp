@@ -148,6 +148,10 @@ GridResult runGrid(const GridInput& in, core::Progress& progress) {
     map = mapper.occupancy();
   }
   sum.width = map.width, sum.height = map.height;
+  // How the map placed a tilted vehicle's beams, so that `adit localize` places them the same
+  // way (its tilt.mode auto): flat in the body's plane, or tilted where the laser fired them.
+  map.beam_placement =
+      (p.method == "flattened" && !p.mapping.tilt_projection) || p.method == "scan-matching" ? "flat" : "tilted";
   result.trajectory = std::move(traj);
   result.alignment = A;
   return result;
@@ -170,10 +174,7 @@ void writeGridOutputs(const GridResult& r, const GridInput& in, const std::strin
   io::writeTum(outDir + "/trajectory.tum", r.trajectory);
   nlohmann::json j = core::reportHeader("adit-grid", 1);
   j["method"] = sum.method;
-  // How the map placed a tilted vehicle's beams, so that `adit localize` places them the same
-  // way (its tilt.mode auto): "flat" in the body's plane, or "tilted" where the laser fired them.
-  j["beam_placement"] =
-      (p.method == "flattened" && !p.mapping.tilt_projection) || p.method == "scan-matching" ? "flat" : "tilted";
+  j["beam_placement"] = map.beam_placement;
   j["log"] = in.log;
   j["trajectory"] = r.trajectory_name;
   j["frames"] = {{"trajectory", sum.base_frame}, {"joint", r.joint}};

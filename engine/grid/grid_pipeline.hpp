@@ -9,7 +9,8 @@
 // truth_<frame>.tum) the trajectory is first brought into that frame (planar least
 // squares), so that the map can be checked against a truth map. runGrid computes the map;
 // writeGridOutputs writes into the output folder:
-//   map.yaml / map.pgm        trinary map_server map (0 / 100 / -1 when read back)
+//   map.yaml / map.pgm        trinary map_server map (0 / 100 / -1 when read back), with
+//                             adit_beam_placement flat | tilted (core::GridMap)
 //   map_prob.yaml / .png      the probability layer (scale mode)
 //   map.png                   rendering with the trajectory
 //   trajectory.tum            the trajectory the map was built from (aligned)

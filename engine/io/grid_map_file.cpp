@@ -122,6 +122,12 @@ MapMetadata parseMetadata(const std::string& path) {
   m.occupied_thresh = y.threshold("occupied_thresh");
   m.mode = y.mode();
   m.negate = y.negate();
+  if (const YAML::Node b = doc["adit_beam_placement"]; b.IsDefined() && !b.IsNull()) {
+    m.beam_placement = b.IsScalar() ? b.Scalar() : "?";
+    if (m.beam_placement != "flat" && m.beam_placement != "tilted")
+      throw core::Error(path, keyRecord("adit_beam_placement"),
+                        "expected flat or tilted, got '" + m.beam_placement + "'");
+  }
   if (!(m.free_thresh < m.occupied_thresh))
     throw core::Error(path, keyRecord("free_thresh"),
                       "free_thresh " + num(m.free_thresh) + " must be below occupied_thresh " + num(m.occupied_thresh));
@@ -209,6 +215,7 @@ LoadedMap readGridMap(const std::string& yamlPath) {
   checkSize(out.image_path, px.width, px.height, "the image", "pixels");
   core::GridMap& g = out.map;
   g = core::GridMap(px.width, px.height, out.meta.resolution, out.meta.origin);
+  g.beam_placement = out.meta.beam_placement;
   for (int y = 0; y < px.height; ++y)
     for (int x = 0; x < px.width; ++x)
       g.at(x, px.height - 1 - y) = cellOf(px.shade(x, y), px.alpha(x, y), px.hasAlpha(), out.meta);
@@ -231,6 +238,9 @@ void writeGridMap(const std::string& yamlPath, const core::GridMap& map, const M
     throw core::Error(yamlPath, "", "the map's resolution must be positive, got " + num(map.resolution));
   if (!std::isfinite(map.origin.x) || !std::isfinite(map.origin.y))
     throw core::Error(yamlPath, "", "the map's origin is not finite");
+  if (!map.beam_placement.empty() && map.beam_placement != "flat" && map.beam_placement != "tilted")
+    throw core::Error(yamlPath, "",
+                      "the map's beam placement must be flat or tilted, got '" + map.beam_placement + "'");
   if (!(opt.free_thresh >= 0 && opt.free_thresh < opt.occupied_thresh && opt.occupied_thresh <= 1))
     throw core::Error(yamlPath, "",
                       "thresholds must satisfy 0 <= free_thresh < occupied_thresh <= 1, got free " +
@@ -276,6 +286,8 @@ void writeGridMap(const std::string& yamlPath, const core::GridMap& map, const M
                "resolution: " + num(map.resolution) + "\n" + "origin: [" + num(map.origin.x) + ", " +
                num(map.origin.y) + ", 0]\n" + "negate: 0\n" + "occupied_thresh: " + num(yaml.occupied_thresh) + "\n" +
                "free_thresh: " + num(yaml.free_thresh) + "\n";
+    // Ours, after map_server's keys (which ignore it): how the map placed a tilted vehicle's beams.
+    if (!map.beam_placement.empty()) out << "adit_beam_placement: " << map.beam_placement << "\n";
   });
 }
 

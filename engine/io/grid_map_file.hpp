@@ -29,6 +29,7 @@ struct MapMetadata {         // the YAML's content
   double occupied_thresh = 0.65;
   double free_thresh = 0.25;
   MapMode mode = MapMode::Trinary;
+  std::string beam_placement;  ///< adit_beam_placement: flat | tilted ("" when absent); see core::GridMap
 };
 
 struct LoadedMap {
@@ -46,7 +47,8 @@ struct LoadedMap {
 /// Errors: YAML syntax, missing required key (named), empty image, origin without 3
 /// numbers, unknown mode, non-numeric values, resolution <= 0 or non-finite, thresholds
 /// outside [0, 1] or free_thresh >= occupied_thresh, image missing or undecodable, image
-/// width or height 0 or over 32767. Unknown keys are ignored, as nav2 does.
+/// width or height 0 or over 32767, adit_beam_placement other than flat or tilted. Unknown
+/// keys are ignored, as nav2 does.
 LoadedMap readGridMap(const std::string& yamlPath);
 
 struct MapWriteOptions {

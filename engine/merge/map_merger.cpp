@@ -45,6 +45,7 @@ MergeResult MapMerger::merge(const core::GridMap& a, const core::GridMap& b, con
   if (progress) progress->advance();
   if (progress) progress->setMessage("merging");
   r.c = mergeMaps(aOn, r.b_on_frame, cls, &r.merge);
+  r.c.beam_placement = a.beam_placement;  // the update joins the current map: localized as it is
   if (progress) progress->advance();
   if (progress) progress->setMessage("outlining the change");
   r.diff = diffMaps(aOn, r.b_on_frame, p_.diff, cls);

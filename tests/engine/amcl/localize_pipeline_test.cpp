@@ -9,6 +9,7 @@
 
 #include "engine/core/error.hpp"
 #include "engine/core/progress.hpp"
+#include "engine/io/grid_map_file.hpp"
 #include "tests/support/sample_logs.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -47,6 +48,21 @@ TEST(LocalizePipeline, AMapTheGridStepMadeWithFlatBeamsIsLocalizedWithFlatBeams)
   EXPECT_EQ(r.summary.tilt, "none: the map was made with flat beams (" + tmp.file("grid.json") + ": method flattened)");
   // Asked for by name, the IMU's tilt is used all the same.
   EXPECT_EQ(localizeLoop(tmp.file("truth_map.yaml"), "imu").summary.tilt, "imu /imu (front_body)");
+}
+
+// A copy of a flattened map without its grid.json (a bundle, an edit, another folder) still
+// says so itself.
+TEST(LocalizePipeline, AMapWhoseYamlSaysItsBeamsWereFlatIsLocalizedWithFlatBeams) {
+  test::TempDir tmp;
+  core::GridMap m = io::readGridMap(test::sampleLog("rp_loop_60s") + "/truth_map.yaml").map;
+  m.beam_placement = "flat";
+  io::writeGridMap(tmp.file("map.yaml"), m);
+  EXPECT_EQ(localizeLoop(tmp.file("map.yaml"), "auto").summary.tilt,
+            "none: the map was made with flat beams (adit_beam_placement in " + tmp.file("map.yaml") + ")");
+  m.beam_placement = "tilted";  // and it outweighs a grid.json beside it
+  io::writeGridMap(tmp.file("map.yaml"), m);
+  std::ofstream(tmp.file("grid.json")) << R"({"method": "flattened"})";
+  EXPECT_EQ(localizeLoop(tmp.file("map.yaml"), "auto").summary.tilt, "imu /imu (front_body)");
 }
 
 TEST(LocalizePipeline, TiltFromAnImuTheLogDoesNotHaveIsRefusedNamingTheLog) {

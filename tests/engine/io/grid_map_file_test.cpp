@@ -126,6 +126,26 @@ TEST(GridMapFile, TrinaryRoundTripKeepsCellsAndMetadata) {
   EXPECT_EQ(core::readFile(dir.file("m.pgm")).substr(0, 11), "P5\n5 3\n255\n");
 }
 
+TEST(GridMapFile, TheBeamPlacementIsOurLastKeyAndComesBackWhileOtherToolsMapsSayNone) {
+  TempDir dir;
+  core::GridMap m(2, 1, 0.05, core::Pose2());
+  m.beam_placement = "flat";
+  io::writeGridMap(dir.file("m.yaml"), m);
+  EXPECT_EQ(core::readFile(dir.file("m.yaml")),
+            "image: m.pgm\nmode: trinary\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
+            "occupied_thresh: 0.65\nfree_thresh: 0.196\nadit_beam_placement: flat\n");
+  EXPECT_EQ(io::readGridMap(dir.file("m.yaml")).map.beam_placement, "flat");
+  m.beam_placement = "";
+  io::writeGridMap(dir.file("n.yaml"), m);
+  EXPECT_EQ(io::readGridMap(dir.file("n.yaml")).map.beam_placement, "");
+  core::writeFileAtomic(dir.file("n.yaml"), core::readFile(dir.file("n.yaml")) + "adit_beam_placement: sideways\n");
+  EXPECT_EQ(errorOf([&] { io::readGridMap(dir.file("n.yaml")); }),
+            dir.file("n.yaml") + ": key 'adit_beam_placement': expected flat or tilted, got 'sideways'");
+  m.beam_placement = "sideways";
+  EXPECT_EQ(errorOf([&] { io::writeGridMap(dir.file("o.yaml"), m); }),
+            dir.file("o.yaml") + ": the map's beam placement must be flat or tilted, got 'sideways'");
+}
+
 TEST(GridMapFile, TrinaryWriteClassifiesLikeNav2MapSaverAndKeepsUsableThresholds) {
   TempDir dir;
   core::GridMap m(6, 1, 0.1, core::Pose2());

@@ -146,3 +146,12 @@ TEST(MapMerger, AnUpdateAtACoarserResolutionIsReGriddedOntoA) {
   EXPECT_DOUBLE_EQ(r.c.resolution, 0.05);
   EXPECT_LT(std::hypot(r.alignment.a_from_b.x - u.truth.x, r.alignment.a_from_b.y - u.truth.y), 0.07);
 }
+
+TEST(MapMerger, TheMergedMapPlacesItsBeamsAsTheCurrentMapDid) {
+  const Update u = updateAfter(1);
+  core::GridMap a = test::zoneTruth(0), b = u.b;
+  a.beam_placement = "flat", b.beam_placement = "tilted";
+  const merge::MergeResult r = merge::MapMerger().merge(a, b, u.truth);
+  ASSERT_FALSE(r.refused) << r.reason;
+  EXPECT_EQ(r.c.beam_placement, "flat");
+}

@@ -56,6 +56,14 @@ TEST(Edits, EraseWallAndFillChangeOnlyTheirCells) {
   EXPECT_EQ(g.at(10, 21), 100);
 }
 
+TEST(Edits, AnEditedMapKeepsHowItsBeamsWerePlaced) {
+  core::GridMap m = roadway();
+  m.beam_placement = "flat";
+  const auto erase =
+      review::readEdits(R"({"edits": [{"op": "erase", "polygon": [[8, 0.9], [9, 0.9], [9, 1.2]]}]})", "e.json");
+  EXPECT_EQ(review::applyEdits(m, erase).beam_placement, "flat");
+}
+
 TEST(Edits, ABrushStrokeChangesTheCellsWithinHalfItsSizeOfTheStrokeAndSurvivesItsJson) {
   const core::GridMap m = roadway();
   // A 0.3 m eraser dragged along the lower wall from x = 3 to 4 m, and a dab of unknown-fill.

@@ -17,6 +17,7 @@
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/percentile.hpp"
+#include "engine/grid/grid_params.hpp"
 #include "engine/grid/scan_rays.hpp"
 #include "engine/io/bag_reader.hpp"
 #include "engine/io/grid_map_file.hpp"
@@ -39,9 +40,9 @@ std::optional<core::Pose2> odometryAt(const core::Trajectory& odom, core::Stamp 
 }
 
 // Why a map's beams were flat: its own YAML (adit_beam_placement, kept by copies, edits and
-// merges) or else the grid.json `adit grid` wrote beside it; "" when they were not, or nothing
-// says. A map drawn with flat beams is localized with flat beams: the map and the beams must
-// agree on where a tilted vehicle's laser sees a wall.
+// merges) or else, for a map made before the YAML said so, the method in the grid.json `adit
+// grid` wrote beside it; "" when they were not, or nothing says. A map drawn with flat beams is localized with flat
+// beams: the map and the beams must agree on where a tilted vehicle's laser sees a wall.
 std::string flatBeamsMap(const std::string& mapYaml, const core::GridMap& map) {
   if (map.beam_placement == "flat") return "the map was made with flat beams (adit_beam_placement in " + mapYaml + ")";
   if (!map.beam_placement.empty()) return "";
@@ -51,9 +52,9 @@ std::string flatBeamsMap(const std::string& mapYaml, const core::GridMap& map) {
   try {
     const nlohmann::json j = nlohmann::json::parse(core::readFile(info.string()));
     const std::string method = j.value("method", "");
-    const std::string beams =
-        j.value("beam_placement", method == "flattened" || method == "scan-matching" ? "flat" : "");
-    return beams == "flat" ? "the map was made with flat beams (" + info.string() + ": method " + method + ")" : "";
+    return std::string(grid::beamPlacementOf(method, false)) == "flat"
+               ? "the map was made with flat beams (" + info.string() + ": method " + method + ")"
+               : "";
   } catch (const nlohmann::json::exception&) {
     return "";  // not the grid step's file: nothing said
   }
@@ -175,7 +176,7 @@ LocalizeResult runLocalize(const LocalizeInput& in, core::Progress& progress) {
     beams.clear();
     if (loc.wantsBeams(odomT)) {
       const std::optional<Eigen::Matrix3d> bodyTilt = tilt ? tilt->bodyTilt(t) : std::nullopt;
-      if (tilt && !bodyTilt) ++sum.scans_flat;
+      if (tilt && !bodyTilt) ++sum.updates_flat;
       for (const auto& [topic, l] : latest) {
         if (!l.valid || std::abs((l.end - t).seconds()) > p.laser.sync_window) continue;
         const core::Pose2 first = core::between(odomT, l.odom_first), last = core::between(odomT, l.odom_last);

@@ -33,7 +33,7 @@ struct LocalizeSummary {
   std::string body_frame, odom_topic;
   /// The beams' tilt: "imu /imu (front_body)", or "none: WHY" when they are taken flat.
   std::string tilt;
-  std::size_t scans_flat = 0;  ///< tilt on, but a scan outside the IMU's time was taken flat
+  std::size_t updates_flat = 0;  ///< tilt on, but an update outside the IMU's time took its beams flat
   std::size_t scans = 0, steps = 0, updates = 0, empty_scans = 0, scans_outside_odometry = 0, odometry_gaps = 0;
   double update_ms_median = 0, update_ms_p95 = 0;  ///< filter update wall time
   double replay_s = 0;                             ///< wall time of the replay (log reading included)

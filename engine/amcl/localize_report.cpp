@@ -41,7 +41,7 @@ nlohmann::json localizeJson(const LocalizeResult& r) {
                  {"initial_pose_from", r.input.initial_pose_from},
                  {"truth", r.input.truth}};
   j["frames"] = {{"body", s.body_frame}, {"odometry_topic", s.odom_topic}};
-  j["tilt"] = {{"beams", s.tilt}, {"updates_taken_flat", s.scans_flat}};
+  j["tilt"] = {{"beams", s.tilt}, {"updates_taken_flat", s.updates_flat}};
   j["counts"] = {{"scans", s.scans},
                  {"steps", s.steps},
                  {"filter_updates", r.counts.updates},
@@ -73,7 +73,7 @@ std::string localizeMarkdown(const LocalizeResult& r) {
   m << "- log: `" << r.input.log << "`\n- map: `" << r.input.map << "`\n";
   m << "- body: `" << s.body_frame << "` (odometry `" << s.odom_topic << "`)\n";
   m << "- beams' tilt: " << s.tilt;
-  if (s.scans_flat > 0) m << " (" << s.scans_flat << " updates outside the IMU's time taken flat)";
+  if (s.updates_flat > 0) m << " (" << s.updates_flat << " updates outside the IMU's time taken flat)";
   m << "\n";
   m << "- " << s.scans << " scans, " << r.counts.updates << " filter updates, median " << num(s.update_ms_median, 3)
     << " ms (p95 " << num(s.update_ms_p95, 3) << " ms); replay " << num(s.replay_s, 1) << " s for " << num(s.log_s, 1)

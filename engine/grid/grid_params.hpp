@@ -132,4 +132,10 @@ struct GridParams {
   }
 };
 
+/// How a grid made by `method` placed a tilted vehicle's beams (core::GridMap::beam_placement):
+/// "flat" for flattened (unless tilt_projection) and scan-matching, else "tilted".
+inline const char* beamPlacementOf(const std::string& method, bool tiltProjection) {
+  return (method == "flattened" && !tiltProjection) || method == "scan-matching" ? "flat" : "tilted";
+}
+
 }  // namespace adit::grid

@@ -150,8 +150,7 @@ GridResult runGrid(const GridInput& in, core::Progress& progress) {
   sum.width = map.width, sum.height = map.height;
   // How the map placed a tilted vehicle's beams, so that `adit localize` places them the same
   // way (its tilt.mode auto): flat in the body's plane, or tilted where the laser fired them.
-  map.beam_placement =
-      (p.method == "flattened" && !p.mapping.tilt_projection) || p.method == "scan-matching" ? "flat" : "tilted";
+  map.beam_placement = beamPlacementOf(p.method, p.mapping.tilt_projection);
   result.trajectory = std::move(traj);
   result.alignment = A;
   return result;

@@ -32,7 +32,7 @@ TEST(LocalizePipeline, OnASlopingFloorBeamsThroughTheImuTiltTrackTheTrueMapWithL
   const std::string map = test::sampleLog("rp_loop_60s") + "/truth_map.yaml";
   const LocalizeResult tilted = localizeLoop(map, "auto"), flat = localizeLoop(map, "none");
   EXPECT_EQ(tilted.summary.tilt, "imu /imu (front_body)");
-  EXPECT_EQ(tilted.summary.scans_flat, 0u);
+  EXPECT_EQ(tilted.summary.updates_flat, 0u);
   EXPECT_EQ(flat.summary.tilt, "none: tilt.mode none");
   EXPECT_LT(tilted.accuracy.position_rmse, 0.07);
   EXPECT_GT(flat.accuracy.position_rmse, 0.09);

@@ -5,9 +5,17 @@
 # flight_scenario.sh (consumer IMU, 16 rings, 2 deg wobble). `adit slam --no-loops`, then
 # against the truth from the first pose (nothing fitted): the end error as a share of the
 # distance flown, the largest error, and the APE after SE(3) alignment. Prints one table.
-# usage: lio_start.sh BUILD_DIR WORK_DIR [SEEDS] [DISTANCE_M]
+# usage: lio_start.sh BUILD_DIR WORK_DIR [SEEDS] [DISTANCE_M] [STARTS] [-- SLAM_ARGS...]
+#   STARTS: "standing climbing" (default), or one of them; SLAM_ARGS go to every `adit slam`,
+#   e.g. -- --set odometry.moving_start_gyro_bias_sigma=0.003 to try a prior on the matrix.
 set -euo pipefail
-build=$(cd "$1" && pwd) work=$2 seeds=${3:-3} distance=${4:-200}
+build=$(cd "$1" && pwd) work=$2 seeds=${3:-3} distance=${4:-200} starts=${5:-standing climbing}
+slam_args=()
+while [ $# -gt 0 ] && [ "$1" != -- ]; do shift; done
+if [ $# -gt 0 ]; then
+  shift
+  slam_args=("$@")
+fi
 adit="$build/app/adit"
 source "$(dirname "${BASH_SOURCE[0]}")/flight_scenario.sh"
 mkdir -p "$work"
@@ -16,7 +24,7 @@ work=$(cd "$work" && pwd)
 echo "| seed | start | mount yaw | take-off | end error [m] | of distance | largest [m] | APE SE(3) [m] |"
 echo "|---|---|---|---|---|---|---|---|"
 for seed in $(seq 1 "$seeds"); do
-  for start in standing climbing; do
+  for start in $starts; do
     for yaw in 0 90; do
       for at in 0 200; do
         name="lio_${seed}_${start}_${yaw}_${at}"
@@ -27,7 +35,7 @@ for seed in $(seq 1 "$seeds"); do
         flight_scenario "$work/$name.yaml" "$name" "$seed" "$at" "$distance" "$static" "$yaw" "$world"
         rm -rf "${work:?}/$name" "$work/$name"-*
         "$adit" simulate "$work/$name.yaml" --out "$work/$name" >"$work/$name.sim.log" 2>&1
-        "$adit" slam "$work/$name/log.bag" --no-loops --out "$work/$name-slam" >"$work/$name.slam.log" 2>&1 || true
+        "$adit" slam "$work/$name/log.bag" --no-loops --out "$work/$name-slam" "${slam_args[@]}" >"$work/$name.slam.log" 2>&1 || true
         "$adit" eval --ref "$work/$name/truth_base_link.tum" --est "$work/$name-slam/odometry.tum" \
           --out "$work/$name-eval" >"$work/$name.eval.log" 2>&1 || true
         "$adit" eval --ref "$work/$name/truth_base_link.tum" --est "$work/$name-slam/odometry.tum" --align origin \

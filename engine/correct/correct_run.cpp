@@ -175,18 +175,18 @@ CorrectionResult runCorrection(const CorrectInput& in, core::Progress& progress)
     waiting.clear();
     progress.setMessage("odometry and corrections");
   };
-  run.run(progress, [&](const lio::ScanResult& r, const lio::Odometry& odo) {
+  run.run(progress, [&](const lio::ScanResult& r, const lio::LogOdometry::ScanPoints& scan) {
     const std::size_t index = lio.size();
     if (!lio.empty()) travelled += (r.base_pose.translation() - lio.poses().back().pose.translation()).norm();
     lio.push_back({r.stamp, r.base_pose});
     if (!timeline) {
       waiting.push_back(r);
       if (!useSubmap) {
-        align(odo.lastScan());
+        align(scan);
         return;
       }
       const core::Pose3 toFirst = waiting.front().imu_pose.inverse() * r.imu_pose;
-      for (const auto& p : odo.lastScan()) submap.push_back(toFirst * p);
+      for (const auto& p : scan) submap.push_back(toFirst * p);
       submap = lio::voxelDownsample(submap, params.search.submap_voxel);
       if (travelled >= params.search.submap_distance) align(submap);
       return;
@@ -194,8 +194,8 @@ CorrectionResult runCorrection(const CorrectInput& in, core::Progress& progress)
     CorrectionJob job{index, r.stamp, {}, r.imu_pose, timeline->current()};
     if (params.rate_hz == 0) {  // every scan, synchronously (the job keeps no copy of the scan)
       const auto c0 = std::chrono::steady_clock::now();
-      CorrectionDone d{std::move(job),
-                       registerScan(map, odo.lastScan(), timeline->current() * r.imu_pose, params.registration), 0};
+      CorrectionDone d{std::move(job), registerScan(map, scan, timeline->current() * r.imu_pose, params.registration),
+                       0};
       d.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
       apply(d, r.stamp);
     } else {
@@ -209,7 +209,7 @@ CorrectionResult runCorrection(const CorrectInput& in, core::Progress& progress)
         landed.reset();
       }
       if (!landed && worker.idle() && (!lastSubmit || !(r.stamp < *lastSubmit + period))) {
-        job.points = odo.lastScan();
+        job.points = scan;
         worker.submit(std::move(job));
         lastSubmit = r.stamp;
       }

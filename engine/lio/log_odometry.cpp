@@ -1,5 +1,6 @@
 #include "engine/lio/log_odometry.hpp"
 
+#include <algorithm>
 #include <deque>
 
 #include "engine/core/angles.hpp"
@@ -71,7 +72,8 @@ LogOdometry::~LogOdometry() = default;
 
 std::size_t LogOdometry::scanCount() const { return log_->topic(lidar_topic_)->count; }
 
-void LogOdometry::run(core::Progress& progress, const std::function<void(const ScanResult&, const Odometry&)>& onScan) {
+void LogOdometry::run(core::Progress& progress,
+                      const std::function<void(const ScanResult&, const ScanPoints&)>& onScan) {
   Odometry& odo = *odometry_;
   std::vector<std::string> topics{lidar_topic_};
   if (!imu_topic_.empty()) topics.push_back(imu_topic_);
@@ -82,13 +84,45 @@ void LogOdometry::run(core::Progress& progress, const std::function<void(const S
   };
   std::deque<PendingScan> pending;
   std::optional<core::Stamp> last;
+  // A moving start's first results, held until the filter has learnt the gyro bias.
+  std::vector<std::pair<ScanResult, ScanPoints>> held;
+  bool holding = params_.use_imu && params_.moving_start_anchor > 0;
+  const auto release = [&] {
+    // The anchor: the last pose by moving_start_anchor, whose map already holds a few scans.
+    const core::Stamp first = held.front().first.stamp;
+    std::size_t anchor = 0;
+    while (anchor + 1 < held.size() && (held[anchor + 1].first.stamp - first).seconds() <= params_.moving_start_anchor)
+      ++anchor;
+    std::vector<core::Stamp> stamps;
+    for (std::size_t i = 0; i < anchor; ++i) stamps.push_back(held[i].first.stamp);
+    const ScanResult& a = held[anchor].first;
+    const std::vector<Eigen::Matrix3d> attitudes =
+        odo.attitudesBefore(stamps, a.stamp, a.imu_pose.linear(), odo.state().bg);
+    for (std::size_t i = 0; i < attitudes.size(); ++i) {
+      ScanResult& r = held[i].first;
+      r.imu_pose.linear() = attitudes[i];
+      r.base_pose = r.imu_pose * extrinsics_.imu_base;
+      ++settled_poses_;
+    }
+    for (const auto& h : held) onScan(h.first, h.second);
+    held.clear();
+    holding = false;
+  };
   const auto handle = [&](const core::LidarScan& scan) {
     const auto r = odo.addScan(scan);
     progress.advance();
     progress.throwIfCancelled();
     if (!r || (last && !(*last < r->stamp))) return;
     last = r->stamp;
-    onScan(*r, odo);
+    if (holding && !odo.staticStart()) {
+      held.emplace_back(*r, odo.lastScan());
+      if ((r->stamp - held.front().first.stamp).seconds() >=
+          std::max(params_.moving_start_settle, params_.moving_start_anchor))
+        release();
+      return;
+    }
+    holding = false;
+    onScan(*r, odo.lastScan());
   };
   while (auto rec = stream.next()) {
     if (const auto* imu = std::get_if<core::ImuSample>(&rec->message)) {
@@ -107,6 +141,7 @@ void LogOdometry::run(core::Progress& progress, const std::function<void(const S
     }
   }
   for (const auto& s : pending) handle(s.scan);  // IMU ended first: propagate on the last sample
+  if (!held.empty()) release();                  // the log ended before the filter settled
 }
 
 }  // namespace adit::lio

@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "engine/core/progress.hpp"
 #include "engine/lio/odometry.hpp"
@@ -29,9 +30,17 @@ class LogOdometry {
   LogOdometry(const std::string& logPath, const OdometryParams& params);
   ~LogOdometry();
 
+  /// The deskewed, downsampled points of a scan in the IMU frame at its end time.
+  using ScanPoints = std::vector<Eigen::Vector3d>;
   /// Runs over the whole log; onScan sees every scan pose, in strictly increasing time, with
-  /// the odometry that produced it (for its deskewed scan). Checks progress for cancel.
-  void run(core::Progress& progress, const std::function<void(const ScanResult&, const Odometry&)>& onScan);
+  /// its deskewed scan. Checks progress for cancel. A moving start's scans are held until the
+  /// filter has learnt the gyro bias (odometry.moving_start_settle); the attitudes before
+  /// odometry.moving_start_anchor are then carried back from the filter's there by the gyro.
+  /// The first updates, against a map of one or two scans and with the velocity unknown, tilt
+  /// the filter by a few tenths of a degree, and every later pose is measured from the first.
+  void run(core::Progress& progress, const std::function<void(const ScanResult&, const ScanPoints&)>& onScan);
+  /// How many first poses run() carried back (0: a standing start, or settling turned off).
+  std::size_t settledPoses() const { return settled_poses_; }
 
   const io::LogReader& log() const { return *log_; }
   /// Messages on the LiDAR topic (for progress).
@@ -47,6 +56,7 @@ class LogOdometry {
   std::string lidar_topic_, imu_topic_;
   Extrinsics extrinsics_;
   std::unique_ptr<Odometry> odometry_;
+  std::size_t settled_poses_ = 0;
 };
 
 }  // namespace adit::lio

@@ -53,11 +53,44 @@ std::optional<core::Stamp> Odometry::latestImu() const {
 }
 
 void Odometry::trimImu() {
-  // Keep a second of history before the state for propagation from it.
-  const core::Stamp keep = state_.stamp - core::Duration::fromSeconds(1.0);
+  // Keep a second of history before the state for propagation from it, and a moving start's
+  // first seconds until LogOdometry has carried its attitudes back (attitudesBefore).
+  const double history = 1.0 + std::max(params_.moving_start_settle, params_.moving_start_anchor);
+  const core::Stamp keep = state_.stamp - core::Duration::fromSeconds(history);
   const auto it = std::lower_bound(imu_.begin(), imu_.end(), keep,
                                    [](const core::ImuSample& m, core::Stamp t) { return m.stamp < t; });
   if (it - imu_.begin() > 4000) imu_.erase(imu_.begin(), it);
+}
+
+std::vector<Eigen::Matrix3d> Odometry::attitudesBefore(const std::vector<core::Stamp>& stamps, core::Stamp at,
+                                                       const Eigen::Matrix3d& R,
+                                                       const Eigen::Vector3d& gyroBias) const {
+  std::vector<Eigen::Matrix3d> out;
+  if (stamps.empty() || imu_.empty()) return out;
+  // The rotation from stamps.front() to each stamp, integrated as propagate() does: each
+  // sample drives the time until the next one.
+  core::Stamp t = stamps.front();
+  auto it = std::upper_bound(imu_.begin(), imu_.end(), t,
+                             [](core::Stamp x, const core::ImuSample& m) { return x < m.stamp; });
+  const core::ImuSample* current = it == imu_.begin() ? &imu_.front() : &*(it - 1);
+  Eigen::Matrix3d fromFirst = Eigen::Matrix3d::Identity();
+  const auto advanceTo = [&](core::Stamp until) {
+    while (t < until) {
+      const core::Stamp next = (it != imu_.end() && it->stamp < until) ? it->stamp : until;
+      const double dt = (next - t).seconds();
+      if (dt > 0) fromFirst = fromFirst * expSO3((current->angular_velocity - gyroBias) * dt);
+      t = next;
+      if (it != imu_.end() && !(t < it->stamp)) current = &*it++;
+    }
+  };
+  for (const core::Stamp& s : stamps) {
+    advanceTo(s);
+    out.push_back(fromFirst);
+  }
+  advanceTo(at);
+  const Eigen::Matrix3d firstInWorld = R * fromFirst.transpose();
+  for (auto& Ri : out) Ri = firstInWorld * Ri;
+  return out;
 }
 
 bool Odometry::initialise(core::Stamp scanEnd) {

@@ -61,6 +61,11 @@ class Odometry {
   const std::vector<Eigen::Vector3d>& lastScan() const { return last_points_; }
   /// Latest IMU stamp seen (for callers that wait for IMU coverage).
   std::optional<core::Stamp> latestImu() const;
+  /// The IMU's attitude at each of `stamps` (increasing, none after `at`), carried back from
+  /// attitude `R` at time `at` through the gyro less `gyroBias`. Needs the IMU samples since
+  /// stamps.front(): those of the last odometry.moving_start_settle + 1 s are kept.
+  std::vector<Eigen::Matrix3d> attitudesBefore(const std::vector<core::Stamp>& stamps, core::Stamp at,
+                                               const Eigen::Matrix3d& R, const Eigen::Vector3d& gyroBias) const;
 
  private:
   bool initialise(core::Stamp scanEnd);

@@ -94,7 +94,7 @@ SlamResult runSlam(const SlamInput& in, core::Progress& progress) {
   {
     core::Progress::Stage stage(progress, 0.85, "LiDAR-inertial odometry");
     progress.begin("LiDAR-inertial odometry", static_cast<std::int64_t>(run.scanCount()), "scans");
-    run.run(progress, [&](const ScanResult& r, const Odometry& odo) {
+    run.run(progress, [&](const ScanResult& r, const LogOdometry::ScanPoints& scan) {
       if (!result.odometry.empty())
         path += (r.base_pose.translation() - result.odometry.poses().back().pose.translation()).norm();
       result.odometry.push_back({r.stamp, r.base_pose});
@@ -106,7 +106,7 @@ SlamResult runSlam(const SlamInput& in, core::Progress& progress) {
       const core::Pose3 delta = lastKf.inverse() * r.imu_pose;
       if (keyframes.empty() || delta.translation().norm() > params.loop_closure.keyframe_distance ||
           Eigen::AngleAxisd(delta.linear()).angle() > core::deg2rad(params.loop_closure.keyframe_angle_deg)) {
-        keyframes.push_back({r.stamp, r.imu_pose, odo.lastScan(), path});
+        keyframes.push_back({r.stamp, r.imu_pose, scan, path});
         lastKf = r.imu_pose;
       }
     });
@@ -153,6 +153,8 @@ SlamResult runSlam(const SlamInput& in, core::Progress& progress) {
   result.local_map_cells = run.odometry().map().size();
   result.peak_rss_mb = peakRssMb();
   result.static_start = run.odometry().staticStart();
+  result.settled_poses = run.settledPoses();
+  result.settle_anchor_s = op.moving_start_anchor;
   const LioState& last = run.odometry().state();
   result.gravity = last.g, result.accel_bias = last.ba, result.gyro_bias = last.bg;
   return result;
@@ -213,6 +215,7 @@ void writeSlamOutputs(const SlamResult& r, const std::string& outDir) {
   j["length_m"] = r.odometry.length();
   j["peak_rss_mb"] = r.peak_rss_mb;
   j["start"] = r.static_start ? "still" : "moving";
+  j["start_attitudes_carried_back"] = {{"poses", r.settled_poses}, {"from_s", r.settle_anchor_s}};
   const auto vec = [](const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); };
   j["imu_estimate"] = {
       {"gravity_m_s2", vec(r.gravity)},
@@ -228,7 +231,12 @@ std::string slamSummaryText(const SlamResult& r) {
       "{:.2f} ms per scan, peak memory {:.0f} MB{}\n",
       r.scans.size(), r.skippedScans(), r.odometry.length(), r.keyframes, r.loops.size(), r.degenerateScans(),
       r.medianMs(), r.p95Ms(), r.peak_rss_mb,
-      r.static_start ? "" : "; the log starts in motion: no still second for gravity and the gyro bias");
+      r.static_start ? std::string()
+                     : fmt::format("; the log starts in motion: no still second for gravity and the gyro bias{}",
+                                   r.settled_poses ? fmt::format(" (the first {} poses' attitudes carried back by "
+                                                                 "the gyro from {:.1f} s)",
+                                                                 r.settled_poses, r.settle_anchor_s)
+                                                   : std::string()));
 }
 
 }  // namespace adit::lio

@@ -2,8 +2,9 @@
 # The flight of Slam.AFlightAlreadyClimbingWhenTheLogStartsIsFollowedWithoutDiverging (a drone
 # already climbing when the log starts, in a roadway plain for 50 m either side of M200, 40 m),
 # run with `adit slam --no-loops` and any SLAM_ARGS, to see what a start-up prior does where
-# the LiDAR barely sees along the roadway. Prints the largest and the last position error
-# against the truth from the first pose (nothing fitted), as the test measures it.
+# the LiDAR barely sees along the roadway. Prints the largest and the last position error and
+# the median rotation error against the truth from the first pose (nothing fitted), as the
+# tests measure them.
 # usage: lio_takeoff.sh BUILD_DIR WORK_DIR [SLAM_ARGS...]
 set -euo pipefail
 build=$(cd "$1" && pwd) work=$2
@@ -33,6 +34,8 @@ rm -rf "$work/sim" "$work/slam" "$work/origin"
   --out "$work/origin" >"$work/origin.log" 2>&1
 python3 - "$work/origin/eval.json" <<'PY'
 import json, sys
-errors = json.load(open(sys.argv[1]))["per_pose"]["ape_translation_m"]
-print(f"climbing take-off, plain roadway, 40 m: largest error {max(errors):.3f} m, last {errors[-1]:.3f} m")
+per_pose = json.load(open(sys.argv[1]))["per_pose"]
+errors, rotations = per_pose["ape_translation_m"], sorted(per_pose["ape_rotation_deg"])
+print(f"climbing take-off, plain roadway, 40 m: largest error {max(errors):.3f} m, last {errors[-1]:.3f} m, "
+      f"median rotation {rotations[len(rotations) // 2]:.3f} deg")
 PY

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <optional>
+#include <vector>
 
 #include "engine/core/error.hpp"
 #include "engine/io/bag_reader.hpp"
@@ -157,4 +158,35 @@ TEST(Odometry, BlockedScansAndTimeGoingBackwardsAreCountedNotFatal) {
   EXPECT_EQ(odo.skipped().too_few_points, 1u);
   EXPECT_EQ(odo.skipped().time_backwards, 1u);
   EXPECT_GT(poses, 60u);
+}
+
+// A moving start's first attitudes are carried back from a later one through the gyro
+// (LogOdometry::run): each must undo exactly the rotation the gyro, less its bias, measured
+// since that stamp.
+TEST(Odometry, AttitudesCarriedBackThroughTheGyroUndoTheRotationSinceEachStamp) {
+  lio::Odometry odo(lio::OdometryParams{}, core::Pose3::Identity(), core::Pose3::Identity());
+  const Eigen::Vector3d rate(0.1, -0.2, 0.5), bias(0.01, 0.0, -0.02);
+  for (int i = 0; i <= 400; ++i) {  // 2 s at 200 Hz
+    core::ImuSample m;
+    m.stamp = core::Stamp::fromSeconds(100.0 + i * 0.005);
+    m.angular_velocity = rate + bias;
+    m.linear_acceleration = Eigen::Vector3d(0, 0, 9.81);
+    odo.addImu(m);
+  }
+  const core::Stamp at = core::Stamp::fromSeconds(102.0);
+  const Eigen::Matrix3d anchor = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const std::vector<core::Stamp> stamps{core::Stamp::fromSeconds(100.5), core::Stamp::fromSeconds(101.2),
+                                        core::Stamp::fromSeconds(101.9)};
+  const std::vector<Eigen::Matrix3d> back = odo.attitudesBefore(stamps, at, anchor, bias);
+  ASSERT_EQ(back.size(), stamps.size());
+  for (std::size_t i = 0; i < stamps.size(); ++i) {
+    const double since = (at - stamps[i]).seconds();
+    const Eigen::Matrix3d expected = anchor * lio::expSO3(-rate * since);
+    EXPECT_LT(Eigen::AngleAxisd(expected.transpose() * back[i]).angle(), 1e-9) << "at " << since << " s before";
+  }
+  // Carried back without the bias, the first stamp is off by about the bias times 1.5 s.
+  const double off = Eigen::AngleAxisd((anchor * lio::expSO3(-rate * 1.5)).transpose() *
+                                       odo.attitudesBefore(stamps, at, anchor, Eigen::Vector3d::Zero())[0])
+                         .angle();
+  EXPECT_GT(off, 0.8 * bias.norm() * 1.5);
 }

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include "engine/io/trajectory_file.hpp"
 #include "engine/lio/slam.hpp"
@@ -46,6 +48,29 @@ double worstFromFirstPose(const lio::SlamResult& s, const core::Trajectory& trut
   return worst;
 }
 
+// 40 m from M200 with the drone already climbing when the log starts: no still second to
+// average gravity and the gyro bias from. Simulated into dir/sim; returns the truth.
+core::Trajectory simulateClimbingFlight(const test::TempDir& dir, core::Progress& p) {
+  sim::simulate(sim::parseScenario(flightFromM200("lio_climbing", 40, "    static_start: 0\n"), "lio_climbing.yaml"),
+                dir.file("sim"), p);
+  return io::readTum(dir.file("sim/truth_base_link.tum"));
+}
+
+// Median rotation error of the odometry against the truth, both taken from their first pose:
+// how far the first pose's attitude disagrees with the rest of the flight.
+double medianRotationFromFirstPoseDeg(const lio::SlamResult& s, const core::Trajectory& truth) {
+  const core::Pose3 lio0 = s.odometry[0].pose, truth0 = *truth.at(s.odometry[0].stamp);
+  std::vector<double> deg;
+  for (const auto& e : s.odometry.poses()) {
+    const auto t = truth.at(e.stamp);
+    if (!t) continue;
+    const Eigen::Matrix3d moved = (truth0.inverse() * *t).linear(), est = (lio0.inverse() * e.pose).linear();
+    deg.push_back(Eigen::AngleAxisd(moved.transpose() * est).angle() * 180.0 / M_PI);
+  }
+  std::nth_element(deg.begin(), deg.begin() + static_cast<std::ptrdiff_t>(deg.size() / 2), deg.end());
+  return deg[deg.size() / 2];
+}
+
 }  // namespace
 
 TEST(Slam, TakeOffInAPlainRoadwayStartsNoDriftAlongIt) {
@@ -68,20 +93,37 @@ TEST(Slam, TakeOffInAPlainRoadwayStartsNoDriftAlongIt) {
 
 // Initialised as if standing, this flight diverged by kilometres (a climb's 0.4 m/s held at
 // zero, a gravity 3 % too strong held within 0.003 m/s^2). Issue 21's target (0.1 % of the
-// distance) is not met yet by a moving start: 0.43 m after 200 m (tests/bench/lio_start.sh).
+// distance) is met by 4 of the 12 climbing starts of tests/bench/lio_start.sh.
 TEST(Slam, AFlightAlreadyClimbingWhenTheLogStartsIsFollowedWithoutDiverging) {
   test::TempDir dir;
   core::Progress p;
-  // The log starts with the drone already climbing: no still second to average gravity and
-  // the gyro bias from.
-  sim::simulate(sim::parseScenario(flightFromM200("lio_climbing", 40, "    static_start: 0\n"), "lio_climbing.yaml"),
-                dir.file("sim"), p);
-  const core::Trajectory truth = io::readTum(dir.file("sim/truth_base_link.tum"));
+  const core::Trajectory truth = simulateClimbingFlight(dir, p);
   lio::SlamParams params;
   params.loop_closure.enabled = false;
   const lio::SlamResult s = lio::runSlam({dir.file("sim/log.bag"), params}, p);
   ASSERT_GT(s.odometry.size(), 200u);
   EXPECT_FALSE(s.static_start);
   EXPECT_NE(lio::slamSummaryText(s).find("the log starts in motion"), std::string::npos);
-  EXPECT_LT(worstFromFirstPose(s, truth), 0.5);  // 40 m of flight (0.35 m today; 623 m before)
+  EXPECT_LT(worstFromFirstPose(s, truth), 0.5);  // 40 m of flight (0.34 m today; 623 m before)
+}
+
+// The first updates of a moving start meet a map of one or two scans with the velocity unknown,
+// and tilt the filter by a few tenths of a degree (issue 21). Carried back from the filter two
+// seconds later through the gyro, the first poses agree with the rest of the flight.
+TEST(Slam, AClimbingStartsFirstAttitudesAreCarriedBackFromTheSettledFilter) {
+  test::TempDir dir;
+  core::Progress p;
+  const core::Trajectory truth = simulateClimbingFlight(dir, p);
+  lio::SlamParams params;
+  params.loop_closure.enabled = false;
+  const lio::SlamResult carried = lio::runSlam({dir.file("sim/log.bag"), params}, p);
+  params.odometry.moving_start_anchor = 0;  // as filtered
+  const lio::SlamResult filtered = lio::runSlam({dir.file("sim/log.bag"), params}, p);
+  EXPECT_GT(carried.settled_poses, 10u);
+  EXPECT_EQ(filtered.settled_poses, 0u);
+  EXPECT_NE(lio::slamSummaryText(carried).find("carried back"), std::string::npos);
+  const double carriedDeg = medianRotationFromFirstPoseDeg(carried, truth);
+  const double filteredDeg = medianRotationFromFirstPoseDeg(filtered, truth);
+  EXPECT_LT(carriedDeg, 0.05);   // 0.017 deg over the 40 m flight
+  EXPECT_GT(filteredDeg, 0.10);  // 0.168 deg
 }

@@ -67,29 +67,19 @@ std::vector<Eigen::Matrix3d> Odometry::attitudesBefore(const std::vector<core::S
                                                        const Eigen::Vector3d& gyroBias) const {
   std::vector<Eigen::Matrix3d> out;
   if (stamps.empty() || imu_.empty()) return out;
-  // The rotation from stamps.front() to each stamp, integrated as propagate() does: each
-  // sample drives the time until the next one.
-  core::Stamp t = stamps.front();
-  auto it = std::upper_bound(imu_.begin(), imu_.end(), t,
-                             [](core::Stamp x, const core::ImuSample& m) { return x < m.stamp; });
-  const core::ImuSample* current = it == imu_.begin() ? &imu_.front() : &*(it - 1);
-  Eigen::Matrix3d fromFirst = Eigen::Matrix3d::Identity();
-  const auto advanceTo = [&](core::Stamp until) {
-    while (t < until) {
-      const core::Stamp next = (it != imu_.end() && it->stamp < until) ? it->stamp : until;
-      const double dt = (next - t).seconds();
-      if (dt > 0) fromFirst = fromFirst * expSO3((current->angular_velocity - gyroBias) * dt);
-      t = next;
-      if (it != imu_.end() && !(t < it->stamp)) current = &*it++;
-    }
-  };
-  for (const core::Stamp& s : stamps) {
-    advanceTo(s);
-    out.push_back(fromFirst);
+  // The rotation from stamps.front() on, by the filter's own propagation.
+  LioState s;
+  s.stamp = stamps.front();
+  s.bg = gyroBias;
+  std::vector<MotionSample> motion;
+  propagate(s, imu_, at, params_, stamps.front(), motion);
+  const Eigen::Matrix3d firstInWorld = R * s.R.transpose();
+  Eigen::Matrix3d Ri;
+  Eigen::Vector3d unusedPosition;
+  for (const core::Stamp& t : stamps) {
+    poseAt(motion, (t - stamps.front()).seconds(), Ri, unusedPosition);
+    out.push_back(firstInWorld * Ri);
   }
-  advanceTo(at);
-  const Eigen::Matrix3d firstInWorld = R * fromFirst.transpose();
-  for (auto& Ri : out) Ri = firstInWorld * Ri;
   return out;
 }
 

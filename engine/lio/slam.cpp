@@ -154,7 +154,6 @@ SlamResult runSlam(const SlamInput& in, core::Progress& progress) {
   result.peak_rss_mb = peakRssMb();
   result.static_start = run.odometry().staticStart();
   result.settled_poses = run.settledPoses();
-  result.settle_anchor_s = op.moving_start_anchor;
   const LioState& last = run.odometry().state();
   result.gravity = last.g, result.accel_bias = last.ba, result.gyro_bias = last.bg;
   return result;
@@ -215,7 +214,8 @@ void writeSlamOutputs(const SlamResult& r, const std::string& outDir) {
   j["length_m"] = r.odometry.length();
   j["peak_rss_mb"] = r.peak_rss_mb;
   j["start"] = r.static_start ? "still" : "moving";
-  j["start_attitudes_carried_back"] = {{"poses", r.settled_poses}, {"from_s", r.settle_anchor_s}};
+  j["start_attitudes_carried_back"] = {{"poses", r.settled_poses},
+                                       {"from_s", r.input.params.odometry.moving_start_anchor}};
   const auto vec = [](const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); };
   j["imu_estimate"] = {
       {"gravity_m_s2", vec(r.gravity)},
@@ -231,12 +231,13 @@ std::string slamSummaryText(const SlamResult& r) {
       "{:.2f} ms per scan, peak memory {:.0f} MB{}\n",
       r.scans.size(), r.skippedScans(), r.odometry.length(), r.keyframes, r.loops.size(), r.degenerateScans(),
       r.medianMs(), r.p95Ms(), r.peak_rss_mb,
-      r.static_start ? std::string()
-                     : fmt::format("; the log starts in motion: no still second for gravity and the gyro bias{}",
-                                   r.settled_poses ? fmt::format(" (the first {} poses' attitudes carried back by "
-                                                                 "the gyro from {:.1f} s)",
-                                                                 r.settled_poses, r.settle_anchor_s)
-                                                   : std::string()));
+      r.static_start
+          ? std::string()
+          : fmt::format("; the log starts in motion: no still second for gravity and the gyro bias{}",
+                        r.settled_poses ? fmt::format(" (the first {} poses' attitudes carried back by "
+                                                      "the gyro from {:.1f} s)",
+                                                      r.settled_poses, r.input.params.odometry.moving_start_anchor)
+                                        : std::string()));
 }
 
 }  // namespace adit::lio

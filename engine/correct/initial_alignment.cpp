@@ -137,6 +137,26 @@ InitialAlignment alignInitial(const MapIndex& map, const std::vector<Eigen::Vect
   std::sort(refined.begin(), refined.end(), [](const Refined& a, const Refined& b) {
     return a.r.accepted != b.r.accepted ? a.r.accepted : a.r.inlier_share > b.r.inlier_share;
   });
+  // A refinement that cannot place the scan along a direction (the axis of a plain roadway)
+  // slid along it from its candidate and stopped anywhere: lying along that direction from a
+  // place that is placed, it is that place's roadway, not another place, and its share says
+  // nothing about where along it the start is. So a placed refinement within the margin of it
+  // ranks first, and it is no runner-up to one (on the 200 m sample flight from M0 the start
+  // at the end wall matched 77.4 % of the submap, and the same submap slid 14.5 m along the
+  // roadway 77.6 %).
+  const auto slidFrom = [&](const Refined& slid, const Refined& placed) {
+    if (!slid.r.accepted || slid.r.unobserved_translations == 0) return false;
+    const Eigen::Vector3d d = slid.r.weakest_direction.normalized();
+    const Eigen::Vector3d off = slid.pose.translation() - placed.pose.translation();
+    return (off - d * d.dot(off)).norm() < s.distinct;
+  };
+  if (!refined.empty() && refined.front().r.unobserved_translations > 0) {
+    const auto placed = std::find_if(refined.begin(), refined.end(), [&](const Refined& r) {
+      return r.r.accepted && r.r.unobserved_translations == 0 &&
+             r.r.inlier_share >= refined.front().r.inlier_share - s.min_margin && slidFrom(refined.front(), r);
+    });
+    if (placed != refined.end()) std::rotate(refined.begin(), placed, placed + 1);
+  }
   Refined& top = refined.front();
   // A direction the scan cannot place (the axis of a plain stretch of roadway): a marker
   // gives that coordinate; a search cannot know it.
@@ -151,7 +171,7 @@ InitialAlignment alignInitial(const MapIndex& map, const std::vector<Eigen::Vect
   // The best other place that passes the acceptance test too (in a roadway many places match
   // as large a share of the submap; the residuals tell the right one).
   for (const auto& r : refined)
-    if (r.r.accepted && (r.pose.translation() - top.pose.translation()).norm() > s.distinct &&
+    if (r.r.accepted && (r.pose.translation() - top.pose.translation()).norm() > s.distinct && !slidFrom(r, top) &&
         r.r.inlier_share > out.runner_up) {
       out.runner_up = r.r.inlier_share;
       out.runner_up_position = r.pose.translation();

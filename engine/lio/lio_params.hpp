@@ -58,11 +58,11 @@ struct OdometryParams {
   double moving_start_velocity_sigma = 1.0;    ///< [m/s] velocity uncertainty of a moving start
   double moving_start_gyro_bias_sigma = 0.01;  ///< [rad/s] gyro bias uncertainty of a moving start
   double moving_start_gravity_sigma = 0.03;    ///< [m/s^2] per axis of gravity at a moving start
-  double moving_start_anchor = 2.0;            ///< [s] a moving start's first attitudes: from here by the gyro
-  double moving_start_settle = 10.0;           ///< [s] with the gyro bias learnt by then (its poses wait so long)
-  std::string lidar_topic;                     ///< empty: the log's first PointCloud2 topic
-  std::string imu_topic;                       ///< empty: the log's first Imu topic
-  std::string base_frame;                      ///< empty: the root of the LiDAR's /tf_static tree
+  double start_anchor = 2.0;   ///< [s] after the motion began: the poses before it are revised against those after
+  double start_settle = 10.0;  ///< [s] after the motion began: the poses up to it make the map the start is revised on
+  std::string lidar_topic;     ///< empty: the log's first PointCloud2 topic
+  std::string imu_topic;       ///< empty: the log's first Imu topic
+  std::string base_frame;      ///< empty: the root of the LiDAR's /tf_static tree
   std::vector<double>
       extrinsic;  ///< empty: from /tf_static; else x y z roll pitch yaw [m, deg] of the LiDAR in the IMU frame
 
@@ -114,11 +114,13 @@ struct OdometryParams {
             {"rad/s", "gyro bias uncertainty of a moving start", 1e-6, 1});
     v.field("moving_start_gravity_sigma", moving_start_gravity_sigma,
             {"m/s^2", "gravity uncertainty of a moving start", 1e-6, 10});
-    v.field("moving_start_anchor", moving_start_anchor,
-            {"s", "a moving start's attitudes before this time are carried back from it by the gyro (0: as filtered)",
+    v.field("start_anchor", start_anchor,
+            {"s",
+             "after the motion began: the poses before it are carried back from it by the gyro and registered against "
+             "the map of those after it (0: as filtered)",
              0, 30});
-    v.field("moving_start_settle", moving_start_settle,
-            {"s", "the gyro bias for carrying back is the one learnt by this time", 0, 60});
+    v.field("start_settle", start_settle,
+            {"s", "after the motion began: the poses up to it make that map and teach the gyro bias", 0, 60});
     v.field("lidar_topic", lidar_topic, {"", "PointCloud2 topic (empty: find by type)"});
     v.field("imu_topic", imu_topic, {"", "Imu topic (empty: find by type)"});
     v.field("base_frame", base_frame, {"", "frame of the output trajectory (empty: root of the LiDAR's tf tree)"});

@@ -8,9 +8,23 @@
 #include "engine/core/transform_tree.hpp"
 #include "engine/io/bag_reader.hpp"
 #include "engine/io/log_topics.hpp"
+#include "engine/lio/plane_map.hpp"
+#include "engine/lio/voxel_map.hpp"
 
 namespace adit::lio {
 namespace {
+
+// A standing start has moved once a pose is this far from the first: a filter at rest stays
+// within a few millimetres.
+constexpr double kMovedDistance = 0.02;  // [m]
+// A vehicle still standing this long after the log began keeps its start as filtered, so the
+// held scans stay bounded (600 at 10 Hz).
+constexpr double kLongestStand = 60.0;  // [s]
+// A moving start's first scans were deskewed with a velocity the filter did not know yet
+// (0 +- odometry.moving_start_velocity_sigma): their points are bent by centimetres, and
+// alone they ask for turns of a tenth of a degree or more. They are revised, but they do
+// not vote.
+constexpr double kUnknownVelocity = 1.0;  // [s]
 
 Extrinsics extrinsicsOf(const io::LogReader& log, const OdometryParams& p, const std::string& lidarTopic,
                         const std::string& imuTopic) {
@@ -84,26 +98,12 @@ void LogOdometry::run(core::Progress& progress,
   };
   std::deque<PendingScan> pending;
   std::optional<core::Stamp> last;
-  // A moving start's first results, held until the filter has learnt the gyro bias.
-  std::vector<std::pair<ScanResult, ScanPoints>> held;
-  bool holding = params_.use_imu && params_.moving_start_anchor > 0;
-  const auto release = [&] {
-    // The anchor: the last pose by moving_start_anchor, whose map already holds a few scans.
-    const core::Stamp first = held.front().first.stamp;
-    std::size_t anchor = 0;
-    while (anchor + 1 < held.size() && (held[anchor + 1].first.stamp - first).seconds() <= params_.moving_start_anchor)
-      ++anchor;
-    std::vector<core::Stamp> stamps;
-    for (std::size_t i = 0; i < anchor; ++i) stamps.push_back(held[i].first.stamp);
-    const ScanResult& a = held[anchor].first;
-    const std::vector<Eigen::Matrix3d> attitudes =
-        odo.attitudesBefore(stamps, a.stamp, a.imu_pose.linear(), odo.state().bg);
-    for (std::size_t i = 0; i < attitudes.size(); ++i) {
-      ScanResult& r = held[i].first;
-      r.imu_pose.linear() = attitudes[i];
-      r.base_pose = r.imu_pose * extrinsics_.imu_base;
-      ++settled_poses_;
-    }
+  // The start's results, held until the filter has learnt the gyro bias after the motion began.
+  std::vector<HeldScan> held;
+  bool holding = params_.use_imu && params_.start_anchor > 0;
+  std::optional<std::size_t> lastStill;  // the last held pose before the vehicle moved
+  const auto release = [&](bool revise) {
+    if (revise) reviseStart(held, *lastStill);
     for (const auto& h : held) onScan(h.first, h.second);
     held.clear();
     holding = false;
@@ -114,15 +114,20 @@ void LogOdometry::run(core::Progress& progress,
     progress.throwIfCancelled();
     if (!r || (last && !(*last < r->stamp))) return;
     last = r->stamp;
-    if (holding && !odo.staticStart()) {
-      held.emplace_back(*r, odo.lastScan());
-      if ((r->stamp - held.front().first.stamp).seconds() >=
-          std::max(params_.moving_start_settle, params_.moving_start_anchor))
-        release();
+    if (!holding) {
+      onScan(*r, odo.lastScan());
       return;
     }
-    holding = false;
-    onScan(*r, odo.lastScan());
+    held.emplace_back(*r, odo.lastScan());
+    if (!lastStill &&
+        (!odo.staticStart() ||
+         (r->base_pose.translation() - held.front().first.base_pose.translation()).norm() > kMovedDistance))
+      lastStill = odo.staticStart() ? held.size() - 2 : 0;
+    const double waited = (r->stamp - held[lastStill.value_or(0)].first.stamp).seconds();
+    if (lastStill && waited >= std::max(params_.start_settle, params_.start_anchor))
+      release(true);
+    else if (!lastStill && waited >= kLongestStand)
+      release(false);  // a long stand keeps its start as filtered, and the held scans stay bounded
   };
   while (auto rec = stream.next()) {
     if (const auto* imu = std::get_if<core::ImuSample>(&rec->message)) {
@@ -140,8 +145,68 @@ void LogOdometry::run(core::Progress& progress,
       pending.pop_front();
     }
   }
-  for (const auto& s : pending) handle(s.scan);  // IMU ended first: propagate on the last sample
-  if (!held.empty()) release();                  // the log ended before the filter settled
+  for (const auto& s : pending) handle(s.scan);       // IMU ended first: propagate on the last sample
+  if (!held.empty()) release(lastStill.has_value());  // the log ended before the filter settled
+}
+
+void LogOdometry::reviseStart(std::vector<HeldScan>& held, std::size_t lastStill) {
+  const Odometry& odo = *odometry_;
+  // The anchor: the last pose by start_anchor after the motion began.
+  const std::size_t m = lastStill;
+  std::size_t anchor = m;
+  while (anchor + 1 < held.size() &&
+         (held[anchor + 1].first.stamp - held[m].first.stamp).seconds() <= params_.start_anchor)
+    ++anchor;
+  if (anchor == 0) return;  // the log ended with the first pose
+  // First the moving poses before the anchor, carried back from it through the gyro less the
+  // bias learnt by now, and the standing ones turned with the last of them.
+  std::vector<core::Stamp> stamps;
+  for (std::size_t i = m; i < anchor; ++i) stamps.push_back(held[i].first.stamp);
+  const std::vector<Eigen::Matrix3d> attitudes =
+      odo.attitudesBefore(stamps, held[anchor].first.stamp, held[anchor].first.imu_pose.linear(), odo.state().bg);
+  if (!attitudes.empty()) {
+    const Eigen::Matrix3d withMotion = attitudes.front() * held[m].first.imu_pose.linear().transpose();
+    for (std::size_t i = 0; i < anchor; ++i) {
+      core::Pose3& T = held[i].first.imu_pose;
+      T.linear() = i < m ? Eigen::Matrix3d(withMotion * T.linear()) : attitudes[i - m];
+    }
+  }
+  // Then all of them turned as one rigid cloud against the map of the poses from the anchor
+  // on, which the rest of the run agrees with: the anchor's single update and the gyro's noise
+  // average out over the start's scans.
+  VoxelMap map(params_.map_voxel, params_.map_point == "first");
+  PlaneMap planes(params_.plane_voxel, params_.plane_max_points, params_.plane_max_thickness);
+  for (std::size_t i = anchor; i < held.size(); ++i) {
+    std::vector<Eigen::Vector3d> world;
+    world.reserve(held[i].second.size());
+    for (const auto& q : held[i].second) world.push_back(held[i].first.imu_pose * q);
+    map.insert(world);
+    planes.insert(world);
+  }
+  const core::Pose3 reference = held[m].first.imu_pose;
+  std::vector<Eigen::Vector3d> start;
+  for (std::size_t i = 0; i < anchor; ++i) {
+    if (!odo.staticStart() && (held[i].first.stamp - held[0].first.stamp).seconds() < kUnknownVelocity) continue;
+    const core::Pose3 toReference = reference.inverse() * held[i].first.imu_pose;
+    for (const auto& q : held[i].second) start.push_back(toReference * q);
+  }
+  UpdateReport report;
+  Eigen::Matrix3d turn = Eigen::Matrix3d::Identity();
+  if (!start.empty()) {
+    // Only the turn is kept: the positions are the filter's (centimetres), and a start of many
+    // scans in a roadway with steel sets every metre can slide along it to the next set.
+    const core::Pose3 registered = odo.registerTo(map, planes, start, reference, report);
+    turn = registered.linear() * reference.linear().transpose();
+  }
+  for (std::size_t i = 0; i < anchor; ++i) {
+    ScanResult& r = held[i].first;
+    r.imu_pose.linear() = turn * r.imu_pose.linear();
+    r.base_pose = r.imu_pose * extrinsics_.imu_base;
+  }
+  revision_.poses = anchor;
+  revision_.still = m + (odo.staticStart() ? 1 : 0);
+  revision_.matched = report.matched;
+  revision_.turn_deg = core::rad2deg(Eigen::AngleAxisd(turn).angle());
 }
 
 }  // namespace adit::lio

@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/core/progress.hpp"
@@ -33,14 +34,25 @@ class LogOdometry {
   /// The deskewed, downsampled points of a scan in the IMU frame at its end time.
   using ScanPoints = std::vector<Eigen::Vector3d>;
   /// Runs over the whole log; onScan sees every scan pose, in strictly increasing time, with
-  /// its deskewed scan. Checks progress for cancel. A moving start's scans are held until the
-  /// filter has learnt the gyro bias (odometry.moving_start_settle); the attitudes before
-  /// odometry.moving_start_anchor are then carried back from the filter's there by the gyro.
-  /// The first updates, against a map of one or two scans and with the velocity unknown, tilt
-  /// the filter by a few tenths of a degree, and every later pose is measured from the first.
+  /// its deskewed scan. Checks progress for cancel.
+  ///
+  /// The start's scans are held until odometry.start_settle after the vehicle began to move;
+  /// then the poses before odometry.start_anchor after it are revised (startRevision()): the
+  /// moving ones carried back from the anchor through the gyro (less the bias learnt by then),
+  /// the standing ones turned with them, and all of them registered as one cloud against the
+  /// map of the poses from the anchor on. The filter's first moving updates, against a map of
+  /// the standing or the first few scans and with the velocity still uncertain, turn it by a
+  /// tenth of a degree or more, and every later pose is measured from the first (issue 21).
   void run(core::Progress& progress, const std::function<void(const ScanResult&, const ScanPoints&)>& onScan);
-  /// How many first poses run() carried back (0: a standing start, or settling turned off).
-  std::size_t settledPoses() const { return settled_poses_; }
+
+  /// What run() did to the start's poses.
+  struct StartRevision {
+    std::size_t poses = 0;  ///< revised (0: turned off, no IMU, a log that never moved or ended first)
+    std::size_t still = 0;  ///< of them, standing before the motion began
+    int matched = 0;        ///< the start's points that found a plane of the later map
+    double turn_deg = 0;    ///< the registration's rotation of the start (its positions stay)
+  };
+  const StartRevision& startRevision() const { return revision_; }
 
   const io::LogReader& log() const { return *log_; }
   /// Messages on the LiDAR topic (for progress).
@@ -56,7 +68,10 @@ class LogOdometry {
   std::string lidar_topic_, imu_topic_;
   Extrinsics extrinsics_;
   std::unique_ptr<Odometry> odometry_;
-  std::size_t settled_poses_ = 0;
+  StartRevision revision_;
+
+  using HeldScan = std::pair<ScanResult, ScanPoints>;
+  void reviseStart(std::vector<HeldScan>& held, std::size_t lastStill);
 };
 
 }  // namespace adit::lio

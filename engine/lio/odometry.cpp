@@ -17,6 +17,13 @@ core::Pose3 poseOf(const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
   return T;
 }
 
+// registerTo's prior: loose enough for the points to decide, tight enough to keep a weak
+// direction's answer near the guess.
+constexpr double kRegistrationAttitudeSigmaDeg = 1.0;
+constexpr double kRegistrationPositionSigma = 0.3;  // [m]
+constexpr int kRegistrationIterations = 30;
+constexpr double kRegistrationConvergence = 1e-7;  // [rad or m]
+
 // Rotation that turns the measured specific force (gravity "up" at rest) into +z.
 constexpr double kNominalGravity = 9.81;  ///< [m/s^2] standard gravity, rounded as the simulator's
 
@@ -55,7 +62,7 @@ std::optional<core::Stamp> Odometry::latestImu() const {
 void Odometry::trimImu() {
   // Keep a second of history before the state for propagation from it, and a moving start's
   // first seconds until LogOdometry has carried its attitudes back (attitudesBefore).
-  const double history = 1.0 + std::max(params_.moving_start_settle, params_.moving_start_anchor);
+  const double history = 1.0 + std::max(params_.start_settle, params_.start_anchor);
   const core::Stamp keep = state_.stamp - core::Duration::fromSeconds(history);
   const auto it = std::lower_bound(imu_.begin(), imu_.end(), keep,
                                    [](const core::ImuSample& m, core::Stamp t) { return m.stamp < t; });
@@ -81,6 +88,26 @@ std::vector<Eigen::Matrix3d> Odometry::attitudesBefore(const std::vector<core::S
     out.push_back(firstInWorld * Ri);
   }
   return out;
+}
+
+core::Pose3 Odometry::registerTo(const VoxelMap& map, const PlaneMap& planes,
+                                 const std::vector<Eigen::Vector3d>& points, const core::Pose3& guess,
+                                 UpdateReport& report) const {
+  LioState prior;
+  prior.R = guess.linear();
+  prior.p = guess.translation();
+  prior.P = Matrix18::Identity() * 1e-12;  // velocity, biases and gravity do not enter
+  const double attitude = core::deg2rad(kRegistrationAttitudeSigmaDeg);
+  prior.P.block<3, 3>(0, 0).diagonal().setConstant(attitude * attitude);
+  prior.P.block<3, 3>(3, 3).diagonal().setConstant(kRegistrationPositionSigma * kRegistrationPositionSigma);
+  // Iterated to convergence: the filter's per-scan stop (odometry.convergence, 1e-3) would
+  // leave a few hundredths of a degree, the size of what is being revised.
+  OdometryParams converged = params_;
+  converged.max_iterations = kRegistrationIterations;
+  converged.convergence = kRegistrationConvergence;
+  const LioState fitted =
+      planeUpdate(prior, points, map, params_.planes == "voxel" ? &planes : nullptr, converged, report);
+  return poseOf(fitted.R, fitted.p);
 }
 
 bool Odometry::initialise(core::Stamp scanEnd) {

@@ -63,9 +63,14 @@ class Odometry {
   std::optional<core::Stamp> latestImu() const;
   /// The IMU's attitude at each of `stamps` (increasing, none after `at`), carried back from
   /// attitude `R` at time `at` through the gyro less `gyroBias`. Needs the IMU samples since
-  /// stamps.front(): those of the last odometry.moving_start_settle + 1 s are kept.
+  /// stamps.front(): those of the last odometry.start_settle + 1 s are kept.
   std::vector<Eigen::Matrix3d> attitudesBefore(const std::vector<core::Stamp>& stamps, core::Stamp at,
                                                const Eigen::Matrix3d& R, const Eigen::Vector3d& gyroBias) const;
+  /// The IMU pose at which `points` (IMU frame) lie best on the planes of `map` (or of
+  /// `planes`, as odometry.planes says), from `guess`: the odometry's update with a loose prior
+  /// on the pose and nothing else. Directions the points do not fix stay at the guess.
+  core::Pose3 registerTo(const VoxelMap& map, const PlaneMap& planes, const std::vector<Eigen::Vector3d>& points,
+                         const core::Pose3& guess, UpdateReport& report) const;
 
  private:
   bool initialise(core::Stamp scanEnd);

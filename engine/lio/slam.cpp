@@ -24,6 +24,15 @@ namespace adit::lio {
 namespace fs = std::filesystem;
 namespace {
 
+std::string startRevisionText(const SlamResult& r) {
+  const LogOdometry::StartRevision& s = r.start_revision;
+  if (!s.poses) return "";
+  return fmt::format(
+      "; the first {} poses revised against the map of the run from {:.1f} s after the motion began (turned "
+      "{:.3f} deg)",
+      s.poses, r.input.params.odometry.start_anchor, s.turn_deg);
+}
+
 double peakRssMb() {
   std::ifstream in("/proc/self/status");
   for (std::string line; std::getline(in, line);)
@@ -153,7 +162,7 @@ SlamResult runSlam(const SlamInput& in, core::Progress& progress) {
   result.local_map_cells = run.odometry().map().size();
   result.peak_rss_mb = peakRssMb();
   result.static_start = run.odometry().staticStart();
-  result.settled_poses = run.settledPoses();
+  result.start_revision = run.startRevision();
   const LioState& last = run.odometry().state();
   result.gravity = last.g, result.accel_bias = last.ba, result.gyro_bias = last.bg;
   return result;
@@ -214,8 +223,13 @@ void writeSlamOutputs(const SlamResult& r, const std::string& outDir) {
   j["length_m"] = r.odometry.length();
   j["peak_rss_mb"] = r.peak_rss_mb;
   j["start"] = r.static_start ? "still" : "moving";
-  j["start_attitudes_carried_back"] = {{"poses", r.settled_poses},
-                                       {"from_s", r.input.params.odometry.moving_start_anchor}};
+  const LogOdometry::StartRevision& revised = r.start_revision;
+  j["start_revision"] = {{"poses", revised.poses},
+                         {"standing", revised.still},
+                         {"anchor_s", r.input.params.odometry.start_anchor},
+                         {"settle_s", r.input.params.odometry.start_settle},
+                         {"matched_points", revised.matched},
+                         {"turn_deg", revised.turn_deg}};
   const auto vec = [](const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); };
   j["imu_estimate"] = {
       {"gravity_m_s2", vec(r.gravity)},
@@ -228,16 +242,11 @@ void writeSlamOutputs(const SlamResult& r, const std::string& outDir) {
 std::string slamSummaryText(const SlamResult& r) {
   return fmt::format(
       "slam: {} scans ({} skipped), {:.1f} m, {} keyframes, {} loops, {} degenerate scans, median {:.2f} ms / p95 "
-      "{:.2f} ms per scan, peak memory {:.0f} MB{}\n",
+      "{:.2f} ms per scan, peak memory {:.0f} MB{}{}\n",
       r.scans.size(), r.skippedScans(), r.odometry.length(), r.keyframes, r.loops.size(), r.degenerateScans(),
       r.medianMs(), r.p95Ms(), r.peak_rss_mb,
-      r.static_start
-          ? std::string()
-          : fmt::format("; the log starts in motion: no still second for gravity and the gyro bias{}",
-                        r.settled_poses ? fmt::format(" (the first {} poses' attitudes carried back by "
-                                                      "the gyro from {:.1f} s)",
-                                                      r.settled_poses, r.input.params.odometry.moving_start_anchor)
-                                        : std::string()));
+      r.static_start ? std::string() : "; the log starts in motion: no still second for gravity and the gyro bias",
+      startRevisionText(r));
 }
 
 }  // namespace adit::lio

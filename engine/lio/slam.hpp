@@ -16,6 +16,7 @@
 #include "engine/core/progress.hpp"
 #include "engine/core/trajectory.hpp"
 #include "engine/lio/lio_params.hpp"
+#include "engine/lio/log_odometry.hpp"
 #include "engine/lio/loop_closure.hpp"
 #include "engine/lio/odometry.hpp"
 #include "engine/lio/pose_graph.hpp"
@@ -55,8 +56,8 @@ struct SlamResult {
   PoseGraphReport graph;
   double peak_rss_mb = 0;
   bool static_start = true;  ///< false: the log started with the vehicle moving (no still window)
-  /// A moving start's first poses whose attitudes were carried back by the gyro.
-  std::size_t settled_poses = 0;
+  /// What the odometry did to the start's poses (LogOdometry::run).
+  LogOdometry::StartRevision start_revision;
   /// The filter's estimates at the last scan: gravity in the map frame [m/s^2] (not along -z
   /// when the start attitude was tilted), the IMU's biases.
   Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81), accel_bias = Eigen::Vector3d::Zero(),

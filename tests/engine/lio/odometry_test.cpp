@@ -5,9 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <optional>
 #include <vector>
 
+#include "engine/core/angles.hpp"
 #include "engine/core/error.hpp"
 #include "engine/io/bag_reader.hpp"
 #include "engine/io/bag_writer.hpp"
@@ -189,4 +191,65 @@ TEST(Odometry, AttitudesCarriedBackThroughTheGyroUndoTheRotationSinceEachStamp) 
                                        odo.attitudesBefore(stamps, at, anchor, Eigen::Vector3d::Zero())[0])
                          .angle();
   EXPECT_GT(off, 0.8 * bias.norm() * 1.5);
+}
+
+namespace {
+
+// Points every `step` metres on the floor (z 0.1), the roof (z 4.1) and the walls (y +-2.47) of
+// a plain roadway along x, from `from` on (a second grid lies between the first's points). No
+// surface on a map cell's border, where a point's noise would choose the cell.
+std::vector<Eigen::Vector3d> plainRoadway(double step, double from) {
+  std::vector<Eigen::Vector3d> out;
+  for (double x = -20 + from; x < 20; x += step) {
+    for (double y = -2.47 + from; y < 2.47; y += step) {
+      out.emplace_back(x, y, 0.1);
+      out.emplace_back(x, y, 4.1);
+    }
+    for (double z = 0.1 + from; z < 4.1; z += step) {
+      out.emplace_back(x, -2.47, z);
+      out.emplace_back(x, 2.47, z);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+// The start's poses are re-registered against the map of the flight after them
+// (LogOdometry::run): the registration must find the attitude the walls, floor and roof give,
+// and leave the direction a plain roadway cannot see (along it) where the guess put it.
+TEST(Odometry, RegistrationFindsTheAttitudeAndKeepsTheUnseenAxisAtTheGuess) {
+  const lio::OdometryParams params;
+  lio::Odometry odo(params, core::Pose3::Identity(), core::Pose3::Identity());
+  lio::VoxelMap map(params.map_voxel, params.map_point == "first");
+  lio::PlaneMap planes(params.plane_voxel, params.plane_max_points, params.plane_max_thickness);
+  const std::vector<Eigen::Vector3d> world = plainRoadway(0.08, 0.0);
+  map.insert(world);
+  planes.insert(world);
+
+  core::Pose3 truth = core::Pose3::Identity();
+  truth.linear() =
+      (Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.03, Eigen::Vector3d::UnitY()))
+          .toRotationMatrix();
+  truth.translation() = Eigen::Vector3d(1.0, 0.3, 1.5);
+  std::vector<Eigen::Vector3d> scan;
+  int k = 0;
+  for (const auto& w : plainRoadway(0.21, 0.037)) {
+    if ((w - truth.translation()).norm() > 15) continue;
+    const double noise = 0.003 * std::sin(1.7 * ++k);  // a few millimetres, not repeating the grid
+    scan.push_back(truth.inverse() * (w + Eigen::Vector3d(0, 0, noise)));
+  }
+  core::Pose3 guess = truth;
+  guess.linear() = truth.linear() * lio::expSO3(Eigen::Vector3d(1, 1, 1).normalized() * core::deg2rad(0.3));
+  guess.translation() += Eigen::Vector3d(0.2, 0.04, -0.03);
+
+  lio::UpdateReport report;
+  const core::Pose3 found = odo.registerTo(map, planes, scan, guess, report);
+  EXPECT_GT(report.matched, 500);
+  const double rotationDeg = core::rad2deg(Eigen::AngleAxisd(truth.linear().transpose() * found.linear()).angle());
+  EXPECT_LT(rotationDeg, 0.002);  // from 0.3 deg
+  const Eigen::Vector3d off = found.translation() - truth.translation();
+  EXPECT_LT(std::abs(off.y()), 0.002);
+  EXPECT_LT(std::abs(off.z()), 0.002);
+  EXPECT_NEAR(off.x(), 0.2, 0.002);  // along the roadway: nothing to see, the guess stays
 }

@@ -93,7 +93,7 @@ TEST(Slam, TakeOffInAPlainRoadwayStartsNoDriftAlongIt) {
 
 // Initialised as if standing, this flight diverged by kilometres (a climb's 0.4 m/s held at
 // zero, a gravity 3 % too strong held within 0.003 m/s^2). Issue 21's target (0.1 % of the
-// distance) is met by 4 of the 12 climbing starts of tests/bench/lio_start.sh.
+// distance) is met by 8 of the 12 climbing starts of tests/bench/lio_start.sh.
 TEST(Slam, AFlightAlreadyClimbingWhenTheLogStartsIsFollowedWithoutDiverging) {
   test::TempDir dir;
   core::Progress p;
@@ -107,23 +107,44 @@ TEST(Slam, AFlightAlreadyClimbingWhenTheLogStartsIsFollowedWithoutDiverging) {
   EXPECT_LT(worstFromFirstPose(s, truth), 0.5);  // 40 m of flight (0.34 m today; 623 m before)
 }
 
-// The first updates of a moving start meet a map of one or two scans with the velocity unknown,
-// and tilt the filter by a few tenths of a degree (issue 21). Carried back from the filter two
-// seconds later through the gyro, the first poses agree with the rest of the flight.
-TEST(Slam, AClimbingStartsFirstAttitudesAreCarriedBackFromTheSettledFilter) {
+// The filter's first moving updates meet a map of one or two scans (a climbing start) or of the
+// standing ones, with the velocity still uncertain, and turn it by a tenth of a degree or more
+// (issue 21). Revised against the map of the flight after them, the first poses agree with it.
+TEST(Slam, AClimbingStartsFirstPosesAreRevisedAgainstTheLaterFlight) {
   test::TempDir dir;
   core::Progress p;
   const core::Trajectory truth = simulateClimbingFlight(dir, p);
   lio::SlamParams params;
   params.loop_closure.enabled = false;
-  const lio::SlamResult carried = lio::runSlam({dir.file("sim/log.bag"), params}, p);
-  params.odometry.moving_start_anchor = 0;  // as filtered
+  const lio::SlamResult revised = lio::runSlam({dir.file("sim/log.bag"), params}, p);
+  params.odometry.start_anchor = 0;  // as filtered
   const lio::SlamResult filtered = lio::runSlam({dir.file("sim/log.bag"), params}, p);
-  EXPECT_GT(carried.settled_poses, 10u);
-  EXPECT_EQ(filtered.settled_poses, 0u);
-  EXPECT_NE(lio::slamSummaryText(carried).find("carried back"), std::string::npos);
-  const double carriedDeg = medianRotationFromFirstPoseDeg(carried, truth);
+  EXPECT_GT(revised.start_revision.poses, 10u);
+  EXPECT_EQ(revised.start_revision.still, 0u);
+  EXPECT_EQ(filtered.start_revision.poses, 0u);
+  EXPECT_NE(lio::slamSummaryText(revised).find("revised against"), std::string::npos);
+  const double revisedDeg = medianRotationFromFirstPoseDeg(revised, truth);
   const double filteredDeg = medianRotationFromFirstPoseDeg(filtered, truth);
-  EXPECT_LT(carriedDeg, 0.05);   // 0.017 deg over the 40 m flight
+  EXPECT_LT(revisedDeg, 0.04);   // 0.015 deg over the 40 m flight
   EXPECT_GT(filteredDeg, 0.10);  // 0.168 deg
+}
+
+// A standing start: the climb's first updates turn the filter away from the standing poses.
+TEST(Slam, AStandingStartsPosesAreRevisedWithTheFirstMovingOnes) {
+  test::TempDir dir;
+  core::Progress p;
+  sim::simulate(sim::parseScenario(flightFromM200("lio_standing", 40), "lio_standing.yaml"), dir.file("sim"), p);
+  const core::Trajectory truth = io::readTum(dir.file("sim/truth_base_link.tum"));
+  lio::SlamParams params;
+  params.loop_closure.enabled = false;
+  const lio::SlamResult revised = lio::runSlam({dir.file("sim/log.bag"), params}, p);
+  params.odometry.start_anchor = 0;
+  const lio::SlamResult filtered = lio::runSlam({dir.file("sim/log.bag"), params}, p);
+  EXPECT_TRUE(revised.static_start);
+  EXPECT_GT(revised.start_revision.still, 5u);  // the poses before the climb
+  EXPECT_GT(revised.start_revision.poses, revised.start_revision.still);
+  const double revisedDeg = medianRotationFromFirstPoseDeg(revised, truth);
+  const double filteredDeg = medianRotationFromFirstPoseDeg(filtered, truth);
+  EXPECT_LT(revisedDeg, 0.04);   // 0.020 deg over the 40 m flight
+  EXPECT_GT(filteredDeg, 0.06);  // 0.079 deg
 }

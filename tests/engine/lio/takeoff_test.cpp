@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,12 +49,26 @@ double worstFromFirstPose(const lio::SlamResult& s, const core::Trajectory& trut
   return worst;
 }
 
-// 40 m from M200 with the drone already climbing when the log starts: no still second to
-// average gravity and the gyro bias from. Simulated into dir/sim; returns the truth.
-core::Trajectory simulateClimbingFlight(const test::TempDir& dir, core::Progress& p) {
-  sim::simulate(sim::parseScenario(flightFromM200("lio_climbing", 40, "    static_start: 0\n"), "lio_climbing.yaml"),
-                dir.file("sim"), p);
+// Simulates a flight into dir/sim; returns the truth.
+core::Trajectory simulateFlight(const test::TempDir& dir, const std::string& scenario, const std::string& name,
+                                core::Progress& p) {
+  sim::simulate(sim::parseScenario(scenario, name + ".yaml"), dir.file("sim"), p);
   return io::readTum(dir.file("sim/truth_base_link.tum"));
+}
+
+// 40 m from M200 with the drone already climbing when the log starts: no still second to
+// average gravity and the gyro bias from.
+core::Trajectory simulateClimbingFlight(const test::TempDir& dir, core::Progress& p) {
+  return simulateFlight(dir, flightFromM200("lio_climbing", 40, "    static_start: 0\n"), "lio_climbing", p);
+}
+
+// `adit slam --no-loops` on dir/sim (startAnchor: odometry.start_anchor, else the default).
+lio::SlamResult slamWithoutLoops(const test::TempDir& dir, core::Progress& p,
+                                 std::optional<double> startAnchor = std::nullopt) {
+  lio::SlamParams params;
+  params.loop_closure.enabled = false;
+  if (startAnchor) params.odometry.start_anchor = *startAnchor;
+  return lio::runSlam({dir.file("sim/log.bag"), params}, p);
 }
 
 // Median rotation error of the odometry against the truth, both taken from their first pose:
@@ -76,11 +91,8 @@ double medianRotationFromFirstPoseDeg(const lio::SlamResult& s, const core::Traj
 TEST(Slam, TakeOffInAPlainRoadwayStartsNoDriftAlongIt) {
   test::TempDir dir;
   core::Progress p;
-  sim::simulate(sim::parseScenario(flightFromM200("lio_takeoff", 15), "lio_takeoff.yaml"), dir.file("sim"), p);
-  const core::Trajectory truth = io::readTum(dir.file("sim/truth_base_link.tum"));
-  lio::SlamParams params;
-  params.loop_closure.enabled = false;
-  const lio::SlamResult s = lio::runSlam({dir.file("sim/log.bag"), params}, p);
+  const core::Trajectory truth = simulateFlight(dir, flightFromM200("lio_takeoff", 15), "lio_takeoff", p);
+  const lio::SlamResult s = slamWithoutLoops(dir, p);
   ASSERT_GT(s.odometry.size(), 100u);
   // Motion from the first pose, in the first pose's frame: the LIO's frame is levelled with
   // its own heading, the truth's is the roadway's.
@@ -98,9 +110,7 @@ TEST(Slam, AFlightAlreadyClimbingWhenTheLogStartsIsFollowedWithoutDiverging) {
   test::TempDir dir;
   core::Progress p;
   const core::Trajectory truth = simulateClimbingFlight(dir, p);
-  lio::SlamParams params;
-  params.loop_closure.enabled = false;
-  const lio::SlamResult s = lio::runSlam({dir.file("sim/log.bag"), params}, p);
+  const lio::SlamResult s = slamWithoutLoops(dir, p);
   ASSERT_GT(s.odometry.size(), 200u);
   EXPECT_FALSE(s.static_start);
   EXPECT_NE(lio::slamSummaryText(s).find("the log starts in motion"), std::string::npos);
@@ -114,11 +124,8 @@ TEST(Slam, AClimbingStartsFirstPosesAreRevisedAgainstTheLaterFlight) {
   test::TempDir dir;
   core::Progress p;
   const core::Trajectory truth = simulateClimbingFlight(dir, p);
-  lio::SlamParams params;
-  params.loop_closure.enabled = false;
-  const lio::SlamResult revised = lio::runSlam({dir.file("sim/log.bag"), params}, p);
-  params.odometry.start_anchor = 0;  // as filtered
-  const lio::SlamResult filtered = lio::runSlam({dir.file("sim/log.bag"), params}, p);
+  const lio::SlamResult revised = slamWithoutLoops(dir, p);
+  const lio::SlamResult filtered = slamWithoutLoops(dir, p, 0);  // as filtered
   EXPECT_GT(revised.start_revision.poses, 10u);
   EXPECT_EQ(revised.start_revision.still, 0u);
   EXPECT_EQ(filtered.start_revision.poses, 0u);
@@ -133,13 +140,9 @@ TEST(Slam, AClimbingStartsFirstPosesAreRevisedAgainstTheLaterFlight) {
 TEST(Slam, AStandingStartsPosesAreRevisedWithTheFirstMovingOnes) {
   test::TempDir dir;
   core::Progress p;
-  sim::simulate(sim::parseScenario(flightFromM200("lio_standing", 40), "lio_standing.yaml"), dir.file("sim"), p);
-  const core::Trajectory truth = io::readTum(dir.file("sim/truth_base_link.tum"));
-  lio::SlamParams params;
-  params.loop_closure.enabled = false;
-  const lio::SlamResult revised = lio::runSlam({dir.file("sim/log.bag"), params}, p);
-  params.odometry.start_anchor = 0;
-  const lio::SlamResult filtered = lio::runSlam({dir.file("sim/log.bag"), params}, p);
+  const core::Trajectory truth = simulateFlight(dir, flightFromM200("lio_standing", 40), "lio_standing", p);
+  const lio::SlamResult revised = slamWithoutLoops(dir, p);
+  const lio::SlamResult filtered = slamWithoutLoops(dir, p, 0);
   EXPECT_TRUE(revised.static_start);
   EXPECT_GT(revised.start_revision.still, 5u);  // the poses before the climb
   EXPECT_GT(revised.start_revision.poses, revised.start_revision.still);

@@ -141,9 +141,9 @@ InitialAlignment alignInitial(const MapIndex& map, const std::vector<Eigen::Vect
   // slid along it from its candidate and stopped anywhere: lying along that direction from a
   // place that is placed, it is that place's roadway, not another place, and its share says
   // nothing about where along it the start is. So a placed refinement within the margin of it
-  // ranks first, and it is no runner-up to one (on the 200 m sample flight from M0 the start
-  // at the end wall matched 77.4 % of the submap, and the same submap slid 14.5 m along the
-  // roadway 77.6 %).
+  // ranks first, and it is no runner-up to one. (On the 200 m sample flight from M0 the submap
+  // slid some metres along the roadway can match as large a share as at the end wall that
+  // places it; CorrectCli.FindsTheStartCorrectsTheDriftAndWritesThePapersTables.)
   const auto slidFrom = [&](const Refined& slid, const Refined& placed) {
     if (!slid.r.accepted || slid.r.unobserved_translations == 0) return false;
     const Eigen::Vector3d d = slid.r.weakest_direction.normalized();

@@ -60,8 +60,8 @@ std::optional<core::Stamp> Odometry::latestImu() const {
 }
 
 void Odometry::trimImu() {
-  // Keep a second of history before the state for propagation from it, and a moving start's
-  // first seconds until LogOdometry has carried its attitudes back (attitudesBefore).
+  // Keep a second of history before the state for propagation from it, and the start's first
+  // seconds after the motion began until LogOdometry has revised them (attitudesBefore).
   const double history = 1.0 + std::max(params_.start_settle, params_.start_anchor);
   const core::Stamp keep = state_.stamp - core::Duration::fromSeconds(history);
   const auto it = std::lower_bound(imu_.begin(), imu_.end(), keep,

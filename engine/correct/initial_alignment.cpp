@@ -69,6 +69,29 @@ std::vector<Candidate> scoreCandidates(const MapIndex& map, const std::vector<Ei
 
 }  // namespace
 
+bool slidAlong(const RefinedStart& slid, const RefinedStart& placed, double distinct) {
+  if (!slid.r.accepted || slid.r.unobserved_translations == 0) return false;
+  const Eigen::Vector3d d = slid.r.weakest_direction.normalized();
+  const Eigen::Vector3d off = slid.pose.translation() - placed.pose.translation();
+  return (off - d * d.dot(off)).norm() < distinct;
+}
+
+void rankRefinedStarts(std::vector<RefinedStart>& refined, const SearchParams& s) {
+  std::sort(refined.begin(), refined.end(), [](const RefinedStart& a, const RefinedStart& b) {
+    return a.r.accepted != b.r.accepted ? a.r.accepted : a.r.inlier_share > b.r.inlier_share;
+  });
+  // On the 200 m sample flight from M0 the submap slid some metres along the roadway can
+  // match as large a share as at the end wall that places it
+  // (CorrectCli.FindsTheStartCorrectsTheDriftAndWritesThePapersTables).
+  if (refined.empty() || refined.front().r.unobserved_translations == 0) return;
+  const auto placed = std::find_if(refined.begin(), refined.end(), [&](const RefinedStart& r) {
+    return r.r.accepted && r.r.unobserved_translations == 0 &&
+           r.r.inlier_share >= refined.front().r.inlier_share - s.min_margin &&
+           slidAlong(refined.front(), r, s.distinct);
+  });
+  if (placed != refined.end()) std::rotate(refined.begin(), placed, placed + 1);
+}
+
 InitialAlignment alignInitial(const MapIndex& map, const std::vector<Eigen::Vector3d>& scan, const core::Pose3& T_lio,
                               const InitialGuess& guess, const CorrectParams& params, const std::string& mapName) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -123,41 +146,13 @@ InitialAlignment alignInitial(const MapIndex& map, const std::vector<Eigen::Vect
     }
   }
 
-  // Refine each, then rank: accepted refinements first (a wrong place usually leaves residuals
-  // above the acceptance limit), then by the share of the scan the fine step matched.
-  struct Refined {
-    core::Pose3 pose;
-    RegistrationResult r;
-  };
-  std::vector<Refined> refined;
+  std::vector<RefinedStart> refined;
   for (const auto& c : best) {
     RegistrationResult r = registerScan(map, scan, c.pose, refine);
     refined.push_back({r.accepted ? r.pose : c.pose, r});
   }
-  std::sort(refined.begin(), refined.end(), [](const Refined& a, const Refined& b) {
-    return a.r.accepted != b.r.accepted ? a.r.accepted : a.r.inlier_share > b.r.inlier_share;
-  });
-  // A refinement that cannot place the scan along a direction (the axis of a plain roadway)
-  // slid along it from its candidate and stopped anywhere: lying along that direction from a
-  // place that is placed, it is that place's roadway, not another place, and its share says
-  // nothing about where along it the start is. So a placed refinement within the margin of it
-  // ranks first, and it is no runner-up to one. (On the 200 m sample flight from M0 the submap
-  // slid some metres along the roadway can match as large a share as at the end wall that
-  // places it; CorrectCli.FindsTheStartCorrectsTheDriftAndWritesThePapersTables.)
-  const auto slidFrom = [&](const Refined& slid, const Refined& placed) {
-    if (!slid.r.accepted || slid.r.unobserved_translations == 0) return false;
-    const Eigen::Vector3d d = slid.r.weakest_direction.normalized();
-    const Eigen::Vector3d off = slid.pose.translation() - placed.pose.translation();
-    return (off - d * d.dot(off)).norm() < s.distinct;
-  };
-  if (!refined.empty() && refined.front().r.unobserved_translations > 0) {
-    const auto placed = std::find_if(refined.begin(), refined.end(), [&](const Refined& r) {
-      return r.r.accepted && r.r.unobserved_translations == 0 &&
-             r.r.inlier_share >= refined.front().r.inlier_share - s.min_margin && slidFrom(refined.front(), r);
-    });
-    if (placed != refined.end()) std::rotate(refined.begin(), placed, placed + 1);
-  }
-  Refined& top = refined.front();
+  rankRefinedStarts(refined, s);
+  RefinedStart& top = refined.front();
   // A direction the scan cannot place (the axis of a plain stretch of roadway): a marker
   // gives that coordinate; a search cannot know it.
   const bool axisUnknown = top.r.accepted && top.r.unobserved_translations > 0;
@@ -171,8 +166,8 @@ InitialAlignment alignInitial(const MapIndex& map, const std::vector<Eigen::Vect
   // The best other place that passes the acceptance test too (in a roadway many places match
   // as large a share of the submap; the residuals tell the right one).
   for (const auto& r : refined)
-    if (r.r.accepted && (r.pose.translation() - top.pose.translation()).norm() > s.distinct && !slidFrom(r, top) &&
-        r.r.inlier_share > out.runner_up) {
+    if (r.r.accepted && (r.pose.translation() - top.pose.translation()).norm() > s.distinct &&
+        !slidAlong(r, top, s.distinct) && r.r.inlier_share > out.runner_up) {
       out.runner_up = r.r.inlier_share;
       out.runner_up_position = r.pose.translation();
     }

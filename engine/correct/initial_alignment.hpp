@@ -37,6 +37,21 @@ struct InitialAlignment {
   core::Stamp at;  ///< the scan time when the start was found (the search waits for a submap)
 };
 
+/// A start candidate after its refinement by registration.
+struct RefinedStart {
+  core::Pose3 pose = core::Pose3::Identity();
+  RegistrationResult r;
+};
+/// Whether `slid`, a refinement that cannot place the scan along a translation (the axis of a
+/// plain roadway), lies along that direction from `placed`: then it slid there from its
+/// candidate and stopped anywhere, and is `placed`'s roadway rather than another place.
+bool slidAlong(const RefinedStart& slid, const RefinedStart& placed, double distinct);
+/// Best first: accepted refinements (a wrong place usually leaves residuals above the
+/// acceptance limit), then by the share of the scan matched; except that a placed refinement
+/// within search.min_margin of a first one slid along it ranks first (its share says nothing
+/// about where along the roadway the start is).
+void rankRefinedStarts(std::vector<RefinedStart>& refined, const SearchParams& s);
+
 /// `scan`: the first scan, or the odometry's map of the first metres (deskewed, in the first
 /// scan's body frame); `T_lio`: odometry world <- body then (its
 /// roll and pitch are gravity's). Throws core::Error naming mapName when the start cannot be

@@ -106,3 +106,42 @@ TEST(InitialAlignment, RefusesAPoseWhereTheScanDoesNotFitTheMap) {
 }
 
 }  // namespace adit::correct
+
+namespace adit::correct {
+namespace {
+
+RefinedStart refinedAt(double x, double y, double share, bool axisUnobserved) {
+  RefinedStart s;
+  s.pose = poseOf(x, y, 1.5, 0);
+  s.r.accepted = true;
+  s.r.inlier_share = share;
+  s.r.unobserved_translations = axisUnobserved ? 1 : 0;
+  s.r.weakest_direction = Eigen::Vector3d(-1, 0.01, -0.05);  // along the roadway, rising 3 deg
+  return s;
+}
+
+}  // namespace
+
+// A refinement that cannot see along the roadway slid there from its candidate: where it lies
+// along the roadway from a placed start that matches almost as much, the placed one wins, and
+// the slid one is no other place.
+TEST(InitialAlignment, ARefinementSlidAlongTheRoadwayGivesWayToThePlacedStartItLiesAlong) {
+  SearchParams s;
+  RefinedStart slid = refinedAt(14.5, -0.2, 0.776, true);
+  slid.pose.translation().z() += 0.73;  // the roadway's grade along the slide
+  std::vector<RefinedStart> refined{slid, refinedAt(0, 0, 0.774, false), refinedAt(330, 10, 0.600, true)};
+  rankRefinedStarts(refined, s);
+  EXPECT_NEAR(refined[0].pose.translation().x(), 0, 1e-9);
+  EXPECT_TRUE(slidAlong(refined[1], refined[0], s.distinct));
+  EXPECT_FALSE(slidAlong(refined[2], refined[0], s.distinct));  // 10 m across: another roadway
+
+  // A placed start that matches clearly less does not win, nor does one beside the roadway.
+  std::vector<RefinedStart> weaker{refinedAt(14.5, -0.2, 0.80, true), refinedAt(0, 0, 0.74, false)};
+  rankRefinedStarts(weaker, s);
+  EXPECT_NEAR(weaker[0].pose.translation().x(), 14.5, 1e-9);
+  std::vector<RefinedStart> beside{refinedAt(14.5, -0.2, 0.776, true), refinedAt(0, 8, 0.774, false)};
+  rankRefinedStarts(beside, s);
+  EXPECT_NEAR(beside[0].pose.translation().x(), 14.5, 1e-9);
+}
+
+}  // namespace adit::correct

@@ -174,14 +174,18 @@ void LogOdometry::reviseStart(std::vector<HeldScan>& held, std::size_t lastStill
   // Then all of them turned as one rigid cloud against the map of the poses from the anchor
   // on, which the rest of the run agrees with: the anchor's single update and the gyro's noise
   // average out over the start's scans.
+  // Only the map odometry.planes registers against is filled (registerTo ignores the other).
+  const bool voxelPlanes = params_.planes == "voxel";
   VoxelMap map(params_.map_voxel, params_.map_point == "first");
   PlaneMap planes(params_.plane_voxel, params_.plane_max_points, params_.plane_max_thickness);
   for (std::size_t i = anchor; i < held.size(); ++i) {
     std::vector<Eigen::Vector3d> world;
     world.reserve(held[i].second.size());
     for (const auto& q : held[i].second) world.push_back(held[i].first.imu_pose * q);
-    map.insert(world);
-    planes.insert(world);
+    if (voxelPlanes)
+      planes.insert(world);
+    else
+      map.insert(world);
   }
   const core::Pose3 reference = held[m].first.imu_pose;
   std::vector<Eigen::Vector3d> start;

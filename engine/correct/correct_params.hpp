@@ -25,6 +25,26 @@ struct StepParams {
   }
 };
 
+/// The fine step: a step whose planes are the map cells' only (voxel), or that ends with
+/// planes fitted to each scan point's nearest survey points (knn, see survey_points.hpp):
+/// on the arched section they tell the steel sets from the lagging (docs/benchmarks.md).
+struct FineStepParams : StepParams {
+  FineStepParams() : StepParams{1.0, 0.08, 0.3, 10, 0.1} {}
+  std::string planes = "knn";
+  int plane_neighbours = 8;       ///< knn: survey points per plane
+  double plane_radius = 0.3;      ///< [m] knn: farthest survey point of a plane
+  double plane_thickness = 0.02;  ///< [m] knn: thickest neighbourhood that makes a plane (survey noise: 1 cm)
+
+  template <class V>
+  void visit(V& v) {
+    StepParams::visit(v);
+    v.field("planes", planes, {"", "where a point's plane comes from", -1e300, 1e300, "voxel|knn"});
+    v.field("plane_neighbours", plane_neighbours, {"", "knn planes: survey points per plane", 3, 16});
+    v.field("plane_radius", plane_radius, {"m", "knn planes: farthest survey point", 0.05, 5});
+    v.field("plane_thickness", plane_thickness, {"m", "knn planes: thickest neighbourhood", 0.001, 1});
+  }
+};
+
 struct AcceptParams {
   double min_inliers = 0.5;    ///< share of the scan's points matched within the fine distance
   double max_residual = 0.10;  ///< [m] RMS point-to-plane residual of the inliers (sensor + survey noise: 3-7 cm)
@@ -49,7 +69,7 @@ struct AcceptParams {
 struct RegistrationParams {
   StepParams coarse;  ///< heavy downsampling, wide correspondences
   /// 1 m cells: a survey cloud of 15 points/m^2 gives a cell face about 15 points (8 make a plane).
-  StepParams fine{1.0, 0.08, 0.3, 10, 0.1};
+  FineStepParams fine;
   AcceptParams accept;
 
   template <class V>

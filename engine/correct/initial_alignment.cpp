@@ -114,6 +114,11 @@ InitialAlignment alignInitial(const MapIndex& map, const std::vector<Eigen::Vect
   RegistrationParams refine = params.registration;
   refine.accept.max_jump = std::max(refine.accept.max_jump, 2 * s.spacing + 2.0);
   refine.accept.min_conditioning = s.min_conditioning;
+  // The cells' planes only: planes through a few survey points see where along a roadway with
+  // steel sets every metre the scan lies, so the marker's axis coordinate would be ignored for
+  // a lock onto the nearest set (a standing first scan also tilted onto a knn plane by 0.25 deg
+  // of roll and 9 cm sideways on one flight); the corrections that follow track from there.
+  refine.fine.planes = "voxel";
 
   std::vector<Candidate> best;
   if (guess.kind == InitialGuess::Kind::Pose) {

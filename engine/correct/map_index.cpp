@@ -65,7 +65,10 @@ MapIndex::MapIndex(const core::PointCloud& map, const RegistrationParams& p, con
         p.fine.voxel, fine.sparse, fine_->size(), lio::PlaneMap::kMinPoints,
         static_cast<double>(pts.size()) / static_cast<double>(fine_->size()));
   }
-  stats_.memory_bytes = coarse_->memoryBytes() + fine_->memoryBytes() + columns_.capacity() * sizeof(FloorColumn);
+  if (p.fine.planes == "knn") survey_ = std::make_unique<SurveyPoints>(pts, p.fine.plane_radius);
+  stats_.survey_points = survey_ ? survey_->size() : 0;
+  stats_.memory_bytes = coarse_->memoryBytes() + fine_->memoryBytes() + columns_.capacity() * sizeof(FloorColumn) +
+                        (survey_ ? survey_->memoryBytes() : 0);
   stats_.build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -144,7 +147,8 @@ void getPlanes(Reader& in, lio::PlaneMap& planes, const char* what) {
 
 void MapIndex::write(std::ostream& out) const {
   const MapIndexStats& s = stats_;
-  for (std::size_t v : {s.points, s.non_finite, s.coarse_cells, s.fine_cells, s.fine_planes, s.memory_bytes})
+  for (std::size_t v :
+       {s.points, s.non_finite, s.coarse_cells, s.fine_cells, s.fine_planes, s.survey_points, s.memory_bytes})
     put(out, static_cast<std::uint64_t>(v));
   for (int i = 0; i < 3; ++i) put(out, s.min[i]), put(out, s.max[i]);
   put(out, static_cast<std::uint64_t>(s.warning.size()));
@@ -153,6 +157,9 @@ void MapIndex::write(std::ostream& out) const {
   for (const auto& c : columns_) put(out, c.centre.x()), put(out, c.centre.y()), put(out, c.floor_z);
   putPlanes(out, *coarse_);
   putPlanes(out, *fine_);
+  put(out, static_cast<std::uint64_t>(survey_ ? survey_->size() : 0));
+  if (survey_)
+    for (const Eigen::Vector3f& q : survey_->points()) put(out, q.x()), put(out, q.y()), put(out, q.z());
 }
 
 MapIndex MapIndex::read(std::string_view bytes, const RegistrationParams& p, const std::string& source) {
@@ -160,7 +167,8 @@ MapIndex MapIndex::read(std::string_view bytes, const RegistrationParams& p, con
   Reader in(bytes, source);
   MapIndex m;
   MapIndexStats& s = m.stats_;
-  for (std::size_t* v : {&s.points, &s.non_finite, &s.coarse_cells, &s.fine_cells, &s.fine_planes, &s.memory_bytes})
+  for (std::size_t* v :
+       {&s.points, &s.non_finite, &s.coarse_cells, &s.fine_cells, &s.fine_planes, &s.survey_points, &s.memory_bytes})
     *v = static_cast<std::size_t>(in.get<std::uint64_t>("the header"));
   for (int i = 0; i < 3; ++i) s.min[i] = in.get<double>("the extent"), s.max[i] = in.get<double>("the extent");
   s.warning = in.text("the warning");
@@ -172,6 +180,15 @@ MapIndex MapIndex::read(std::string_view bytes, const RegistrationParams& p, con
   m.makePlaneMaps(p);
   getPlanes(in, *m.coarse_, "the coarse cells");
   getPlanes(in, *m.fine_, "the fine cells");
+  const std::size_t surveyPoints = in.count(3 * sizeof(float), "the survey points");
+  if (surveyPoints != s.survey_points || (surveyPoints > 0) != (p.fine.planes == "knn"))
+    throw core::Error(source, "", "the map index's survey points do not match its header or the fine planes");
+  if (surveyPoints > 0) {
+    std::vector<Eigen::Vector3d> survey(surveyPoints);
+    for (auto& q : survey)
+      for (int i = 0; i < 3; ++i) q[i] = in.get<float>("the survey points");
+    m.survey_ = std::make_unique<SurveyPoints>(survey, p.fine.plane_radius);
+  }
   if (!in.done()) throw core::Error(source, "", "the map index has bytes after its end");
   if (m.coarse_->size() != s.coarse_cells || m.fine_->size() != s.fine_cells)
     throw core::Error(source, "", "the map index's cell counts do not match its header");

@@ -12,6 +12,7 @@
 
 #include "engine/core/point_cloud.hpp"
 #include "engine/correct/correct_params.hpp"
+#include "engine/correct/survey_points.hpp"
 #include "engine/lio/plane_map.hpp"
 
 namespace adit::correct {
@@ -21,7 +22,8 @@ struct MapIndexStats {
   std::size_t coarse_cells = 0, fine_cells = 0;
   std::size_t fine_planes = 0;                                                   ///< fine cells with a plane
   Eigen::Vector3d min = Eigen::Vector3d::Zero(), max = Eigen::Vector3d::Zero();  ///< [m] bounding box
-  std::size_t memory_bytes = 0;  ///< both plane maps and the floor columns
+  std::size_t survey_points = 0;  ///< kept for the fine step's knn planes (0 with voxel planes)
+  std::size_t memory_bytes = 0;   ///< both plane maps, the floor columns and the survey points
   double build_s = 0;
   /// Not empty when most fine cells are too sparse for a plane: the map's density does not
   /// suit the chosen voxel sizes (says the numbers).
@@ -45,6 +47,8 @@ class MapIndex {
 
   const lio::PlaneMap& coarse() const { return *coarse_; }
   const lio::PlaneMap& fine() const { return *fine_; }
+  /// The survey points when registration.fine.planes is knn, else null.
+  const SurveyPoints* survey() const { return survey_.get(); }
   const MapIndexStats& stats() const { return stats_; }
   const std::vector<FloorColumn>& columns() const { return columns_; }
   /// Whether p lies within the map's bounding box grown by margin.
@@ -60,6 +64,7 @@ class MapIndex {
   void makePlaneMaps(const RegistrationParams& p);  ///< empty coarse and fine plane maps
 
   std::unique_ptr<lio::PlaneMap> coarse_, fine_;
+  std::unique_ptr<SurveyPoints> survey_;
   MapIndexStats stats_;
   std::vector<FloorColumn> columns_;
 };

@@ -5,10 +5,12 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <limits>
 #include <unordered_map>
 
 #include "engine/lio/so3.hpp"
 #include "engine/lio/voxel_key.hpp"
+#include "engine/lio/voxel_map.hpp"
 
 namespace adit::correct {
 namespace {
@@ -43,13 +45,28 @@ struct Normal {
   double sq = 0;  // sum of squared inlier residuals
 };
 
-Normal linearise(const lio::PlaneMap& planes, const std::vector<Eigen::Vector3d>& pts, const core::Pose3& T,
+// The plane a map point q is compared with: its cell's, or (survey given) the one through
+// its nearest survey points.
+struct PlaneSource {
+  const lio::PlaneMap& cells;
+  const SurveyPoints* survey = nullptr;
+  int neighbours = 0;
+  double thickness = 0;
+
+  const lio::VoxelPlane* at(const Eigen::Vector3d& q, lio::VoxelPlane& fitted) const {
+    if (!survey) return cells.planeAt(q);
+    return survey->planeNear(q, neighbours, thickness, fitted) ? &fitted : nullptr;
+  }
+};
+
+Normal linearise(const PlaneSource& planes, const std::vector<Eigen::Vector3d>& pts, const core::Pose3& T,
                  const StepParams& s) {
   Normal n;
   const Eigen::Vector3d centre = T.translation();
+  lio::VoxelPlane fitted;
   for (const auto& p : pts) {
     const Eigen::Vector3d q = T * p;
-    const lio::VoxelPlane* pl = planes.planeAt(q);
+    const lio::VoxelPlane* pl = planes.at(q, fitted);
     if (!pl) continue;
     const double r = pl->normal.dot(q) + pl->offset;
     if (std::abs(r) > s.max_distance) continue;
@@ -105,6 +122,12 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> observedDirections(const Normal& n, con
   return V;
 }
 
+// The Gauss-Newton step of n restricted to the directions V.
+Vec6 stepIn(const Normal& n, const Eigen::Matrix<double, 6, Eigen::Dynamic>& V) {
+  if (V.cols() == 0) return Vec6::Zero();
+  return V * Eigen::VectorXd(-(V.transpose() * n.H * V).ldlt().solve(V.transpose() * n.b));
+}
+
 core::Pose3 applyIncrement(const core::Pose3& T, const Vec6& d) {
   core::Pose3 out = T;
   out.linear() = lio::expSO3(d.tail<3>()) * T.linear();
@@ -119,32 +142,54 @@ RegistrationResult registerScan(const MapIndex& map, const std::vector<Eigen::Ve
   RegistrationResult res;
   res.pose = initial;
   core::Pose3 T = initial;
-  // Coarse: every direction may move (the prediction can be off by more than a fine cell).
+  // Coarse: the prediction may be off by more than a fine cell, so every direction the scan
+  // observes at all may move, whatever its information in metres, but not the ill-conditioned
+  // ones: a slide of metres along a roadway would leak centimetres into the directions the fine
+  // step keeps (their eigenvectors are tilted by a percent), and the fine step could not undo it.
+  AcceptParams coarseTest = p.accept;
+  coarseTest.min_information = std::numeric_limits<double>::infinity();
+  RegistrationResult scratch;
   const std::vector<Eigen::Vector3d> coarsePts = downsample(scan, 0.5 * p.coarse.voxel);
   for (int it = 0; it < p.coarse.iterations; ++it) {
-    const Normal n = linearise(map.coarse(), coarsePts, T, p.coarse);
+    const Normal n = linearise({map.coarse()}, coarsePts, T, p.coarse);
     if (n.inliers < 12) break;
-    const Vec6 d = n.H.ldlt().solve(-n.b);
+    const Vec6 d = stepIn(n, observedDirections(n, coarseTest, scratch));
     if (!d.allFinite()) break;
     T = applyIncrement(T, d);
     if (d.head<3>().norm() < 1e-4 && d.tail<3>().norm() < 1e-5) break;
   }
   // Fine, in the observed subspace only, measured from the initial pose: a direction the
   // scan cannot see keeps the prediction even if the coarse step slid along it.
+  // The cells' planes first, to convergence. Then, with knn planes (survey_points.hpp), the
+  // planes through each scan point's nearest survey points, from there (they catch a point
+  // only within their radius): they tell a steel set's face from the lagging beside it, so
+  // they neither lift the pose nor leave the roadway's axis unobserved where sets stand every
+  // metre; they decide the observed directions of the final steps. They use real scan points
+  // (one per cell): a centroid of a set's face and the lagging beside it lies on neither.
+  const SurveyPoints* survey = p.fine.planes == "knn" ? map.survey() : nullptr;
   const std::vector<Eigen::Vector3d> finePts = downsample(scan, 0.5 * p.fine.voxel);
+  const std::vector<Eigen::Vector3d> knnPts =
+      survey ? lio::voxelDownsample(scan, 0.5 * p.fine.voxel) : std::vector<Eigen::Vector3d>{};
+  const PlaneSource knnPlanes{map.fine(), survey, p.fine.plane_neighbours, p.fine.plane_thickness};
   res.points = finePts.size();
-  Normal n;
+  Normal n;  // the cells': the acceptance test's figures
   Eigen::Matrix<double, 6, Eigen::Dynamic> observed;
-  for (int it = 0; it < p.fine.iterations; ++it) {
-    n = linearise(map.fine(), finePts, T, p.fine);
+  bool polishing = false;
+  for (int it = 0; it < 2 * p.fine.iterations; ++it) {
+    n = linearise({map.fine()}, finePts, T, p.fine);
     if (n.inliers < 12) break;
-    observed = observedDirections(n, p.accept, res);
+    const Normal knn = polishing ? linearise(knnPlanes, knnPts, T, p.fine) : Normal{};
+    const Normal& step = knn.inliers >= 12 ? knn : n;
+    observed = observedDirections(step, p.accept, res);
     if (observed.cols() == 0) break;
-    const Eigen::VectorXd y = -(observed.transpose() * n.H * observed).ldlt().solve(observed.transpose() * n.b);
-    const Vec6 d = observed * y;
+    const Vec6 d = stepIn(step, observed);
     if (!d.allFinite()) break;
     T = applyIncrement(T, d);
-    if (d.head<3>().norm() < 1e-4 && d.tail<3>().norm() < 1e-5) break;
+    const bool converged = d.head<3>().norm() < 1e-4 && d.tail<3>().norm() < 1e-5;
+    if (converged || it + 1 == p.fine.iterations) {
+      if (polishing || !survey) break;
+      polishing = true;
+    }
   }
   // Whatever the coarse step did along unobserved directions is undone: take the refined pose
   // only along the observed ones, relative to the prediction.

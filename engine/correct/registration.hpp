@@ -6,8 +6,10 @@
 // with rotation marginalised, and the reverse; rotations over a 10 m lever); directions the
 // scan places worse than accept.min_information, or with less than accept.min_conditioning
 // of their block's best information, are not moved at all, so along a featureless or repetitive
-// roadway the correction keeps the prediction instead of the registration's guess. Then the
-// acceptance test: matched share, RMS residual, size of the change, and at least one
+// roadway the correction keeps the prediction instead of the registration's guess. The coarse
+// step moves only the well-conditioned directions too. With registration.fine.planes: knn the
+// fine step ends with planes through each point's nearest survey points (survey_points.hpp).
+// Then the acceptance test: matched share, RMS residual, size of the change, and at least one
 // observed direction; a rejection says which test failed, with the numbers.
 
 #include <string>

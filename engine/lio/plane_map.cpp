@@ -23,22 +23,26 @@ void PlaneMap::insert(const std::vector<Eigen::Vector3d>& points) {
   }
 }
 
-void PlaneMap::fit(const Cell& c) const {
-  c.fitted = true;
-  c.valid = false;
-  if (c.n < kMinPoints) return;
-  const Eigen::Vector3d mean = c.sum / c.n;
-  const Eigen::Matrix3d cov = c.outer / c.n - mean * mean.transpose();
+bool planeFromMoments(int n, const Eigen::Vector3d& sum, const Eigen::Matrix3d& outer, int minPoints,
+                      double maxThickness, VoxelPlane& plane) {
+  if (n < minPoints) return false;
+  const Eigen::Vector3d mean = sum / n;
+  const Eigen::Matrix3d cov = outer / n - mean * mean.transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
   const Eigen::Vector3d ev = es.eigenvalues();  // ascending
   const double thickness = std::sqrt(std::max(ev[0], 0.0));
   // Too thick (a corner, a steel set against the wall) or a line (one scan ring): no plane.
-  if (thickness > max_thickness_ || ev[1] < 0.05 * ev[2]) return;
-  c.plane.normal = es.eigenvectors().col(0);
-  c.plane.offset = -c.plane.normal.dot(mean);
-  c.plane.thickness = thickness;
-  c.plane.points = c.n;
-  c.valid = true;
+  if (thickness > maxThickness || ev[1] < 0.05 * ev[2]) return false;
+  plane.normal = es.eigenvectors().col(0);
+  plane.offset = -plane.normal.dot(mean);
+  plane.thickness = thickness;
+  plane.points = n;
+  return true;
+}
+
+void PlaneMap::fit(const Cell& c) const {
+  c.fitted = true;
+  c.valid = planeFromMoments(c.n, c.sum, c.outer, kMinPoints, max_thickness_, c.plane);
 }
 
 const VoxelPlane* PlaneMap::planeAt(const Eigen::Vector3d& q) const {

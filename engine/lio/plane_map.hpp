@@ -22,6 +22,11 @@ struct VoxelPlane {
   int points = 0;
 };
 
+/// The plane through points of these moments (count, sum, sum of outer products): false when
+/// fewer than minPoints, thicker than maxThickness, or along a line (one scan ring).
+bool planeFromMoments(int n, const Eigen::Vector3d& sum, const Eigen::Matrix3d& outer, int minPoints,
+                      double maxThickness, VoxelPlane& plane);
+
 class PlaneMap {
  public:
   /// maxPoints: a cell stops accumulating after this many points (its plane is settled).

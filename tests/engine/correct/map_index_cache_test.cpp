@@ -23,6 +23,17 @@ Eigen::Vector4d planeSum(const MapIndex& index, const std::vector<Eigen::Vector3
   return sum;
 }
 
+// The same for the knn planes through the survey points nearest each point.
+Eigen::Vector4d knnPlaneSum(const MapIndex& index, const std::vector<Eigen::Vector3d>& points,
+                            const FineStepParams& p) {
+  Eigen::Vector4d sum = Eigen::Vector4d::Zero();
+  lio::VoxelPlane v;
+  for (const auto& q : points)
+    if (index.survey()->planeNear(q, p.plane_neighbours, p.plane_thickness, v))
+      sum += Eigen::Vector4d(v.normal.x(), v.normal.y(), v.normal.z(), v.offset);
+  return sum;
+}
+
 class MapIndexCacheTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -47,6 +58,20 @@ TEST_F(MapIndexCacheTest, SecondLoadReadsTheCacheAndGivesTheSameIndex) {
   EXPECT_EQ(read.index->columns().size(), built.index->columns().size());
   EXPECT_EQ(planeSum(*read.index, probe_), planeSum(*built.index, probe_));
   EXPECT_GT(planeSum(*read.index, probe_).head<3>().norm(), 0);
+  ASSERT_NE(read.index->survey(), nullptr);
+  EXPECT_EQ(read.index->survey()->size(), built.index->stats().points);
+  EXPECT_EQ(knnPlaneSum(*read.index, probe_, params_.fine), knnPlaneSum(*built.index, probe_, params_.fine));
+  EXPECT_GT(knnPlaneSum(*read.index, probe_, params_.fine).head<3>().norm(), 0);
+}
+
+TEST_F(MapIndexCacheTest, ACacheBuiltForOtherFinePlanesIsRebuilt) {
+  loadMapIndex(map_, params_, true);
+  RegistrationParams cells = params_;
+  cells.fine.planes = "voxel";
+  const LoadedMapIndex rebuilt = loadMapIndex(map_, cells, true);
+  EXPECT_EQ(rebuilt.cache.rfind("rebuilt", 0), 0u) << rebuilt.cache;
+  EXPECT_EQ(rebuilt.index->survey(), nullptr);
+  EXPECT_EQ(loadMapIndex(map_, cells, true).cache, "read");
 }
 
 TEST_F(MapIndexCacheTest, ChangedMapOrCellSettingsRebuildTheCache) {

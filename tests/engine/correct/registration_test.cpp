@@ -11,6 +11,7 @@ namespace {
 
 using test::poseOf;
 using test::roadway;
+using test::roofWithSteelSets;
 using test::scanAt;
 
 }  // namespace
@@ -69,6 +70,65 @@ TEST(Registration, RejectsAScanThatLandsOffTheMapAndSaysWhy) {
   EXPECT_NE(r.reason.find("% of the points matched a map plane"), std::string::npos) << r.reason;
   EXPECT_FALSE(r.test.empty());
   EXPECT_NEAR(r.pose.translation().x(), 130, 1e-9);  // the prediction is kept
+}
+
+// A scan of the roof with steel sets every metre (the arched section), taken at `truth`,
+// registered from `predicted`.
+RegistrationResult registerUnderSteelSets(const RegistrationParams& p, const core::Pose3& truth,
+                                          const core::Pose3& predicted) {
+  const MapIndex map(roofWithSteelSets(1), p, "map.pcd");
+  const Eigen::Vector3d sensor = truth.translation();
+  return registerScan(map, scanAt(roofWithSteelSets(2, &sensor), truth), predicted, p);
+}
+
+TEST(Registration, TheCoarseStepsSlideAlongTheRoadwayDoesNotLeakIntoTheHeight) {
+  // Sets every metre repeat within the coarse step's 2 m cells: moved along the roadway freely,
+  // it slid metres, and keeping only the observed directions (eigenvectors tilted by a percent)
+  // turned 4 m of slide into 4 cm of height.
+  RegistrationParams p;
+  p.fine.planes = "voxel";
+  const core::Pose3 truth = poseOf(20.4, 0.2, 1.5, 3);
+  const RegistrationResult r = registerUnderSteelSets(p, truth, poseOf(20.4, 0.25, 1.56, 3.5));
+  ASSERT_TRUE(r.accepted) << r.reason;
+  EXPECT_NEAR(r.pose.translation().y(), 0.2, 0.01);
+  EXPECT_NEAR(r.pose.translation().z(), 1.5, 0.01);
+  EXPECT_LT(std::abs(r.proposed.translation().x() - 20.4), 0.05);
+}
+
+TEST(Registration, KnnPlanesPlaceTheScanAlongTheRoadwayByItsSteelSets) {
+  // 5 cm off along the roadway (a second of odometry drift is far less): the cells see every
+  // set alike and keep the prediction there; planes through the nearest survey points see the
+  // sets' sides and place the scan. (From farther than half a flange, 6 cm, a scan's set sides
+  // meet the neighbouring side of the survey's set: the lock holds only while tracking.)
+  RegistrationParams p;
+  p.fine.planes = "voxel";
+  const core::Pose3 truth = poseOf(20.4, 0.2, 1.5, 3);
+  const core::Pose3 predicted = poseOf(20.45, 0.25, 1.56, 3.5);
+  const RegistrationResult cells = registerUnderSteelSets(p, truth, predicted);
+  ASSERT_TRUE(cells.accepted) << cells.reason;
+  EXPECT_GE(cells.unobserved_translations, 1);
+  EXPECT_NEAR(cells.pose.translation().x(), 20.45, 0.01);
+  p.fine.planes = "knn";
+  const RegistrationResult knn = registerUnderSteelSets(p, truth, predicted);
+  ASSERT_TRUE(knn.accepted) << knn.reason;
+  EXPECT_EQ(knn.unobserved_translations, 0);
+  // Within half the prediction's error: the sets' sides are sampled only twice over their 13 cm.
+  EXPECT_NEAR(knn.pose.translation().x(), 20.4, 0.025);
+  EXPECT_NEAR(knn.pose.translation().y(), 0.2, 0.01);
+  EXPECT_NEAR(knn.pose.translation().z(), 1.5, 0.01);
+}
+
+TEST(Registration, KnnPlanesKeepThePredictionAlongAFeaturelessRoadway) {
+  RegistrationParams p;
+  p.fine.planes = "knn";  // (the default)
+  const MapIndex map(roadway(false, 1), p, "map.pcd");
+  const core::Pose3 truth = poseOf(30, 0, 1.5, 0);
+  const RegistrationResult r = registerScan(map, scanAt(roadway(false, 2), truth), poseOf(30.4, 0.2, 1.6, 1), p);
+  ASSERT_TRUE(r.accepted) << r.reason;
+  EXPECT_GE(r.unobserved_translations, 1);
+  EXPECT_NEAR(r.pose.translation().x(), 30.4, 0.01);
+  EXPECT_NEAR(r.pose.translation().y(), 0.0, 0.02);
+  EXPECT_NEAR(r.pose.translation().z(), 1.5, 0.02);
 }
 
 TEST(MapIndex, RefusesAnEmptyOrAllNaNMap) {

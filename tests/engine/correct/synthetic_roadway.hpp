@@ -36,6 +36,51 @@ inline core::PointCloud roadway(bool ribs, unsigned seed, const Eigen::Vector3f&
   return c;
 }
 
+/// A 40 m roadway along x (5 m wide, 4 m high) whose roof carries steel sets every metre:
+/// flanges 0.12 m wide standing 0.13 m below the lagging, as the arched section's U-steel.
+/// Without `seenFrom` the survey: every surface sampled evenly every 0.05 m, 1 cm noise.
+/// With it, what a LiDAR at that point of the axis sees of the roof: the sets hide the
+/// lagging just beyond them, so far along the roadway the scan sees mostly the sets' faces.
+inline core::PointCloud roofWithSteelSets(unsigned seed, const Eigen::Vector3d* seenFrom = nullptr) {
+  constexpr double kFlange = 0.12, kProud = 0.13, kRoof = 4.0, kStep = 0.05;
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0.0, 0.01);
+  core::PointCloud c;
+  auto add = [&](double x, double y, double z) {
+    c.points.push_back(Eigen::Vector3d(x + g(rng), y + g(rng), z + g(rng)).cast<float>());
+  };
+  auto inSet = [&](double x) { return x - std::floor(x) < kFlange; };
+  // The lagging at x, seen along the (x, z) profile from the sensor: the ray meets the sets'
+  // level at xl, and a set between xl and x hides the point.
+  auto hidden = [&](double x) {
+    if (!seenFrom) return false;
+    const Eigen::Vector3d& o = *seenFrom;
+    const double xl = o.x() + (x - o.x()) * (kRoof - kProud - o.z()) / (kRoof - o.z());
+    const double lo = std::min(x, xl), hi = std::max(x, xl);
+    for (double k = std::floor(lo) - 1; k <= hi; k += 1.0)
+      if (k + kFlange > lo && k < hi) return true;
+    return false;
+  };
+  for (double x = 0; x < 40; x += kStep) {
+    for (double y = -2.5; y <= 2.5; y += kStep) {
+      add(x, y, 0);
+      if (inSet(x))
+        add(x, y, kRoof - kProud);
+      else if (!hidden(x))
+        add(x, y, kRoof);
+    }
+    for (double z = 0; z <= kRoof; z += kStep) add(x, -2.5, z), add(x, 2.5, z);
+  }
+  // The sets' sides, between the lagging and their faces.
+  for (double k = 0; k < 40; k += 1.0)
+    for (double y = -2.5; y <= 2.5; y += kStep)
+      for (double z = kRoof - kProud + kStep; z < kRoof; z += kStep) {
+        if (!seenFrom || seenFrom->x() < k) add(k, y, z);
+        if (!seenFrom || seenFrom->x() > k + kFlange) add(k + kFlange, y, z);
+      }
+  return c;
+}
+
 /// What a LiDAR at `pose` sees: the world's points within 20 m, in the body frame.
 inline std::vector<Eigen::Vector3d> scanAt(const core::PointCloud& world, const core::Pose3& pose) {
   std::vector<Eigen::Vector3d> out;

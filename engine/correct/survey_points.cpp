@@ -1,0 +1,76 @@
+#include "engine/correct/survey_points.hpp"
+
+#include <algorithm>
+#include <array>
+#include <numeric>
+#include <tuple>
+
+namespace adit::correct {
+
+SurveyPoints::SurveyPoints(const std::vector<Eigen::Vector3d>& points, double radius)
+    : radius_(radius), inv_(1.0 / radius) {
+  std::vector<lio::VoxelKey> keys(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) keys[i] = lio::voxelKeyOf(points[i], inv_);
+  std::vector<std::uint32_t> order(points.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&keys](std::uint32_t a, std::uint32_t b) {
+    const lio::VoxelKey &p = keys[a], &q = keys[b];
+    return std::tie(p.x, p.y, p.z) < std::tie(q.x, q.y, q.z);
+  });
+  points_.reserve(points.size());
+  cells_.reserve(points.size() / 8 + 1);
+  for (std::uint32_t i : order) {
+    Span& s = cells_[keys[i]];
+    if (s.count == 0) s.begin = static_cast<std::uint32_t>(points_.size());
+    ++s.count;
+    points_.push_back(points[i].cast<float>());
+  }
+}
+
+bool SurveyPoints::planeNear(const Eigen::Vector3d& q, int k, double maxThickness, lio::VoxelPlane& plane) const {
+  k = std::min(k, kMaxNeighbours);
+  const lio::VoxelKey c = lio::voxelKeyOf(q, inv_);
+  // The k nearest by insertion into a small sorted buffer.
+  std::array<float, kMaxNeighbours> d2;
+  std::array<const Eigen::Vector3f*, kMaxNeighbours> nb;
+  const Eigen::Vector3f qf = q.cast<float>();
+  const auto max2 = static_cast<float>(radius_ * radius_);
+  int n = 0;
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz) {
+        const auto it = cells_.find(lio::VoxelKey{c.x + dx, c.y + dy, c.z + dz});
+        if (it == cells_.end()) continue;
+        const Eigen::Vector3f* p = points_.data() + it->second.begin;
+        for (const Eigen::Vector3f* end = p + it->second.count; p != end; ++p) {
+          const float d = (*p - qf).squaredNorm();
+          if (d > max2 || (n == k && d >= d2[static_cast<std::size_t>(k - 1)])) continue;
+          int i = n < k ? n++ : k - 1;
+          for (; i > 0 && d2[static_cast<std::size_t>(i - 1)] > d; --i) {
+            d2[static_cast<std::size_t>(i)] = d2[static_cast<std::size_t>(i - 1)];
+            nb[static_cast<std::size_t>(i)] = nb[static_cast<std::size_t>(i - 1)];
+          }
+          d2[static_cast<std::size_t>(i)] = d;
+          nb[static_cast<std::size_t>(i)] = p;
+        }
+      }
+  if (n < k) return false;
+  // Moments about q, so that map coordinates far from the origin cost no precision.
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d d = nb[static_cast<std::size_t>(i)]->cast<double>() - q;
+    sum += d, outer.noalias() += d * d.transpose();
+  }
+  if (!lio::planeFromMoments(n, sum, outer, k, maxThickness, plane)) return false;
+  plane.offset -= plane.normal.dot(q);  // back from about q to the map frame
+  return true;
+}
+
+std::size_t SurveyPoints::memoryBytes() const {
+  return points_.capacity() * sizeof(Eigen::Vector3f) +
+         cells_.size() * (sizeof(std::pair<const lio::VoxelKey, Span>) + 2 * sizeof(void*)) +
+         cells_.bucket_count() * sizeof(void*);
+}
+
+}  // namespace adit::correct

@@ -25,6 +25,20 @@ struct StepParams {
   }
 };
 
+/// The coarse step: a step that moves only the directions with at least min_conditioning of
+/// their block's best information (a slide of metres along a roadway would leak centimetres
+/// into the directions the fine step keeps). 0: every direction moves, as the start search's
+/// refinement needs (its candidates lie metres apart along the roadway).
+struct CoarseStepParams : StepParams {
+  double min_conditioning = 0.02;
+
+  template <class V>
+  void visit(V& v) {
+    StepParams::visit(v);
+    v.field("min_conditioning", min_conditioning, {"", "information share of a direction the step moves", 0, 1});
+  }
+};
+
 /// The fine step: a step whose planes are the map cells' only (voxel), or that ends with
 /// planes fitted to each scan point's nearest survey points (knn, see survey_points.hpp):
 /// on the arched section they tell the steel sets from the lagging (docs/benchmarks.md).
@@ -67,7 +81,7 @@ struct AcceptParams {
 };
 
 struct RegistrationParams {
-  StepParams coarse;  ///< heavy downsampling, wide correspondences
+  CoarseStepParams coarse;  ///< heavy downsampling, wide correspondences
   /// 1 m cells: a survey cloud of 15 points/m^2 gives a cell face about 15 points (8 make a plane).
   FineStepParams fine;
   AcceptParams accept;

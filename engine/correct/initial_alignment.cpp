@@ -119,6 +119,7 @@ InitialAlignment alignInitial(const MapIndex& map, const std::vector<Eigen::Vect
   // a lock onto the nearest set (a standing first scan also tilted onto a knn plane by 0.25 deg
   // of roll and 9 cm sideways on one flight); the corrections that follow track from there.
   refine.fine.planes = "voxel";
+  refine.coarse.min_conditioning = 0;  // candidates lie metres apart along the roadway
 
   std::vector<Candidate> best;
   if (guess.kind == InitialGuess::Kind::Pose) {

@@ -15,7 +15,8 @@
 namespace adit::correct {
 namespace {
 
-constexpr double kLever = 10.0;  // [m] a rotation of 1 rad counts as kLever metres of motion
+constexpr double kLever = 10.0;   // [m] a rotation of 1 rad counts as kLever metres of motion
+constexpr int kAssociations = 5;  // of the knn planes, at most
 
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
@@ -45,28 +46,35 @@ struct Normal {
   double sq = 0;  // sum of squared inlier residuals
 };
 
-// The plane a map point q is compared with: its cell's, or (survey given) the one through
-// its nearest survey points.
+// The plane each point is compared with: its cell's, or (knn) the one through the survey
+// points nearest it where the planes were last associated (fitting them is most of a knn
+// step's time, and between associations the pose moves millimetres).
 struct PlaneSource {
-  const lio::PlaneMap& cells;
-  const SurveyPoints* survey = nullptr;
-  int neighbours = 0;
-  double thickness = 0;
+  const lio::PlaneMap* cells = nullptr;
+  const std::vector<lio::VoxelPlane>* associated = nullptr;  // normal zero: no plane
 
-  const lio::VoxelPlane* at(const Eigen::Vector3d& q, lio::VoxelPlane& fitted) const {
-    if (!survey) return cells.planeAt(q);
-    return survey->planeNear(q, neighbours, thickness, fitted) ? &fitted : nullptr;
+  const lio::VoxelPlane* at(std::size_t i, const Eigen::Vector3d& q) const {
+    if (!associated) return cells->planeAt(q);
+    const lio::VoxelPlane& pl = (*associated)[i];
+    return pl.points > 0 ? &pl : nullptr;
   }
 };
+
+std::vector<lio::VoxelPlane> associate(const SurveyPoints& survey, const std::vector<Eigen::Vector3d>& pts,
+                                       const core::Pose3& T, const FineStepParams& f) {
+  std::vector<lio::VoxelPlane> planes(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    if (!survey.planeNear(T * pts[i], f.plane_neighbours, f.plane_thickness, planes[i])) planes[i].points = 0;
+  return planes;
+}
 
 Normal linearise(const PlaneSource& planes, const std::vector<Eigen::Vector3d>& pts, const core::Pose3& T,
                  const StepParams& s) {
   Normal n;
   const Eigen::Vector3d centre = T.translation();
-  lio::VoxelPlane fitted;
-  for (const auto& p : pts) {
-    const Eigen::Vector3d q = T * p;
-    const lio::VoxelPlane* pl = planes.at(q, fitted);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Eigen::Vector3d q = T * pts[i];
+    const lio::VoxelPlane* pl = planes.at(i, q);
     if (!pl) continue;
     const double r = pl->normal.dot(q) + pl->offset;
     if (std::abs(r) > s.max_distance) continue;
@@ -143,15 +151,16 @@ RegistrationResult registerScan(const MapIndex& map, const std::vector<Eigen::Ve
   res.pose = initial;
   core::Pose3 T = initial;
   // Coarse: the prediction may be off by more than a fine cell, so every direction the scan
-  // observes at all may move, whatever its information in metres, but not the ill-conditioned
-  // ones: a slide of metres along a roadway would leak centimetres into the directions the fine
-  // step keeps (their eigenvectors are tilted by a percent), and the fine step could not undo it.
+  // observes at all may move, whatever its information in metres, but (coarse.min_conditioning)
+  // not the ill-conditioned ones: a slide of metres along a roadway would leak centimetres into
+  // the directions the fine step keeps (their eigenvectors are tilted by a percent).
   AcceptParams coarseTest = p.accept;
   coarseTest.min_information = std::numeric_limits<double>::infinity();
+  coarseTest.min_conditioning = p.coarse.min_conditioning;
   RegistrationResult scratch;
   const std::vector<Eigen::Vector3d> coarsePts = downsample(scan, 0.5 * p.coarse.voxel);
   for (int it = 0; it < p.coarse.iterations; ++it) {
-    const Normal n = linearise({map.coarse()}, coarsePts, T, p.coarse);
+    const Normal n = linearise({&map.coarse()}, coarsePts, T, p.coarse);
     if (n.inliers < 12) break;
     const Vec6 d = stepIn(n, observedDirections(n, coarseTest, scratch));
     if (!d.allFinite()) break;
@@ -170,25 +179,29 @@ RegistrationResult registerScan(const MapIndex& map, const std::vector<Eigen::Ve
   const std::vector<Eigen::Vector3d> finePts = downsample(scan, 0.5 * p.fine.voxel);
   const std::vector<Eigen::Vector3d> knnPts =
       survey ? lio::voxelDownsample(scan, 0.5 * p.fine.voxel) : std::vector<Eigen::Vector3d>{};
-  const PlaneSource knnPlanes{map.fine(), survey, p.fine.plane_neighbours, p.fine.plane_thickness};
   res.points = finePts.size();
   Normal n;  // the cells': the acceptance test's figures
   Eigen::Matrix<double, 6, Eigen::Dynamic> observed;
-  bool polishing = false;
+  std::vector<lio::VoxelPlane> knnPlanes;
+  int associations = 0;
+  double roundMove = 0;  // [m] of the steps since the last association
   for (int it = 0; it < 2 * p.fine.iterations; ++it) {
-    n = linearise({map.fine()}, finePts, T, p.fine);
+    n = linearise({&map.fine()}, finePts, T, p.fine);
     if (n.inliers < 12) break;
-    const Normal knn = polishing ? linearise(knnPlanes, knnPts, T, p.fine) : Normal{};
+    const Normal knn = associations > 0 ? linearise({nullptr, &knnPlanes}, knnPts, T, p.fine) : Normal{};
     const Normal& step = knn.inliers >= 12 ? knn : n;
     observed = observedDirections(step, p.accept, res);
     if (observed.cols() == 0) break;
     const Vec6 d = stepIn(step, observed);
     if (!d.allFinite()) break;
     T = applyIncrement(T, d);
+    roundMove += d.head<3>().norm() + kLever * d.tail<3>().norm();
     const bool converged = d.head<3>().norm() < 1e-4 && d.tail<3>().norm() < 1e-5;
     if (converged || it + 1 == p.fine.iterations) {
-      if (polishing || !survey) break;
-      polishing = true;
+      // Re-associate while that still moves the pose (at most kAssociations times).
+      if (!survey || associations == kAssociations || (associations > 0 && roundMove < 1e-3)) break;
+      knnPlanes = associate(*survey, knnPts, T, p.fine);
+      ++associations, roundMove = 0;
     }
   }
   // Whatever the coarse step did along unobserved directions is undone: take the refined pose

@@ -8,7 +8,7 @@
 namespace adit::correct {
 
 SurveyPoints::SurveyPoints(const std::vector<Eigen::Vector3d>& points, double radius)
-    : radius_(radius), inv_(1.0 / radius) {
+    : radius_(radius), inv_(0.5 / radius) {
   std::vector<lio::VoxelKey> keys(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) keys[i] = lio::voxelKeyOf(points[i], inv_);
   std::vector<std::uint32_t> order(points.size());
@@ -29,16 +29,20 @@ SurveyPoints::SurveyPoints(const std::vector<Eigen::Vector3d>& points, double ra
 
 bool SurveyPoints::planeNear(const Eigen::Vector3d& q, int k, double maxThickness, lio::VoxelPlane& plane) const {
   k = std::min(k, kMaxNeighbours);
-  const lio::VoxelKey c = lio::voxelKeyOf(q, inv_);
+  // Cells of twice the radius: the sphere around q lies in the 2 x 2 x 2 cells nearest it
+  // (fewer hash lookups than 27 cells of the radius, which cost more than the distances).
+  const Eigen::Vector3d g = q * inv_ - Eigen::Vector3d::Constant(0.5);
+  const lio::VoxelKey c{static_cast<std::int32_t>(std::floor(g.x())), static_cast<std::int32_t>(std::floor(g.y())),
+                        static_cast<std::int32_t>(std::floor(g.z()))};
   // The k nearest by insertion into a small sorted buffer.
   std::array<float, kMaxNeighbours> d2;
   std::array<const Eigen::Vector3f*, kMaxNeighbours> nb;
   const Eigen::Vector3f qf = q.cast<float>();
   const auto max2 = static_cast<float>(radius_ * radius_);
   int n = 0;
-  for (int dx = -1; dx <= 1; ++dx)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dz = -1; dz <= 1; ++dz) {
+  for (int dx = 0; dx <= 1; ++dx)
+    for (int dy = 0; dy <= 1; ++dy)
+      for (int dz = 0; dz <= 1; ++dz) {
         const auto it = cells_.find(lio::VoxelKey{c.x + dx, c.y + dy, c.z + dz});
         if (it == cells_.end()) continue;
         const Eigen::Vector3f* p = points_.data() + it->second.begin;

@@ -5,8 +5,8 @@
 // evenly and a scan does not (the sets hide the lagging), so the mixed planes lift the pose.
 // Planes through the few nearest survey points follow the set and the lagging apart.
 //
-// The points sit in a grid of `radius` cells, sorted by cell, so the nearest points within
-// radius of a query lie in the 27 cells around it.
+// The points sit in a grid of cells twice the radius, sorted by cell, so the nearest points
+// within the radius of a query lie in the 8 cells nearest it.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -22,7 +22,7 @@ class SurveyPoints {
  public:
   static constexpr int kMaxNeighbours = 16;
 
-  /// radius: the farthest neighbour a plane may use [m] (the grid's cell size).
+  /// radius: the farthest neighbour a plane may use [m] (half the grid's cell size).
   SurveyPoints(const std::vector<Eigen::Vector3d>& points, double radius);
 
   /// The plane through the k (<= kMaxNeighbours) survey points nearest q within the radius;

@@ -110,16 +110,20 @@ InitialAlignment alignInitial(const MapIndex& map, const std::vector<Eigen::Vect
                                       guess.position.y(), guess.position.z()) +
                           extentOf(map) + "): is the map in another frame or unit?");
   }
-  // Registration from a candidate: the coarse step may move every direction far.
+  // Registration from a candidate: the coarse step may move far.
   RegistrationParams refine = params.registration;
   refine.accept.max_jump = std::max(refine.accept.max_jump, 2 * s.spacing + 2.0);
   refine.accept.min_conditioning = s.min_conditioning;
   // The cells' planes only: planes through a few survey points see where along a roadway with
-  // steel sets every metre the scan lies, so the marker's axis coordinate would be ignored for
-  // a lock onto the nearest set (a standing first scan also tilted onto a knn plane by 0.25 deg
-  // of roll and 9 cm sideways on one flight); the corrections that follow track from there.
+  // steel sets every metre the scan lies, but only within half a flange of the truth, so from a
+  // candidate they would lock onto the nearest set instead of leaving the axis to the marker.
+  // The corrections that follow track from the start with them.
   refine.fine.planes = "voxel";
-  refine.coarse.min_conditioning = 0;  // candidates lie metres apart along the roadway
+  // The whole-map search's candidates lie metres apart along the roadway, so its coarse step
+  // must move along it freely. Around a marker (or from a given pose) the conditioned coarse
+  // step stands: the marker gives the axis, and a slide would leak into the height and the
+  // side (0.27 m at the take-off of one arched flight, docs/benchmarks.md).
+  if (guess.kind == InitialGuess::Kind::Search) refine.coarse.min_conditioning = 0;
 
   std::vector<Candidate> best;
   if (guess.kind == InitialGuess::Kind::Pose) {
@@ -218,6 +222,14 @@ InitialAlignment alignInitial(const MapIndex& map, const std::vector<Eigen::Vect
                                   out.pose.translation().x(), out.pose.translation().y(), 100 * out.score) +
                           fmt::format(" and ({:.1f}, {:.1f}) {:.1f} %; give --initial-pose or --initial-marker",
                                       out.runner_up_position.x(), out.runner_up_position.y(), 100 * out.runner_up));
+  // The start found from one scan (at a marker or a given pose), the registration the
+  // corrections use places that scan from there (with knn planes, to the centimetres the cells
+  // cannot give); refused, the start stays. Not the search's submap: 30 m of odometry held
+  // rigid carry the odometry's drift, which centimetre planes do not fit better than the cells.
+  if (guess.kind != InitialGuess::Kind::Search) {
+    const RegistrationResult polish = registerScan(map, scan, out.pose, params.registration);
+    if (polish.accepted) out.pose = polish.pose;
+  }
   return out;
 }
 

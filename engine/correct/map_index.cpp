@@ -65,7 +65,12 @@ MapIndex::MapIndex(const core::PointCloud& map, const RegistrationParams& p, con
         p.fine.voxel, fine.sparse, fine_->size(), lio::PlaneMap::kMinPoints,
         static_cast<double>(pts.size()) / static_cast<double>(fine_->size()));
   }
-  if (p.fine.planes == "knn") survey_ = std::make_unique<SurveyPoints>(pts, p.fine.plane_radius);
+  if (p.fine.planes == "knn") {
+    std::vector<Eigen::Vector3f> survey;
+    survey.reserve(pts.size());
+    for (const auto& q : pts) survey.push_back(q.cast<float>());
+    survey_ = std::make_unique<SurveyPoints>(std::move(survey), p.fine.plane_radius);
+  }
   stats_.survey_points = survey_ ? survey_->size() : 0;
   stats_.memory_bytes = coarse_->memoryBytes() + fine_->memoryBytes() + columns_.capacity() * sizeof(FloorColumn) +
                         (survey_ ? survey_->memoryBytes() : 0);
@@ -97,6 +102,12 @@ class Reader {
     const auto n = get<std::uint64_t>(what);
     if (recordBytes > 0 && n > (bytes_.size() - at_) / recordBytes) fail(what);
     return static_cast<std::size_t>(n);
+  }
+  /// n raw bytes into out.
+  void copyTo(void* out, std::size_t n, const char* what) {
+    need(n, what);
+    std::memcpy(out, bytes_.data() + at_, n);
+    at_ += n;
   }
   std::string text(const char* what) {
     const std::size_t n = count(1, what);
@@ -158,8 +169,10 @@ void MapIndex::write(std::ostream& out) const {
   putPlanes(out, *coarse_);
   putPlanes(out, *fine_);
   put(out, static_cast<std::uint64_t>(survey_ ? survey_->size() : 0));
+  static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float));
   if (survey_)
-    for (const Eigen::Vector3f& q : survey_->points()) put(out, q.x()), put(out, q.y()), put(out, q.z());
+    out.write(reinterpret_cast<const char*>(survey_->points().data()),
+              static_cast<std::streamsize>(survey_->size() * sizeof(Eigen::Vector3f)));
 }
 
 MapIndex MapIndex::read(std::string_view bytes, const RegistrationParams& p, const std::string& source) {
@@ -184,10 +197,9 @@ MapIndex MapIndex::read(std::string_view bytes, const RegistrationParams& p, con
   if (surveyPoints != s.survey_points || (surveyPoints > 0) != (p.fine.planes == "knn"))
     throw core::Error(source, "", "the map index's survey points do not match its header or the fine planes");
   if (surveyPoints > 0) {
-    std::vector<Eigen::Vector3d> survey(surveyPoints);
-    for (auto& q : survey)
-      for (int i = 0; i < 3; ++i) q[i] = in.get<float>("the survey points");
-    m.survey_ = std::make_unique<SurveyPoints>(survey, p.fine.plane_radius);
+    std::vector<Eigen::Vector3f> survey(surveyPoints);
+    in.copyTo(survey.data(), surveyPoints * sizeof(Eigen::Vector3f), "the survey points");
+    m.survey_ = std::make_unique<SurveyPoints>(std::move(survey), p.fine.plane_radius);
   }
   if (!in.done()) throw core::Error(source, "", "the map index has bytes after its end");
   if (m.coarse_->size() != s.coarse_cells || m.fine_->size() != s.fine_cells)

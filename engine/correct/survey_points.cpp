@@ -7,24 +7,28 @@
 
 namespace adit::correct {
 
-SurveyPoints::SurveyPoints(const std::vector<Eigen::Vector3d>& points, double radius)
-    : radius_(radius), inv_(0.5 / radius) {
+SurveyPoints::SurveyPoints(std::vector<Eigen::Vector3f> points, double radius) : radius_(radius), inv_(0.5 / radius) {
   std::vector<lio::VoxelKey> keys(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) keys[i] = lio::voxelKeyOf(points[i], inv_);
-  std::vector<std::uint32_t> order(points.size());
-  std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(), [&keys](std::uint32_t a, std::uint32_t b) {
-    const lio::VoxelKey &p = keys[a], &q = keys[b];
+  for (std::size_t i = 0; i < points.size(); ++i) keys[i] = lio::voxelKeyOf(points[i].cast<double>(), inv_);
+  const auto before = [](const lio::VoxelKey& p, const lio::VoxelKey& q) {
     return std::tie(p.x, p.y, p.z) < std::tie(q.x, q.y, q.z);
-  });
-  points_.reserve(points.size());
-  cells_.reserve(points.size() / 8 + 1);
-  for (std::uint32_t i : order) {
-    Span& s = cells_[keys[i]];
-    if (s.count == 0) s.begin = static_cast<std::uint32_t>(points_.size());
-    ++s.count;
-    points_.push_back(points[i].cast<float>());
+  };
+  // Points read back from the index cache are in order already.
+  if (!std::is_sorted(keys.begin(), keys.end(), before)) {
+    std::vector<std::uint32_t> order(points.size());
+    std::iota(order.begin(), order.end(), 0u);
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return before(keys[a], keys[b]); });
+    std::vector<Eigen::Vector3f> sorted(points.size());
+    std::vector<lio::VoxelKey> sortedKeys(points.size());
+    for (std::size_t i = 0; i < order.size(); ++i) sorted[i] = points[order[i]], sortedKeys[i] = keys[order[i]];
+    points.swap(sorted), keys.swap(sortedKeys);
   }
+  points_ = std::move(points);
+  for (std::size_t i = 0, begin = 0; i < keys.size(); ++i)  // a cell's points are contiguous
+    if (i + 1 == keys.size() || !(keys[i + 1] == keys[begin])) {
+      cells_.emplace(keys[begin], Span{static_cast<std::uint32_t>(begin), static_cast<std::uint32_t>(i + 1 - begin)});
+      begin = i + 1;
+    }
 }
 
 bool SurveyPoints::planeNear(const Eigen::Vector3d& q, int k, double maxThickness, lio::VoxelPlane& plane) const {

@@ -23,7 +23,7 @@ class SurveyPoints {
   static constexpr int kMaxNeighbours = 16;
 
   /// radius: the farthest neighbour a plane may use [m] (half the grid's cell size).
-  SurveyPoints(const std::vector<Eigen::Vector3d>& points, double radius);
+  SurveyPoints(std::vector<Eigen::Vector3f> points, double radius);
 
   /// The plane through the k (<= kMaxNeighbours) survey points nearest q within the radius;
   /// false when fewer are found, or they are thicker than maxThickness or lie along a line.

@@ -8,12 +8,12 @@ namespace adit::correct {
 namespace {
 
 // A 2 m x 2 m patch of the plane z = height every 0.05 m with 1 cm noise, at (x0, y0).
-std::vector<Eigen::Vector3d> patch(double x0, double y0, double height, unsigned seed) {
+std::vector<Eigen::Vector3f> patch(double x0, double y0, double height, unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> g(0.0, 0.01);
-  std::vector<Eigen::Vector3d> out;
+  std::vector<Eigen::Vector3f> out;
   for (double x = 0; x < 2; x += 0.05)
-    for (double y = 0; y < 2; y += 0.05) out.emplace_back(x0 + x, y0 + y, height + g(rng));
+    for (double y = 0; y < 2; y += 0.05) out.push_back(Eigen::Vector3d(x0 + x, y0 + y, height + g(rng)).cast<float>());
   return out;
 }
 
@@ -30,7 +30,7 @@ TEST(SurveyPoints, FitsThePlaneOfTheNearestPointsFarFromTheMapOrigin) {
 }
 
 TEST(SurveyPoints, HasNoPlaneBeyondItsRadiusOrAcrossAStep) {
-  std::vector<Eigen::Vector3d> step = patch(0, 0, 1.0, 2);
+  std::vector<Eigen::Vector3f> step = patch(0, 0, 1.0, 2);
   for (const auto& q : patch(1, 0, 1.13, 3))  // a steel set's face 13 cm below the lagging
     if (q.x() >= 2) step.push_back(q);
   const SurveyPoints survey(step, 0.3);

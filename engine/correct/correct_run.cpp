@@ -86,6 +86,8 @@ Json summaryJson(const CorrectionResult& s, const CorrectParams& p, const std::s
               {"index_cache", s.map_cache},
               {"index_mb", static_cast<double>(s.map.memory_bytes) / (1 << 20)}};
   if (!s.map.warning.empty()) j["map"]["warning"] = s.map.warning;
+  j["map"]["fine_planes"] = s.map.survey_points > 0 ? "knn" : "voxel";
+  if (!s.map.fine_planes_note.empty()) j["map"]["fine_planes_note"] = s.map.fine_planes_note;
   j["base_frame"] = s.base_frame;
   j["initial_alignment"] = {{"method", i.method},         {"pose", poseJson(i.pose)},
                             {"score", i.score},           {"runner_up_score", i.runner_up},
@@ -242,6 +244,7 @@ std::string correctionSummaryText(const CorrectionResult& s) {
              "{:.2f}) yaw {:.1f} deg, {:.0f} % of the scan on map planes ({:.2f} s)\n",
              s.map.points, s.map.non_finite, s.map_load_s, s.map_cache, s.initial.method, t.x(), t.y(), t.z(),
              core::rad2deg(core::yawOf(s.initial.pose)), 100 * s.initial.score, s.initial.seconds) +
+         (s.map.fine_planes_note.empty() ? "" : "note: " + s.map.fine_planes_note + "\n") +
          fmt::format("{} poses out (odometry {}), {} corrections: {} accepted, {} rejected\n", s.live.size(),
                      s.odometry.size(), s.events.size(), s.accepted, s.rejected);
 }

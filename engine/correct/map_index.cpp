@@ -70,6 +70,21 @@ MapIndex::MapIndex(const core::PointCloud& map, const RegistrationParams& p, con
     survey.reserve(pts.size());
     for (const auto& q : pts) survey.push_back(q.cast<float>());
     survey_ = std::make_unique<SurveyPoints>(std::move(survey), p.fine.plane_radius);
+    // A survey of 15 points/m^2 has about 4 points within 0.3 m of each other: its knn planes
+    // would come from the few dense patches, and place a scan worse than the cells.
+    const std::size_t step = std::max<std::size_t>(1, pts.size() / 4000);
+    std::size_t sampled = 0, planar = 0;
+    lio::VoxelPlane plane;
+    for (std::size_t i = 0; i < pts.size(); i += step, ++sampled)
+      planar += survey_->planeNear(pts[i], p.fine.plane_neighbours, p.fine.plane_thickness, plane);
+    stats_.knn_share = static_cast<double>(planar) / static_cast<double>(sampled);
+    if (stats_.knn_share < kMinKnnShare) {
+      survey_.reset();
+      stats_.fine_planes_note = fmt::format(
+          "the fine step uses the cells' planes: only {:.0f} % of the survey's points have a plane through their {} "
+          "nearest within {:.2f} m (knn planes need {:.0f} %; the survey is too sparse for them)",
+          100 * stats_.knn_share, p.fine.plane_neighbours, p.fine.plane_radius, 100 * kMinKnnShare);
+    }
   }
   stats_.survey_points = survey_ ? survey_->size() : 0;
   stats_.memory_bytes = coarse_->memoryBytes() + fine_->memoryBytes() + columns_.capacity() * sizeof(FloorColumn) +
@@ -162,8 +177,11 @@ void MapIndex::write(std::ostream& out) const {
        {s.points, s.non_finite, s.coarse_cells, s.fine_cells, s.fine_planes, s.survey_points, s.memory_bytes})
     put(out, static_cast<std::uint64_t>(v));
   for (int i = 0; i < 3; ++i) put(out, s.min[i]), put(out, s.max[i]);
-  put(out, static_cast<std::uint64_t>(s.warning.size()));
-  out.write(s.warning.data(), static_cast<std::streamsize>(s.warning.size()));
+  for (const std::string* t : {&s.warning, &s.fine_planes_note}) {
+    put(out, static_cast<std::uint64_t>(t->size()));
+    out.write(t->data(), static_cast<std::streamsize>(t->size()));
+  }
+  put(out, s.knn_share);
   put(out, static_cast<std::uint64_t>(columns_.size()));
   for (const auto& c : columns_) put(out, c.centre.x()), put(out, c.centre.y()), put(out, c.floor_z);
   putPlanes(out, *coarse_);
@@ -185,6 +203,8 @@ MapIndex MapIndex::read(std::string_view bytes, const RegistrationParams& p, con
     *v = static_cast<std::size_t>(in.get<std::uint64_t>("the header"));
   for (int i = 0; i < 3; ++i) s.min[i] = in.get<double>("the extent"), s.max[i] = in.get<double>("the extent");
   s.warning = in.text("the warning");
+  s.fine_planes_note = in.text("the fine planes' note");
+  s.knn_share = in.get<double>("the knn share");
   m.columns_.resize(in.count(3 * sizeof(double), "the floor columns"));
   for (auto& c : m.columns_) {
     c.centre.x() = in.get<double>("the floor columns"), c.centre.y() = in.get<double>("the floor columns");
@@ -194,7 +214,7 @@ MapIndex MapIndex::read(std::string_view bytes, const RegistrationParams& p, con
   getPlanes(in, *m.coarse_, "the coarse cells");
   getPlanes(in, *m.fine_, "the fine cells");
   const std::size_t surveyPoints = in.count(3 * sizeof(float), "the survey points");
-  if (surveyPoints != s.survey_points || (surveyPoints > 0) != (p.fine.planes == "knn"))
+  if (surveyPoints != s.survey_points || (surveyPoints > 0 && p.fine.planes != "knn"))
     throw core::Error(source, "", "the map index's survey points do not match its header or the fine planes");
   if (surveyPoints > 0) {
     std::vector<Eigen::Vector3f> survey(surveyPoints);

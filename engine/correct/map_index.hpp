@@ -23,7 +23,12 @@ struct MapIndexStats {
   std::size_t fine_planes = 0;                                                   ///< fine cells with a plane
   Eigen::Vector3d min = Eigen::Vector3d::Zero(), max = Eigen::Vector3d::Zero();  ///< [m] bounding box
   std::size_t survey_points = 0;  ///< kept for the fine step's knn planes (0 with voxel planes)
-  std::size_t memory_bytes = 0;   ///< both plane maps, the floor columns and the survey points
+  /// knn planes: how the survey's own points fare as queries (a sample of them): the share
+  /// with a plane. Under kMinKnnShare the survey is too sparse (or rough) for knn planes, the
+  /// points are not kept and the fine step uses the cells' planes; fine_planes_note says so.
+  double knn_share = 0;
+  std::string fine_planes_note;
+  std::size_t memory_bytes = 0;  ///< both plane maps, the floor columns and the survey points
   double build_s = 0;
   /// Not empty when most fine cells are too sparse for a plane: the map's density does not
   /// suit the chosen voxel sizes (says the numbers).
@@ -39,6 +44,7 @@ struct FloorColumn {
 class MapIndex {
  public:
   static constexpr double kColumnSize = 1.0;  ///< [m]
+  static constexpr double kMinKnnShare = 0.5;
 
   /// Throws core::Error(source, ...) for an empty map or one without a finite point.
   /// droppedNonFinite: points the reader already dropped for a NaN or Inf coordinate.

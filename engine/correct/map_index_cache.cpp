@@ -15,7 +15,7 @@ namespace adit::correct {
 namespace {
 
 constexpr char kMagic[8] = {'A', 'D', 'I', 'T', 'M', 'I', 'X', '\n'};
-constexpr std::uint32_t kLayout = 2;              // bump when MapIndex::write changes
+constexpr std::uint32_t kLayout = 3;              // bump when MapIndex::write changes
 constexpr std::uint32_t kByteOrder = 0x01020304;  // a cache from another byte order is not ours
 
 // The cache's bytes, or nothing when there is none or it cannot be read (then it is rebuilt).
@@ -65,6 +65,7 @@ std::string header(const FileDigest& map, const RegistrationParams& p) {
   add(map.size), add(map.hash);
   add(p.coarse.voxel), add(p.coarse.max_thickness), add(p.fine.voxel), add(p.fine.max_thickness);
   add(static_cast<std::uint8_t>(p.fine.planes == "knn")), add(p.fine.plane_radius);
+  add(p.fine.plane_neighbours), add(p.fine.plane_thickness);  // they decide whether knn planes are kept
   return h;
 }
 

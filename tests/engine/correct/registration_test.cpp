@@ -144,6 +144,22 @@ TEST(MapIndex, RefusesAnEmptyOrAllNaNMap) {
             "m.pcd: the global map has no finite point: all 7 points have a NaN or Inf coordinate");
 }
 
+TEST(MapIndex, ASurveyTooSparseForKnnPlanesKeepsTheCellsPlanesAndSaysSo) {
+  const RegistrationParams p;  // knn planes
+  const core::PointCloud dense = roadway(true, 1);
+  const MapIndex kept(dense, p, "map.pcd");
+  ASSERT_NE(kept.survey(), nullptr);
+  EXPECT_GT(kept.stats().knn_share, 0.8);
+  EXPECT_EQ(kept.stats().fine_planes_note, "");
+  core::PointCloud sparse;  // every 7th point: about 15 points/m^2, as the simulator's default survey
+  for (std::size_t i = 0; i < dense.size(); i += 7) sparse.points.push_back(dense.points[i]);
+  const MapIndex cells(sparse, p, "map.pcd");
+  EXPECT_EQ(cells.survey(), nullptr);
+  EXPECT_LT(cells.stats().knn_share, MapIndex::kMinKnnShare);
+  EXPECT_NE(cells.stats().fine_planes_note.find("the survey is too sparse for them"), std::string::npos)
+      << cells.stats().fine_planes_note;
+}
+
 TEST(MapIndex, WarnsWithTheNumbersWhenTheMapIsTooSparseForItsCells) {
   RegistrationParams p;
   EXPECT_EQ(MapIndex(roadway(true, 1), p, "map.pcd").stats().warning, "");  // 0.1 m sampling suits 1 m cells

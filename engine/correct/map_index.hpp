@@ -1,8 +1,10 @@
 #pragma once
 // The global (prior) map as registration needs it: planes per voxel at the two
 // resolutions of the two-step correction, built once from the survey cloud. Reuses the
-// LIO's PlaneMap: a point is compared with the plane of the cell it falls in, which does
-// not slide along a rough roadway wall the way a plane re-fitted around each point does.
+// LIO's PlaneMap: a point is compared with the plane of the cell it falls in. With
+// registration.fine.planes: knn it also keeps the survey points themselves, for the planes
+// through a scan point's nearest ones that end the fine step (survey_points.hpp), unless the
+// survey is too sparse for them (MapIndexStats::knn_share).
 
 #include <iosfwd>
 #include <memory>

@@ -51,7 +51,7 @@ struct Normal {
 // step's time, and between associations the pose moves millimetres).
 struct PlaneSource {
   const lio::PlaneMap* cells = nullptr;
-  const std::vector<lio::VoxelPlane>* associated = nullptr;  // normal zero: no plane
+  const std::vector<lio::VoxelPlane>* associated = nullptr;  // points 0: no plane
 
   const lio::VoxelPlane* at(std::size_t i, const Eigen::Vector3d& q) const {
     if (!associated) return cells->planeAt(q);
@@ -62,9 +62,9 @@ struct PlaneSource {
 
 std::vector<lio::VoxelPlane> associate(const SurveyPoints& survey, const std::vector<Eigen::Vector3d>& pts,
                                        const core::Pose3& T, const FineStepParams& f) {
-  std::vector<lio::VoxelPlane> planes(pts.size());
+  std::vector<lio::VoxelPlane> planes(pts.size());  // points 0 where planeNear finds none
   for (std::size_t i = 0; i < pts.size(); ++i)
-    if (!survey.planeNear(T * pts[i], f.plane_neighbours, f.plane_thickness, planes[i])) planes[i].points = 0;
+    survey.planeNear(T * pts[i], f.plane_neighbours, f.plane_thickness, planes[i]);
   return planes;
 }
 

@@ -26,7 +26,8 @@ class SurveyPoints {
   SurveyPoints(std::vector<Eigen::Vector3f> points, double radius);
 
   /// The plane through the k (<= kMaxNeighbours) survey points nearest q within the radius;
-  /// false when fewer are found, or they are thicker than maxThickness or lie along a line.
+  /// false (plane untouched) when fewer are found, or they are thicker than maxThickness or lie
+  /// along a line.
   bool planeNear(const Eigen::Vector3d& q, int k, double maxThickness, lio::VoxelPlane& plane) const;
 
   std::size_t size() const { return points_.size(); }
